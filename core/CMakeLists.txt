@@ -1,0 +1,12 @@
+# folar_core: what every module shares (lane types, Cg helpers, elementary functions, noise,
+# density, icosahedron, frames, parallel-for, image I/O).
+add_library(folar_core
+  density_image.cpp
+  frames.cpp
+  icosahedron.cpp
+  image_io.cpp
+  parallel.cpp)
+target_include_directories(folar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(folar_core
+  PUBLIC folar_flags Threads::Threads
+  PRIVATE OpenEXR::OpenEXR PNG::PNG)

@@ -1,0 +1,40 @@
+// Image output: OpenEXR (FLOAT, lossless) and 8-bit PNG, always written atomically.
+//
+// A file is written to a temporary name in the same folder and renamed over the target only
+// once it is complete, so a failure never leaves a half-written file (the target is untouched).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace folar {
+
+// Planar float image: channel c, row y (0 at the top), column x at data[c][y * width + x].
+struct ImageF {
+  int width = 0, height = 0;
+  std::vector<std::string> channelNames;
+  std::vector<std::vector<float>> channels;
+
+  ImageF() = default;
+  ImageF(int w, int h, std::vector<std::string> names);
+  float& at(int c, int x, int y) { return channels[c][static_cast<size_t>(y) * width + x]; }
+  float at(int c, int x, int y) const { return channels[c][static_cast<size_t>(y) * width + x]; }
+};
+
+// Writes a single-part scanline OpenEXR file, FLOAT channels, ZIP compression (lossless).
+// Extra string attributes go into the header. Throws std::runtime_error naming the file.
+void writeExr(const std::string& path, const ImageF& image,
+              const std::vector<std::pair<std::string, std::string>>& attributes = {});
+
+// Reads every channel of an OpenEXR file as float. Throws std::runtime_error naming the file.
+ImageF readExr(const std::string& path);
+
+// Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top.
+void writePng(const std::string& path, int width, int height, int channels,
+              const std::vector<unsigned char>& pixels);
+
+// Runs write(tempPath) and renames tempPath to path; removes tempPath if write throws.
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+}  // namespace folar

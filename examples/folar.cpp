@@ -1,0 +1,144 @@
+// folar: command-line front end. Each subcommand parses and validates its flags, then calls the
+// libraries; nothing here computes anything the libraries do not.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "density_image.h"
+#include "image_io.h"
+#include "parallel.h"
+
+namespace {
+
+// A CLI11 validator for a finite number in [lo, hi] (CLI::Range lets NaN through).
+CLI::Validator finiteIn(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  const std::string text = range.str();
+  return CLI::Validator(
+      [lo, hi, text](std::string& s) -> std::string {
+        double v = 0;
+        try {
+          size_t used = 0;
+          v = std::stod(s, &used);
+          if (used != s.size()) return "'" + s + "' is not a number; allowed range " + text;
+        } catch (...) {
+          return "'" + s + "' is not a number; allowed range " + text;
+        }
+        if (!std::isfinite(v) || v < lo || v > hi) return "value " + s + " is outside the allowed range " + text;
+        return {};
+      },
+      "NUMBER in " + text);
+}
+
+void ensureParentFolder(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+struct DensitySliceOptions {
+  std::string out = "build/out/density-slice.exr";
+  std::string png = "build/out/density-slice.png";
+  int resolution = 512;
+  std::string plane = "xy";
+  double alpha = 1.0, s0 = 1.0, intensity = 1.0;
+  std::vector<double> v0{0.0, 0.0, 0.0};
+  int threads = 0;
+  bool noPng = false;
+};
+
+int runDensitySlice(const DensitySliceOptions& o) {
+  folar::FogParams fog;
+  fog.alpha = static_cast<float>(o.alpha);
+  fog.s0 = static_cast<float>(o.s0);
+  fog.intensity = static_cast<float>(o.intensity);
+  fog.v0 = {static_cast<float>(o.v0[0]), static_cast<float>(o.v0[1]), static_cast<float>(o.v0[2])};
+  const folar::SlicePlane plane = folar::parseSlicePlane(o.plane);
+  const int threads = o.threads == 0 ? folar::defaultThreadCount() : o.threads;
+
+  const auto start = std::chrono::steady_clock::now();
+  const folar::ImageF image = folar::densitySlice(fog, plane, o.resolution, threads);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::vector<float>& density = image.channels[0];
+  const float maxDensity = *std::max_element(density.begin(), density.end());
+  double sum = 0;
+  for (float d : density) sum += d;
+
+  std::ostringstream params;
+  params.precision(9);
+  params << "alpha=" << fog.alpha << " s0=" << fog.s0 << " v0=(" << fog.v0.x << "," << fog.v0.y << ","
+         << fog.v0.z << ") intensity=" << fog.intensity << " plane=" << folar::slicePlaneName(plane)
+         << " resolution=" << o.resolution;
+  ensureParentFolder(o.out);
+  folar::writeExr(o.out, image, {{"folar.kind", "density-slice"}, {"folar.parameters", params.str()},
+                                 {"folar.channels", "R=Density G=Texture B=Distrib A=1"}});
+  if (!o.noPng) {
+    // PNG preview: density / max density of the image, linear 8-bit gray.
+    std::vector<unsigned char> gray(density.size());
+    for (size_t i = 0; i < density.size(); ++i) {
+      const float t = maxDensity > 0 ? density[i] / maxDensity : 0.0f;
+      gray[i] = static_cast<unsigned char>(std::lround(std::clamp(t, 0.0f, 1.0f) * 255.0f));
+    }
+    ensureParentFolder(o.png);
+    folar::writePng(o.png, image.width, image.height, 1, gray);
+  }
+  std::printf("density slice %dx%d (%s), %d thread(s), %.1f ms\n", o.resolution, o.resolution,
+              params.str().c_str(), threads, seconds * 1e3);
+  std::printf("  density: max %.6g, mean %.6g\n", maxDensity, sum / static_cast<double>(density.size()));
+  std::printf("  wrote %s (R=Density G=Texture B=Distrib)\n", o.out.c_str());
+  if (!o.noPng) std::printf("  wrote %s (density / max, linear gray)\n", o.png.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"folar: reference implementation of FOLAR (foggy-laser rendering on billboard particles)"};
+  app.require_subcommand(1);
+
+  DensitySliceOptions slice;
+  CLI::App* sliceCmd = app.add_subcommand(
+      "density-slice", "Write the fog spheroid's density on a plane through its centre (OpenEXR + PNG)");
+  sliceCmd->add_option("--out", slice.out, "OpenEXR output path")->capture_default_str();
+  sliceCmd->add_option("--png", slice.png, "PNG preview path")->capture_default_str();
+  sliceCmd->add_flag("--no-png", slice.noPng, "Do not write the PNG preview");
+  sliceCmd->add_option("--res", slice.resolution, "Image width and height in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
+  sliceCmd->add_option("--plane", slice.plane, "Slice plane through the centre")
+      ->check(CLI::IsMember({"xy", "xz", "yz"}))
+      ->capture_default_str();
+  sliceCmd->add_option("--alpha", slice.alpha, "Noise amplitude (0 = no noise)")
+      ->check(finiteIn(0, 100))
+      ->capture_default_str();
+  sliceCmd->add_option("--s0", slice.s0, "Noise frequency scale")->check(finiteIn(1e-6, 1e4))->capture_default_str();
+  sliceCmd->add_option("--v0", slice.v0, "Noise offset x y z")->expected(3)->check(finiteIn(-1e4, 1e4));
+  sliceCmd->add_option("--intensity", slice.intensity, "Peak density at the centre")
+      ->check(finiteIn(0, 1e6))
+      ->capture_default_str();
+  sliceCmd->add_option("--threads", slice.threads, "Worker threads (0 = all cores)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*sliceCmd) return runDensitySlice(slice);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "folar: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,25 @@
+# One GoogleTest executable per module: tests/<module>_test.cpp.
+include(GoogleTest)
+
+function(folar_test name)
+  add_executable(${name}_test ${name}_test.cpp)
+  target_link_libraries(${name}_test PRIVATE folar_core glm::glm GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
+endfunction()
+
+folar_test(cg)
+folar_test(lanes)
+folar_test(elementary)
+folar_test(noise)
+folar_test(density)
+folar_test(icosahedron)
+folar_test(frames)
+folar_test(parallel)
+folar_test(image_io OpenEXR::OpenEXR)
+folar_test(cli)
+target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
+add_dependencies(cli_test folar)
+
+# Generator of noise_golden.inc (run by hand; see the file's header).
+add_executable(noise_golden_gen gen_golden.cpp)
+target_link_libraries(noise_golden_gen PRIVATE folar_core)

@@ -1,0 +1,81 @@
+// build/folar as a user runs it: good runs produce files, bad values exit non-zero with a message
+// naming the flag and the allowed range, and leave no output file behind.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exitCode;
+  std::string output;
+};
+
+CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(FOLAR_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("folar_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Cli, DensitySliceWritesExrAndPng) {
+  const fs::path dir = freshDir("ok");
+  const CommandResult r = run("density-slice --res 40 --out " + (dir / "d.exr").string() + " --png " + (dir / "d.png").string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "d.exr"));
+  EXPECT_TRUE(fs::exists(dir / "d.png"));
+  EXPECT_NE(r.output.find("density slice 40x40"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+struct BadCase {
+  const char* args;
+  const char* mustMention;
+};
+
+TEST(Cli, BadValuesAreRefusedWithFlagAndRangeAndNoOutput) {
+  const BadCase cases[] = {
+      {"--res 0", "--res"},         {"--res 100000", "16384"},       {"--alpha nan", "[0, 100]"},
+      {"--alpha -1", "--alpha"},    {"--s0 inf", "--s0"},            {"--intensity abc", "not a number"},
+      {"--plane xw", "--plane"},    {"--threads -2", "--threads"},   {"--v0 1 2", "--v0"},
+      {"--v0 1 nan 2", "--v0"},     {"--bogus 3", "bogus"},
+  };
+  for (const BadCase& c : cases) {
+    const fs::path dir = freshDir("bad");
+    const CommandResult r = run(std::string("density-slice ") + c.args + " --out " + (dir / "d.exr").string() + " --png " +
+                      (dir / "d.png").string());
+    EXPECT_NE(r.exitCode, 0) << c.args;
+    EXPECT_NE(r.output.find(c.mustMention), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_TRUE(fs::is_empty(dir)) << c.args;
+    fs::remove_all(dir);
+  }
+}
+
+TEST(Cli, UnwritableOutputIsAnErrorNamingTheFile) {
+  const CommandResult r = run("density-slice --res 8 --no-png --out /proc/folar-cannot-write/d.exr");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("/proc/folar-cannot-write"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NoSubcommandIsAnError) {
+  const CommandResult r = run("");
+  EXPECT_NE(r.exitCode, 0);
+}
+
+}  // namespace

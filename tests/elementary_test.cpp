@@ -1,0 +1,160 @@
+// Accuracy of the project's own exp, log, atan and atan2 against double references.
+#include "elementary.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "test_util.h"
+
+namespace folar {
+namespace {
+
+struct Sweep {
+  double maxUlp = 0;
+  float worstInput = 0;
+  int64_t count = 0;
+};
+
+// Every stride-th float bit pattern in [lo, hi] (both signs handled by the caller).
+template <class Fn, class Ref> Sweep sweepBits(float lo, float hi, uint32_t stride, Fn fn, Ref ref) {
+  Sweep s;
+  auto visit = [&](float x) {
+    const double e = test::ulpError(fn(x), ref(static_cast<double>(x)));
+    if (e > s.maxUlp) s.maxUlp = e, s.worstInput = x;
+    ++s.count;
+  };
+  // Non-negative and negative ranges as monotonic bit ranges.
+  auto range = [&](float a, float b) {  // 0 <= a <= b
+    for (uint64_t i = test::bitsOf(a); i <= test::bitsOf(b); i += stride) visit(std::bit_cast<float>(uint32_t(i)));
+    visit(b);
+  };
+  if (hi >= 0) range(std::max(lo, 0.0f), hi);
+  if (lo < 0) {
+    const float a = hi < 0 ? -hi : 0.0f, b = -lo;
+    for (uint64_t i = test::bitsOf(a); i <= test::bitsOf(b); i += stride) visit(-std::bit_cast<float>(uint32_t(i)));
+    visit(lo);
+  }
+  return s;
+}
+
+void report(const char* name, const Sweep& s) {
+  std::printf("[ accuracy ] %s: max %.3f ulp at %.9g over %lld inputs\n", name, s.maxUlp, s.worstInput,
+              static_cast<long long>(s.count));
+}
+
+constexpr uint32_t kStride = 61;  // about 7e7 inputs over all floats; DISABLED_ tests run every float
+
+TEST(Elementary, ExpWithinOneUlpOverItsWholeDomain) {
+  const Sweep s = sweepBits(-104.0f, 89.0f, kStride, [](float x) { return expLane(x); },
+                            [](double x) { return std::exp(x); });
+  report("exp", s);
+  EXPECT_LE(s.maxUlp, 1.0);
+}
+
+TEST(Elementary, LogWithinOneUlpOverAllPositiveFloats) {
+  const Sweep s = sweepBits(std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::max(), kStride,
+                            [](float x) { return logLane(x); }, [](double x) { return std::log(x); });
+  report("log", s);
+  EXPECT_LE(s.maxUlp, 1.0);
+}
+
+TEST(Elementary, AtanWithinTwoUlpOverAllFloats) {
+  const Sweep s = sweepBits(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), kStride,
+                            [](float x) { return atanLane(x); }, [](double x) { return std::atan(x); });
+  report("atan", s);
+  EXPECT_LE(s.maxUlp, 2.0);
+}
+
+TEST(Elementary, Atan2WithinFourUlpOnRandomPairs) {
+  test::Random rng(21);
+  Sweep s;
+  for (int i = 0; i < 2000000; ++i) {
+    const float scale = std::ldexp(1.0f, static_cast<int>(rng.bits() % 60) - 30);
+    const float y = rng.uniform(-1, 1) * scale, x = rng.uniform(-1, 1) * std::ldexp(1.0f, static_cast<int>(rng.bits() % 60) - 30);
+    const double e = test::ulpError(atan2Lane(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x)));
+    if (e > s.maxUlp) s.maxUlp = e, s.worstInput = y / x;
+    ++s.count;
+  }
+  report("atan2 (worst at y/x)", s);
+  EXPECT_LE(s.maxUlp, 4.0);
+}
+
+// Edge inputs: the result must equal the C99 Annex F value exactly (NaN: be NaN).
+struct EdgeCase {
+  float x;
+  double expected;
+};
+
+void expectExact(const char* name, float got, double expected, float x) {
+  if (std::isnan(expected)) {
+    EXPECT_TRUE(std::isnan(got)) << name << "(" << x << ") = " << got;
+  } else {
+    EXPECT_EQ(test::bitsOf(got), test::bitsOf(static_cast<float>(expected))) << name << "(" << x << ") = " << got;
+  }
+}
+
+TEST(Elementary, ExpEdgeInputs) {
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const EdgeCase cases[] = {{0.0f, 1.0},        {-0.0f, 1.0},         {denorm, 1.0},      {-denorm, 1.0},
+                            {1e-40f, 1.0},      {INFINITY, INFINITY}, {-INFINITY, 0.0},   {NAN, NAN},
+                            {89.0f, INFINITY},  {1e30f, INFINITY},    {-104.0f, 0.0},     {-1e30f, 0.0},
+                            {1.0f, std::exp(1.0)}};
+  for (const EdgeCase& c : cases) expectExact("exp", expLane(c.x), c.expected, c.x);
+  // Largest finite result and the subnormal range round like the reference.
+  EXPECT_LE(test::ulpError(expLane(88.72283f), std::exp(88.72283)), 1.0);
+  EXPECT_LE(test::ulpError(expLane(-100.0f), std::exp(-100.0)), 1.0);
+  EXPECT_LE(test::ulpError(expLane(-103.5f), std::exp(-103.5)), 1.0);
+}
+
+TEST(Elementary, LogEdgeInputs) {
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const EdgeCase cases[] = {{0.0f, -INFINITY},  {-0.0f, -INFINITY},  {1.0f, 0.0},         {INFINITY, INFINITY},
+                            {-INFINITY, NAN},   {-1.0f, NAN},        {-denorm, NAN},      {NAN, NAN},
+                            {denorm, std::log(static_cast<double>(denorm))}, {2.0f, std::log(2.0)}};
+  for (const EdgeCase& c : cases) expectExact("log", logLane(c.x), c.expected, c.x);
+  EXPECT_LE(test::ulpError(logLane(1e-40f), std::log(static_cast<double>(1e-40f))), 1.0);
+}
+
+TEST(Elementary, AtanAndAtan2EdgeInputs) {
+  const double pi = 3.14159265358979323846;
+  expectExact("atan", atanLane(0.0f), 0.0, 0.0f);
+  expectExact("atan", atanLane(-0.0f), -0.0, -0.0f);
+  expectExact("atan", atanLane(INFINITY), pi / 2, INFINITY);
+  expectExact("atan", atanLane(-INFINITY), -pi / 2, -INFINITY);
+  expectExact("atan", atanLane(NAN), NAN, NAN);
+  struct Pair {
+    float y, x;
+    double expected;
+  };
+  const Pair pairs[] = {{0.0f, 0.0f, 0.0},          {-0.0f, 0.0f, -0.0},         {0.0f, -0.0f, pi},
+                        {-0.0f, -0.0f, -pi},        {0.0f, -1.0f, pi},           {-0.0f, -1.0f, -pi},
+                        {1.0f, 0.0f, pi / 2},       {-1.0f, -0.0f, -pi / 2},     {INFINITY, INFINITY, pi / 4},
+                        {-INFINITY, -INFINITY, -3 * pi / 4}, {1.0f, INFINITY, 0.0}, {1.0f, -INFINITY, pi},
+                        {INFINITY, 1.0f, pi / 2},   {NAN, 1.0f, NAN},            {1.0f, NAN, NAN}};
+  for (const Pair& p : pairs) {
+    const float got = atan2Lane(p.y, p.x);
+    if (std::isnan(p.expected)) {
+      EXPECT_TRUE(std::isnan(got)) << p.y << "," << p.x;
+    } else {
+      EXPECT_EQ(test::bitsOf(got), test::bitsOf(static_cast<float>(p.expected))) << "atan2(" << p.y << ", " << p.x << ")";
+    }
+  }
+}
+
+// Every float of each domain (about 2^31 inputs each). Run with --gtest_also_run_disabled_tests;
+// the figures are recorded in docs/determinism.md.
+TEST(Elementary, DISABLED_ExhaustiveExpAndLog) {
+  const Sweep e = sweepBits(-104.0f, 89.0f, 1, [](float x) { return expLane(x); }, [](double x) { return std::exp(x); });
+  report("exp (every float)", e);
+  const Sweep l = sweepBits(std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::max(), 1,
+                            [](float x) { return logLane(x); }, [](double x) { return std::log(x); });
+  report("log (every float)", l);
+  EXPECT_LE(e.maxUlp, 1.0);
+  EXPECT_LE(l.maxUlp, 1.0);
+}
+
+}  // namespace
+}  // namespace folar

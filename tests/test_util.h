@@ -1,0 +1,49 @@
+// Shared test helpers: a deterministic random source and ulp distances.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "vec3.h"
+
+namespace folar::test {
+
+// Uniform floats from the raw mt19937 stream (same numbers under every standard library).
+class Random {
+ public:
+  explicit Random(uint32_t seed) : engine_(seed) {}
+  // Uniform in [0, 1) with 24 random bits.
+  float unit() { return static_cast<float>(engine_() >> 8) * (1.0f / 16777216.0f); }
+  float uniform(float lo, float hi) { return lo + (hi - lo) * unit(); }
+  Vec3f vec3(float lo, float hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+  // Uniform direction on the unit sphere (in double, then rounded).
+  Vec3f direction() {
+    const double z = 2.0 * unit() - 1.0, phi = 6.283185307179586 * unit();
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    return {static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)), static_cast<float>(z)};
+  }
+  uint32_t bits() { return engine_(); }
+
+ private:
+  std::mt19937 engine_;
+};
+
+// Size of one float ulp at the magnitude of the exact value y (subnormal spacing below 2^-126).
+inline double floatUlpAt(double y) {
+  int e = 0;
+  std::frexp(std::fabs(y), &e);  // |y| = m 2^e, m in [0.5, 1)
+  return std::ldexp(1.0, std::max(e - 1, -126) - 23);
+}
+
+// Error of a float result against an exact reference, in float ulps at the reference.
+inline double ulpError(float result, double reference) {
+  if (std::isnan(reference)) return std::isnan(result) ? 0.0 : INFINITY;
+  if (std::isinf(reference)) return result == reference ? 0.0 : INFINITY;
+  if (!std::isfinite(result)) return INFINITY;
+  return std::fabs(static_cast<double>(result) - reference) / floatUlpAt(reference);
+}
+
+inline uint32_t bitsOf(float x) { return std::bit_cast<uint32_t>(x); }
+
+}  // namespace folar::test
