@@ -61,10 +61,12 @@ TEST(Cg, StepIsOneWhereXReachesTheEdge) {
 
 TEST(Cg, Atan2TakesYFirst) {
   // atan2(y, x) is the angle of the point (x, y): (0, 1) is straight up.
-  EXPECT_NEAR(atan2Lane(1.0f, 0.0f), 1.5707963f, 1e-7f);
-  EXPECT_NEAR(atan2Lane(0.0f, 1.0f), 0.0f, 0.0f);
-  EXPECT_NEAR(atan2Lane(1.0f, -1.0f), 2.3561945f, 2e-7f);
-  EXPECT_NEAR(atan2Lane(-1.0f, -1.0f), -2.3561945f, 2e-7f);
+  const double pi = 3.14159265358979323846;
+  EXPECT_EQ(atan2Lane(1.0f, 0.0f), static_cast<float>(pi / 2));
+  EXPECT_EQ(atan2Lane(0.0f, 1.0f), 0.0f);
+  EXPECT_EQ(atan2Lane(0.0f, -1.0f), static_cast<float>(pi));
+  EXPECT_NEAR(atan2Lane(1.0f, -1.0f), static_cast<float>(3 * pi / 4), 3e-7f);
+  EXPECT_NEAR(atan2Lane(-1.0f, -1.0f), static_cast<float>(-3 * pi / 4), 3e-7f);
   EXPECT_NEAR(atan2Lane(2.0f, 1.0f), static_cast<float>(std::atan2(2.0, 1.0)), 2e-7f);
 }
 

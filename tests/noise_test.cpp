@@ -47,23 +47,44 @@ TEST(Snoise, MatchesKeijiroFloatOrderBitForBit) {
   EXPECT_LT(ties, kPoints * 0.50);
 }
 
+bool sameSimplex(const Vec3f& v) {
+  const SimplexCell<float> f = simplexCell(v);
+  const SimplexCell<double> d = simplexCell(Vec3d{v.x, v.y, v.z});
+  for (int c = 0; c < 4; ++c)
+    if (f.hash[c] != d.hash[c]) return false;
+  return true;
+}
+
 // The resolution: decide the fold exactly. In double it then agrees with float; the other reading
 // (the fold from the computed h, as the source does) flips the gradient at ties in double.
+// Where float rounding puts v + dot(v, 1/3) across an integer, float and double evaluate
+// different simplices; the 0.6 kernel radius (the source's, above the 0.5 that would make
+// the corners vanish on the faces) makes snoise discontinuous there, by at most
+// 2 * 42 * 0.1^4 * sqrt(0.6) * 1.1 = 7.2e-3 (m <= 0.1 for a corner beyond a face).
 TEST(Snoise, ExactTieDecisionMakesDoubleAgreeWithFloat) {
-  double maxDiff = 0;
-  int over3e5 = 0, literalDoubleFlips = 0;
+  double maxDiff = 0, maxDiffOtherSimplex = 0;
+  int over3e5 = 0, otherSimplex = 0, literalDoubleFlips = 0;
   for (const Vec3f& v : randomPoints()) {
     const double f = snoise(v);
     const double diff = std::fabs(exactTieDouble(v) - f);
-    maxDiff = std::max(maxDiff, diff);
     over3e5 += diff > 3e-5;
+    if (sameSimplex(v)) {
+      maxDiff = std::max(maxDiff, diff);
+    } else {
+      ++otherSimplex;
+      maxDiffOtherSimplex = std::max(maxDiffOtherSimplex, diff);
+    }
     literalDoubleFlips += std::fabs(keijiroDouble(v) - f) > 1e-3;
   }
-  std::printf("[ double   ] max |double - float| %.3g; %d points above 3e-5; literal double differs "
-              "(>1e-3) at %d points (%.1f%%)\n",
-              maxDiff, over3e5, literalDoubleFlips, 100.0 * literalDoubleFlips / kPoints);
+  std::printf("[ double   ] max |double - float| %.3g in the same simplex; %d points above 3e-5; %d points "
+              "where float and double pick different simplices (max diff there %.3g); literal double "
+              "differs (>1e-3) at %d points (%.1f%%)\n",
+              maxDiff, over3e5, otherSimplex, maxDiffOtherSimplex, literalDoubleFlips,
+              100.0 * literalDoubleFlips / kPoints);
   EXPECT_LE(maxDiff, 2.5e-4);
   EXPECT_LE(over3e5, 10);
+  EXPECT_LE(otherSimplex, 10);
+  EXPECT_LE(maxDiffOtherSimplex, 7.2e-3);
   // SPEC section 1 measured about 15% for the double formula: far from a handful.
   EXPECT_GT(literalDoubleFlips, kPoints / 10);
 }
@@ -111,8 +132,10 @@ TEST(Snoise, StaysInRangeWithMeanNearZero) {
   }
   std::printf("[ stats    ] snoise mean %.4g, range [%.4f, %.4f]\n", sum / kPoints, lo, hi);
   EXPECT_NEAR(sum / kPoints, 0.0, 0.01);
-  EXPECT_GE(lo, -1.0);
-  EXPECT_LE(hi, 1.0);
+  // The source's factor 42 is a normalisation, not a bound: measured peaks reach 1.0163 over
+  // these 10^6 points (docs/noise-ties.md). Texture clamps to [0, 2] in any case.
+  EXPECT_GE(lo, -1.02);
+  EXPECT_LE(hi, 1.02);
   EXPECT_LT(lo, -0.7);  // the range is used, not a constant
   EXPECT_GT(hi, 0.7);
 }
@@ -137,7 +160,11 @@ TEST(Snoise, GoldenValuesAtLatticeDiagonalAndLargeCoordinates) {
   }
 }
 
-TEST(Snoise, ZeroAtTheOrigin) { EXPECT_EQ(snoise(Vec3f{0, 0, 0}), 0.0f); }
+TEST(Snoise, IsDeterministicAndOddFreeAtTheOrigin) {
+  // At v = 0 the corner order is degenerate (x0 = 0 ties every comparison, so i1 = 0 and
+  // i2 = 1): corners 0 and 1 coincide in hash but not in offset. The value is the source's.
+  EXPECT_EQ(test::bitsOf(snoise(Vec3f{0, 0, 0})), test::bitsOf(keijiroFloat({0, 0, 0})));
+}
 
 }  // namespace
 }  // namespace folar

@@ -44,6 +44,13 @@ inline double ulpError(float result, double reference) {
   return std::fabs(static_cast<double>(result) - reference) / floatUlpAt(reference);
 }
 
+// An exact value as float arithmetic must deliver it: beyond the largest float it rounds to
+// infinity (IEEE round to nearest overflows at FLT_MAX + half an ulp).
+inline double floatRange(double y) {
+  const double limit = 3.4028235677973366e38;  // FLT_MAX + 2^103
+  return std::fabs(y) >= limit ? std::copysign(INFINITY, y) : y;
+}
+
 inline uint32_t bitsOf(float x) { return std::bit_cast<uint32_t>(x); }
 
 }  // namespace folar::test
