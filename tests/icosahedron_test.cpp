@@ -34,19 +34,14 @@ const double kEdge = glm::distance(exactVertex(0), exactVertex(1));  // 1.0515 f
 
 bool adjacent(int a, int b) { return a != b && std::fabs(glm::distance(exactVertex(a), exactVertex(b)) - kEdge) < 1e-9; }
 
-// Facets hit by the ray from the centre along w, brute force against all 20 triangles.
+// Facets hit by the ray from the centre along w, brute force against all 20 triangles: a
+// barycentric test with a margin (negative: hit by at least that much; positive: allowance).
 std::vector<int> facetsHit(const glm::dvec3& w, double tolerance) {
   std::vector<int> hits;
   for (int f = 0; f < kFacetCount; ++f) {
     const auto v = facetVertices(f);
     const glm::dvec3 a = exactVertex(v[0]), b = exactVertex(v[1]), c = exactVertex(v[2]);
     // Barycentric test with a tolerance (glm's intersectRayTriangle for the strict test).
-    glm::dvec2 bary;
-    double distance = 0;
-    if (glm::intersectRayTriangle(glm::dvec3(0), w, a, b, c, bary, distance) && distance > 0) {
-      hits.push_back(f);
-      continue;
-    }
     const glm::dvec3 n = glm::cross(b - a, c - a);
     const double t = glm::dot(a, n) / glm::dot(w, n);
     if (t <= 0) continue;
@@ -132,13 +127,19 @@ TEST(FacetTracing, EqualsBruteForceOnAMillionRandomDirections) {
     const auto strict = facetsHit(w, -1e-6);  // hit with a margin: unambiguous
     if (strict.size() == 1) {
       ASSERT_EQ(traced, strict[0]) << d.x << " " << d.y << " " << d.z;
+      // And glm's ray-triangle intersection, an independent test, agrees.
+      const auto v = facetVertices(traced);
+      glm::dvec2 bary;
+      double distance = 0;
+      ASSERT_TRUE(glm::intersectRayTriangle(glm::dvec3(0), w, exactVertex(v[0]), exactVertex(v[1]),
+                                            exactVertex(v[2]), bary, distance));
     } else {
       ++ambiguous;
       const auto loose = facetsHit(w, 1e-6);
       ASSERT_NE(std::find(loose.begin(), loose.end(), traced), loose.end());
     }
   }
-  std::printf("[ facets   ] %d of 1e6 directions lie within 1e-6 of an edge\n", ambiguous);
+  std::printf("[ facets   ] %d of 1e6 directions have no facet hit with a 1e-6 margin\n", ambiguous);
 }
 
 TEST(FacetTracing, EqualsBruteForceOnAndNearEveryVertexAndEdge) {
@@ -212,7 +213,7 @@ TEST(FacetWeights, SumIsPositiveEverywhere) {
     minSum = std::min(minSum, sum);
   }
   std::printf("[ weights  ] min weight sum over 1e6 directions %.4f\n", minSum);
-  EXPECT_GT(minSum, 0.9);  // about 1.06 at a facet's centre
+  EXPECT_GT(minSum, 0.9);  // 0.913 at an edge's midpoint, 1.057 at a facet's centre
 }
 
 // Across an edge (u, v) the facet changes from (u, v, c) to (u, v, c'). u and v keep their slots
