@@ -25,6 +25,12 @@ find_package(Threads REQUIRED)
 add_library(folar_flags INTERFACE)
 target_compile_options(folar_flags INTERFACE
   -Wall -Wextra -Werror -ffp-contract=off -fno-math-errno)
+# x86-64-v2 (SSE4.1: floor as one instruction). Not v3: nothing depends on FMA, and the
+# baseline keeps the binaries portable. Set FOLAR_ARCH to "" to use the compiler's default.
+set(FOLAR_ARCH "x86-64-v2" CACHE STRING "-march value for x86-64 builds (empty: compiler default)")
+if(FOLAR_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(folar_flags INTERFACE -march=${FOLAR_ARCH})
+endif()
 
 enable_testing()
 

@@ -207,7 +207,7 @@ template <int W> inline FloatLanes<W> asFloat(IntLanes<W> x) {
 }
 
 // Integer value of x, truncated toward zero. Only defined for |x| < 2^31 (2^63 for double);
-// callers guarantee it (see floorLane).
+// callers guarantee it (expLane clamps first).
 inline int32_t truncToInt(float x) { return static_cast<int32_t>(x); }
 inline int64_t truncToInt(double x) { return static_cast<int64_t>(x); }
 template <int W> inline IntLanes<W> truncToInt(FloatLanes<W> x) {
@@ -270,13 +270,14 @@ template <class F> inline F copySign(F a, F b) {
 
 // IEEE floor (keeps -0, NaN and infinities), from a truncating conversion so that the same
 // instructions serve every lane width.
-template <class F> inline F floorLane(F x) {
-  const F big(static_cast<double>(int64_t(1) << LaneTraits<F>::kMantissaBits));
-  const auto small = absLane(x) < big;  // false for NaN and infinities
-  const F xs = select(small, x, F(0));
-  F t = toFloat(truncToInt(xs));
-  t = select(t > xs, t - F(1), t);
-  return select(small, copySign(t, x), x);
+// IEEE floor is exact, so any correct implementation gives the same bits; with SSE4.1
+// (x86-64-v2, see CMakeLists.txt) it is one roundss/roundps instruction.
+inline float floorLane(float x) { return std::floor(x); }
+inline double floorLane(double x) { return std::floor(x); }
+template <int W> inline FloatLanes<W> floorLane(FloatLanes<W> x) {
+  FloatLanes<W> r;
+  for (int i = 0; i < W; ++i) r.v[i] = std::floor(x.v[i]);
+  return r;
 }
 
 // IEEE 754-2008 minNum/maxNum: if exactly one operand is NaN, the other is returned.

@@ -46,17 +46,6 @@ template <class Fn> void expectLanesMatchScalar(const char* name, Fn fn) {
   }
 }
 
-TEST(Lanes, FloorEqualsIeeeFloorBitForBit) {
-  for (float x : mixedInputs(3, 200000)) {
-    const float ref = std::floor(x);
-    if (std::isnan(x)) {
-      ASSERT_TRUE(std::isnan(floorLane(x)));
-    } else {
-      ASSERT_EQ(test::bitsOf(floorLane(x)), test::bitsOf(ref)) << x;
-    }
-  }
-}
-
 TEST(Lanes, AbsCopySignMinMaxFollowIeee) {
   EXPECT_EQ(test::bitsOf(absLane(-0.0f)), 0u);
   EXPECT_EQ(absLane(-INFINITY), INFINITY);
