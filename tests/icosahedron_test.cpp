@@ -171,6 +171,40 @@ TEST(FacetTracing, EqualsBruteForceOnAndNearEveryVertexAndEdge) {
   EXPECT_GT(checked, 5000);
 }
 
+// SPEC's 4-digit condition normals, the reading the code rejects for phi exactly.
+int traceWithFourDigitNormals(const Vec3f& d) {
+  const Vec3f normals[3] = {{-1.618f, 2.618f, 1.0f}, {1.0f, -1.618f, 2.618f}, {2.618f, 1.0f, -1.618f}};
+  const int octant = (d.x < 0) + 2 * (d.y < 0) + 4 * (d.z < 0);
+  const Vec3f a = absLane(d);
+  const int column = dot(a, normals[0]) < 0 ? 1 : dot(a, normals[1]) < 0 ? 2 : dot(a, normals[2]) < 0 ? 3 : 0;
+  return kFacetTable[octant][column];
+}
+
+TEST(FacetTracing, FourDigitConditionNormalsMisTraceNearEdges) {
+  int exactWrong = 0, roundedWrong = 0, checked = 0;
+  for (int a = 0; a < kGroupCount; ++a)
+    for (int b = a + 1; b < kGroupCount; ++b) {
+      if (!adjacent(a, b)) continue;
+      const glm::dvec3 across = glm::normalize(glm::cross(exactVertex(a), exactVertex(b)));
+      for (int i = 1; i < 50; ++i) {
+        const glm::dvec3 p = glm::normalize(glm::mix(exactVertex(a), exactVertex(b), i / 50.0));
+        for (double side : {-2e-6, 2e-6}) {
+          const Vec3f d = toVec3f(-glm::normalize(p + side * across));
+          const auto hits = facetsHit(-toGlm(d), -1e-8);  // unambiguous at this offset
+          if (hits.size() != 1) continue;
+          ++checked;
+          exactWrong += traceFacet(d) != hits[0];
+          roundedWrong += traceWithFourDigitNormals(d) != hits[0];
+        }
+      }
+    }
+  std::printf("[ facets   ] 2e-6 from an edge: exact normals wrong %d, 4-digit normals wrong %d of %d\n",
+              exactWrong, roundedWrong, checked);
+  EXPECT_GT(checked, 2000);
+  EXPECT_EQ(exactWrong, 0);
+  EXPECT_GT(roundedWrong, 100);
+}
+
 // The rejected reading: the octant label from the signs of w instead of d.
 TEST(FacetTracing, LabelFromSignsOfWIsWrongForEveryDirection) {
   test::Random rng(43);
