@@ -1,6 +1,8 @@
 // build/folar as a user runs it: good runs produce files, bad values exit non-zero with a message
 // naming the flag and the allowed range, and leave no output file behind.
 #include <gtest/gtest.h>
+
+#include "test_util.h"
 #include <unistd.h>
 
 #include <array>
@@ -27,12 +29,7 @@ CommandResult run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("folar_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using folar::test::freshDir;
 
 TEST(Cli, DensitySliceWritesExrAndPng) {
   const fs::path dir = freshDir("ok");

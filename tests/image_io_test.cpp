@@ -5,6 +5,8 @@
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("folar_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using folar::test::freshDir;
 
 TEST(Exr, RoundTripsEveryBitIncludingNonFiniteValues) {
   const fs::path dir = freshDir("exr");

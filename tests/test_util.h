@@ -1,9 +1,13 @@
 // Shared test helpers: a deterministic random source and ulp distances.
 #pragma once
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <random>
+#include <string>
 
 #include "vec3.h"
 
@@ -49,6 +53,15 @@ inline double ulpError(float result, double reference) {
 inline double floatRange(double y) {
   const double limit = 3.4028235677973366e38;  // FLT_MAX + 2^103
   return std::fabs(y) >= limit ? std::copysign(INFINITY, y) : y;
+}
+
+// An empty folder of its own for a test's files (removed and made anew).
+inline std::filesystem::path freshDir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("folar_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
 }
 
 inline uint32_t bitsOf(float x) { return std::bit_cast<uint32_t>(x); }
