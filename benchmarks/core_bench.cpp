@@ -1,5 +1,6 @@
 // Per-call cost of the core per-fragment stages, scalar reference and 8-lane path side by side.
-// Items are evaluations (one point or direction each): items_per_second is evaluations/s.
+// Items are evaluations (one point or direction each): items_per_second is evaluations/s and
+// time_per_item the time of one evaluation (seconds, shown with an SI prefix: 101n = 101 ns).
 //   build/benchmarks/folar_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -35,13 +36,19 @@ Points makePoints(float lo, float hi, bool unitDirections) {
   return p;
 }
 
+void setCounters(benchmark::State& state) {
+  state.SetItemsProcessed(state.iterations() * kCount);
+  state.counters["time_per_item"] =
+      benchmark::Counter(kCount, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 template <class Fn> void runScalar(benchmark::State& state, const Points& p, Fn fn) {
   for (auto _ : state) {
     float acc = 0;
     for (int i = 0; i < kCount; ++i) acc += fn(Vec3f{p.x[i], p.y[i], p.z[i]});
     benchmark::DoNotOptimize(acc);
   }
-  state.SetItemsProcessed(state.iterations() * kCount);
+  setCounters(state);
 }
 
 template <class Fn> void runLanes(benchmark::State& state, const Points& p, Fn fn) {
@@ -51,7 +58,7 @@ template <class Fn> void runLanes(benchmark::State& state, const Points& p, Fn f
       acc = acc + fn(Vec3T<FL>{FL::load(&p.x[i]), FL::load(&p.y[i]), FL::load(&p.z[i])});
     benchmark::DoNotOptimize(acc);
   }
-  state.SetItemsProcessed(state.iterations() * kCount);
+  setCounters(state);
 }
 
 const Points& noisePoints() {

@@ -73,8 +73,7 @@ template <class F> inline F cornerKernel(const Vec3T<F>& x) { return maxLane(F(0
 // 3D simplex noise in [-1, 1].
 template <class F> F snoise(const Vec3T<F>& v) {
   const SimplexCell<F> cell = simplexCell(v);
-  F result(0);
-  F mp[4];
+  F mp[4];  // m^4 * dot(x, grad) per corner
   for (int c = 0; c < 4; ++c) {
     const GradientIndex<F> gi = gradientIndex(cell.hash[c]);
     const F x = (gi.gx * F(2) + F(0.5)) / F(7) - F(1);
@@ -94,8 +93,7 @@ template <class F> F snoise(const Vec3T<F>& v) {
     m = m * m;
     mp[c] = m * dot(cell.x[c], grad);
   }
-  result = mp[0] + mp[1] + mp[2] + mp[3];
-  return F(42) * result;
+  return F(42) * (mp[0] + mp[1] + mp[2] + mp[3]);
 }
 
 // True where some corner with m > 0 has a gradient tie (the points where ports may differ).
