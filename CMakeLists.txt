@@ -25,6 +25,10 @@ find_package(Threads REQUIRED)
 add_library(folar_flags INTERFACE)
 target_compile_options(folar_flags INTERFACE
   -Wall -Wextra -Werror -ffp-contract=off -fno-math-errno)
+# GCC 12's -Wrestrict misfires on std::string concatenation at -O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(folar_flags INTERFACE -Wno-restrict)
+endif()
 # x86-64-v2 (SSE4.1: floor as one instruction). Not v3: nothing depends on FMA, and the
 # baseline keeps the binaries portable. Set FOLAR_ARCH to "" to use the compiler's default.
 set(FOLAR_ARCH "x86-64-v2" CACHE STRING "-march value for x86-64 builds (empty: compiler default)")
@@ -35,6 +39,7 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(precompute)
 add_subdirectory(examples)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

@@ -5,7 +5,9 @@ add_library(folar_core
   frames.cpp
   icosahedron.cpp
   image_io.cpp
-  parallel.cpp)
+  lut.cpp
+  parallel.cpp
+  progress.cpp)
 target_include_directories(folar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(folar_core
   PUBLIC folar_flags Threads::Threads

@@ -24,10 +24,7 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   namespace fs = std::filesystem;
   const fs::path target(path);
   // Hidden temporary beside the target (same file system, so the rename is atomic).
-  std::string tempName = target.filename().string();
-  tempName.insert(tempName.begin(), '.');
-  tempName.append(".tmp.").append(std::to_string(::getpid()));
-  const fs::path temp = target.parent_path() / tempName;
+  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
   try {
     write(temp.string());
     std::error_code ec;
@@ -40,8 +37,7 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   }
 }
 
-void writeExr(const std::string& path, const ImageF& image,
-              const std::vector<std::pair<std::string, std::string>>& attributes) {
+void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes) {
   if (image.width <= 0 || image.height <= 0 || image.channels.empty())
     throw std::runtime_error(path + ": refusing to write an empty image");
   writeAtomically(path, [&](const std::string& temp) {
@@ -65,9 +61,16 @@ void writeExr(const std::string& path, const ImageF& image,
   });
 }
 
-ImageF readExr(const std::string& path) {
+ImageF readExr(const std::string& path, Attributes* stringAttributes) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": file does not exist");
   try {
     Imf::InputFile file(path.c_str());
+    if (stringAttributes) {
+      stringAttributes->clear();
+      for (auto it = file.header().begin(); it != file.header().end(); ++it)
+        if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+          stringAttributes->emplace_back(it.name(), a->value());
+    }
     const Imath::Box2i dw = file.header().dataWindow();
     const int width = dw.max.x - dw.min.x + 1, height = dw.max.y - dw.min.y + 1;
     std::vector<std::string> names;

@@ -6,9 +6,13 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace folar {
+
+// String header attributes, in order.
+using Attributes = std::vector<std::pair<std::string, std::string>>;
 
 // Planar float image: channel c, row y (0 at the top), column x at data[c][y * width + x].
 struct ImageF {
@@ -24,11 +28,11 @@ struct ImageF {
 
 // Writes a single-part scanline OpenEXR file, FLOAT channels, ZIP compression (lossless).
 // Extra string attributes go into the header. Throws std::runtime_error naming the file.
-void writeExr(const std::string& path, const ImageF& image,
-              const std::vector<std::pair<std::string, std::string>>& attributes = {});
+void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes = {});
 
-// Reads every channel of an OpenEXR file as float. Throws std::runtime_error naming the file.
-ImageF readExr(const std::string& path);
+// Reads every channel of an OpenEXR file as float, and its string attributes if asked.
+// Throws std::runtime_error naming the file (missing, not OpenEXR, truncated, ...).
+ImageF readExr(const std::string& path, Attributes* stringAttributes = nullptr);
 
 // Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top.
 void writePng(const std::string& path, int width, int height, int channels,

@@ -14,7 +14,9 @@
 
 #include "density_image.h"
 #include "image_io.h"
+#include "lut.h"
 #include "parallel.h"
+#include "tables.h"
 
 namespace {
 
@@ -99,6 +101,68 @@ int runDensitySlice(const DensitySliceOptions& o) {
   return 0;
 }
 
+struct PrecomputeOptions {
+  std::string out = folar::defaultCacheDir();
+  int raymapRes = 512, lsmRes = 256, ilsmRes = 256;
+  std::vector<double> sigmas;
+  double alpha = 1.0, s0 = 1.0;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// Per-channel min, max, mean and non-finite count of an image.
+void printChannelSummary(const folar::ImageF& img) {
+  for (size_t c = 0; c < img.channels.size(); ++c) {
+    double lo = INFINITY, hi = -INFINITY, sum = 0;
+    size_t finite = 0, nonFinite = 0;
+    for (float v : img.channels[c]) {
+      if (!std::isfinite(v)) {
+        ++nonFinite;
+        continue;
+      }
+      lo = std::min(lo, double(v)), hi = std::max(hi, double(v)), sum += v, ++finite;
+    }
+    std::printf("  %-8s min %-13.6g max %-13.6g mean %-13.6g non-finite %zu\n", img.channelNames[c].c_str(), lo, hi,
+                finite ? sum / finite : NAN, nonFinite);
+  }
+}
+
+void printTableSummary(const char* what, const std::string& path) {
+  const folar::ImageF img = folar::readExr(path);
+  std::printf("%s: %s (%dx%d, %zu channels)\n", what, path.c_str(), img.width, img.height, img.channels.size());
+  printChannelSummary(img);
+}
+
+int runPrecompute(const PrecomputeOptions& o) {
+  folar::TableRequest request;
+  request.raymap.resolution = o.raymapRes;
+  request.raymap.fog.alpha = static_cast<float>(o.alpha);
+  request.raymap.fog.s0 = static_cast<float>(o.s0);
+  request.lsm.resolution = o.lsmRes;
+  request.ilsm.resolution = o.ilsmRes;
+  request.sigmas = o.sigmas;
+  request.threads = o.threads == 0 ? folar::defaultThreadCount() : o.threads;
+  request.quiet = o.quiet;
+  const auto start = std::chrono::steady_clock::now();
+  const folar::TableSet set = folar::ensureTables(o.out, request, std::cout);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("tables ready in %.2f s with %d thread(s)%s\n", seconds, request.threads,
+              o.sigmas.empty() ? " (every density)" : "");
+  printTableSummary("raymap", set.raymapPath);
+  printTableSummary("lsm", set.lsmPath);
+  printTableSummary("ilsm", set.ilsmPath);
+  return 0;
+}
+
+int runLutInfo(const std::string& path) {
+  folar::Attributes attrs;
+  const folar::ImageF img = folar::readExr(path, &attrs);
+  std::printf("%s: %dx%d, %zu channels\n", path.c_str(), img.width, img.height, img.channels.size());
+  for (const auto& [k, v] : attrs) std::printf("  %s = %s\n", k.c_str(), v.c_str());
+  printChannelSummary(img);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,6 +193,30 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
 
+  PrecomputeOptions pre;
+  CLI::App* preCmd = app.add_subcommand(
+      "precompute", "Build (or reuse from the cache folder) the ray-mapped textures and both light scattering models");
+  preCmd->add_option("--out", pre.out, "Cache folder for the tables")->capture_default_str();
+  preCmd->add_option("--raymap-res", pre.raymapRes, "Ray-mapped texture width and height")
+      ->check(CLI::Range(4, 4096))
+      ->capture_default_str();
+  preCmd->add_option("--lsm-res", pre.lsmRes, "Light Scattering Model samples per axis")
+      ->check(CLI::Range(4, 2048))
+      ->capture_default_str();
+  preCmd->add_option("--ilsm-res", pre.ilsmRes, "Integrated model samples per axis")
+      ->check(CLI::Range(4, 512))
+      ->capture_default_str();
+  preCmd->add_option("--sigma", pre.sigmas, "Fog densities the scene uses (default: every density)")
+      ->check(finiteIn(0.01, 100));
+  preCmd->add_option("--alpha", pre.alpha, "Noise amplitude of the fog spheroid")->check(finiteIn(0, 100))->capture_default_str();
+  preCmd->add_option("--s0", pre.s0, "Noise frequency scale")->check(finiteIn(1e-6, 1e4))->capture_default_str();
+  preCmd->add_option("--threads", pre.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
+  preCmd->add_flag("--quiet", pre.quiet, "No progress lines on stderr");
+
+  std::string infoPath;
+  CLI::App* infoCmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");
+  infoCmd->add_option("FILE", infoPath, "An OpenEXR table file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -136,6 +224,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*sliceCmd) return runDensitySlice(slice);
+    if (*preCmd) return runPrecompute(pre);
+    if (*infoCmd) return runLutInfo(infoPath);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "folar: error: %s\n", e.what());
     return 1;

@@ -1,0 +1,346 @@
+#include "lut.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "icosahedron.h"
+
+namespace folar {
+
+std::string formatDouble(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string joinInts(const std::vector<int>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  return s;
+}
+
+namespace {
+
+std::string joinDoubles(const std::vector<double>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + formatDouble(v[i]);
+  return s;
+}
+
+const char* kSampleConvention = "sample n of N at t = n/(N-1); lookup index t*(N-1), linear, t clamped to [0,1]";
+
+std::string groupChannel(int g, const char* what) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "g%02d.%s", g, what);
+  return buf;
+}
+std::string iterateChannel(int e) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "L%02d", e);
+  return buf;
+}
+
+}  // namespace
+
+// Descriptions
+
+Attributes describe(const RaymapParams& p) {
+  return {{"folar.table", "raymap"},
+          {"folar.schema", std::to_string(kLutSchemaVersion)},
+          {"raymap.resolution", std::to_string(p.resolution)},
+          {"raymap.step", formatDouble(p.step)},
+          {"raymap.texels", "col c, row r (row 0 at the top): a = ((c+0.5)/N - 0.5)*2.5, b = (0.5 - (r+0.5)/N)*2.5, "
+                            "offset v = a*right_k + b*up_k, units of the spheroid radius"},
+          {"raymap.quadrature", "|v| >= 1: (0, 0); else h = sqrt(1-|v|^2), n = max(1, ceil(2h/step)) midpoint steps "
+                                "over [-h, h] along n_k; tau = integral of Density, r = h"},
+          {"fog.alpha", formatDouble(p.fog.alpha)},
+          {"fog.s0", formatDouble(p.fog.s0)},
+          {"fog.v0", formatDouble(p.fog.v0.x) + "," + formatDouble(p.fog.v0.y) + "," + formatDouble(p.fog.v0.z)},
+          {"fog.intensity", formatDouble(p.fog.intensity)},
+          {"fog.noise", "Density = clamp(alpha*fBm(s0*v+v0)+1, 0, 2) * intensity*max(1-|v|^2, 0); "
+                        "fBm = sum_{i=1..5} 0.5^i snoise(2^i p); snoise = keijiro/NoiseShader SimplexNoise3D "
+                        "(float, exact gradient-tie test)"}};
+}
+
+Attributes describe(const LsmParams& p) {
+  return {{"folar.table", "lsm"},
+          {"folar.schema", std::to_string(kLutSchemaVersion)},
+          {"lsm.resolution", std::to_string(p.resolution)},
+          {"lsm.H", std::to_string(p.iterations)},
+          {"lsm.rho", formatDouble(p.rho)},
+          {"lsm.Nc", std::to_string(p.cells)},
+          {"lsm.M", std::to_string(p.layers)},
+          {"lsm.cellWidth", "l(v) = 0.5*exp(-4*v^2)/256"},
+          {"lsm.axes", "column n: x = exp(20u-10), u = t_n; row: sigma sample (see sigma.samples), sigma = 10^(4v-2), v = t_n"},
+          {"lsm.sampleConvention", kSampleConvention},
+          {"lsm.regularisation", "L_e(X1) interpolated in u (X1 < exp(-10), X1 = 0 included, reads sample 0); "
+                                 "X2 floored at l/2"},
+          {"lsm.source", "L_0(x) = sum_k exp(-sigma X)/(4 pi X^2), X = |(x,0,k l)|, Llaser = 1"}};
+}
+
+Attributes describe(const IlsmParams& p) {
+  Attributes a = {{"folar.table", "ilsm"},
+                  {"folar.schema", std::to_string(kLutSchemaVersion)},
+                  {"ilsm.resolution", std::to_string(p.resolution)},
+                  {"ilsm.subSteps", std::to_string(p.subSteps)},
+                  {"ilsm.axes", "column: x = exp(20u-10); row within a slice: lambda = exp(20w-10); "
+                                "slice: sigma sample (see sigma.samples), sigma = 10^(4v-2)"},
+                  {"ilsm.sampleConvention", kSampleConvention},
+                  {"ilsm.layout", "tall image: slice s occupies rows s*N .. s*N+N-1"},
+                  {"ilsm.value", "ln(max(L, FLT_MIN)), L = integral_0^lambda L_sigma(sqrt(x^2+s^2)) exp(-sigma s) ds"},
+                  {"ilsm.quadrature", "L(X(0)) = L_sigma(x)*X(0); then per sample, subSteps equal steps in w, "
+                                      "trapezoid with midpoint attenuation exp(-sigma*(a+b)/2)"}};
+  for (auto& kv : describe(p.lsm))
+    if (kv.first.rfind("lsm.", 0) == 0) a.push_back(kv);
+  return a;
+}
+
+// Density samples
+
+SigmaSamples sigmaSamplesFor(const std::vector<double>& sigmas, int resolution) {
+  SigmaSamples s;
+  s.requested = sigmas;
+  if (sigmas.empty()) {
+    for (int i = 0; i < resolution; ++i) s.indices.push_back(i);
+    return s;
+  }
+  for (double sigma : sigmas) {
+    if (!std::isfinite(sigma) || sigma < lut::kSigmaMin || sigma > lut::kSigmaMax)
+      throw std::invalid_argument("fog density sigma " + formatDouble(sigma) + " is outside the tables' range [0.01, 100]");
+    const lut::Bracket b = lut::bracket(resolution, lut::coordOfSigma(sigma));
+    s.indices.push_back(b.lo);
+    s.indices.push_back(b.hi);
+  }
+  std::sort(s.indices.begin(), s.indices.end());
+  s.indices.erase(std::unique(s.indices.begin(), s.indices.end()), s.indices.end());
+  return s;
+}
+
+namespace {
+
+int slotIn(const SigmaSamples& s, int sigmaIndex, const std::string& what) {
+  const auto it = std::lower_bound(s.indices.begin(), s.indices.end(), sigmaIndex);
+  if (it != s.indices.end() && *it == sigmaIndex) return static_cast<int>(it - s.indices.begin());
+  throw std::runtime_error(what + ": density sample " + std::to_string(sigmaIndex) +
+                           " is not in this table (built for sigma " +
+                           (s.requested.empty() ? std::string("all") : joinDoubles(s.requested)) + ", samples " +
+                           joinInts(s.indices) + "); rebuild it for this density (folar precompute --sigma ...)");
+}
+
+void checkSigma(double sigma, const std::string& what) {
+  if (!std::isfinite(sigma) || sigma < lut::kSigmaMin || sigma > lut::kSigmaMax)
+    throw std::runtime_error(what + ": lookup at sigma " + formatDouble(sigma) + " outside [0.01, 100]");
+}
+
+}  // namespace
+
+int LsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "lsm" : source); }
+int IlsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "ilsm" : source); }
+
+double LsmTable::lookup(double s, double x) const {
+  checkSigma(s, source.empty() ? "lsm" : source);
+  const int n = resolution();
+  const double tv = std::clamp(lut::coordOfSigma(s), 0.0, 1.0);
+  const lut::Bracket b = lut::bracket(n, tv);
+  const double tu = lut::coordOfX(x);
+  const double lo = lut::interpolate(&total[static_cast<size_t>(slotOf(b.lo)) * n], n, tu);
+  const double hi = lut::interpolate(&total[static_cast<size_t>(slotOf(b.hi)) * n], n, tu);
+  const double f = tv * (n - 1) - b.lo;
+  return (1.0 - f) * lo + f * hi;
+}
+
+double IlsmTable::lookup(double s, double x, double lambda) const {
+  const std::string what = source.empty() ? "ilsm" : source;
+  checkSigma(s, what);
+  if (lambda < 0) return -lookup(s, x, -lambda);
+  const int n = resolution();
+  const double x0 = lut::axisX(0.0);
+  // Below the first sample: linear in lambda through 0, matching the first sample at X(0).
+  const double tw = lambda < x0 ? 0.0 : lut::coordOfX(lambda);
+  const double tv = std::clamp(lut::coordOfSigma(s), 0.0, 1.0), tu = lut::coordOfX(x);
+  const lut::Bracket bv = lut::bracket(n, tv), bw = lut::bracket(n, tw);
+  const double fv = tv * (n - 1) - bv.lo, fw = (tw >= 1.0 ? 1.0 : tw) * (n - 1) - bw.lo;
+  auto column = [&](int sigmaIndex, int w) {
+    const size_t base = (static_cast<size_t>(slotOf(sigmaIndex)) * n + w) * n;
+    return lut::interpolate(&lnL[base], n, tu);
+  };
+  auto atW = [&](int sigmaIndex) { return (1.0 - fw) * column(sigmaIndex, bw.lo) + fw * column(sigmaIndex, bw.hi); };
+  const double lnValue = (1.0 - fv) * atW(bv.lo) + fv * atW(bv.hi);
+  const double value = std::exp(lnValue);
+  return lambda < x0 ? value * (lambda / x0) : value;
+}
+
+// Files
+
+namespace {
+
+std::string attribute(const Attributes& attrs, const std::string& key) {
+  for (const auto& [k, v] : attrs)
+    if (k == key) return v;
+  return {};
+}
+
+bool hasAttribute(const Attributes& attrs, const std::string& key) {
+  return std::any_of(attrs.begin(), attrs.end(), [&](const auto& kv) { return kv.first == key; });
+}
+
+// Checks the file's identity attributes against the expected description; names the first difference.
+void validateAttributes(const std::string& path, const Attributes& file, const Attributes& expected) {
+  for (const auto& [key, value] : expected) {
+    if (!hasAttribute(file, key))
+      throw std::runtime_error(path + ": header attribute '" + key + "' is missing (expected '" + value + "')");
+    const std::string got = attribute(file, key);
+    if (got != value)
+      throw std::runtime_error(path + ": parameter '" + key + "' is '" + got + "', expected '" + value + "'");
+  }
+}
+
+const std::vector<float>& channel(const std::string& path, const ImageF& img, const std::string& name) {
+  for (size_t c = 0; c < img.channelNames.size(); ++c)
+    if (img.channelNames[c] == name) return img.channels[c];
+  throw std::runtime_error(path + ": channel '" + name + "' is missing");
+}
+
+void checkFinite(const std::string& path, const std::string& name, const std::vector<float>& values, int width) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw std::runtime_error(path + ": channel '" + name + "' holds a non-finite value at column " +
+                               std::to_string(i % width) + ", row " + std::to_string(i / width));
+}
+
+void checkSize(const std::string& path, const ImageF& img, int width, int height) {
+  if (img.width != width || img.height != height)
+    throw std::runtime_error(path + ": image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                             ", expected " + std::to_string(width) + "x" + std::to_string(height) +
+                             " for the resolution in its header");
+}
+
+Attributes withSigma(Attributes a, const SigmaSamples& s) {
+  a.emplace_back("sigma.requested", s.requested.empty() ? "all" : joinDoubles(s.requested));
+  a.emplace_back("sigma.samples", joinInts(s.indices));
+  return a;
+}
+
+SigmaSamples readSigma(const std::string& path, const Attributes& attrs, int resolution) {
+  SigmaSamples s;
+  const std::string requested = attribute(attrs, "sigma.requested"), samples = attribute(attrs, "sigma.samples");
+  if (requested.empty() || samples.empty())
+    throw std::runtime_error(path + ": header attributes 'sigma.requested' and 'sigma.samples' are missing");
+  std::istringstream in(samples);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const int i = std::stoi(item);
+    if (i < 0 || i >= resolution || (!s.indices.empty() && i <= s.indices.back()))
+      throw std::runtime_error(path + ": 'sigma.samples' must be ascending sample indices in [0, " +
+                               std::to_string(resolution - 1) + "], got '" + samples + "'");
+    s.indices.push_back(i);
+  }
+  if (requested != "all") {
+    std::istringstream r(requested);
+    while (std::getline(r, item, ',')) s.requested.push_back(std::stod(item));
+  }
+  return s;
+}
+
+void requireSamples(const std::string& path, const SigmaSamples& s, const std::vector<int>& need) {
+  for (int i : need)
+    if (!std::binary_search(s.indices.begin(), s.indices.end(), i))
+      throw std::runtime_error(path + ": density sample " + std::to_string(i) + " is not in this table (samples " +
+                               joinInts(s.indices) + ")");
+}
+
+}  // namespace
+
+void saveRaymap(const std::string& path, const RaymapTable& t) {
+  const int n = t.resolution();
+  ImageF img(n, n, {});
+  for (int g = 0; g < kGroupCount; ++g) {
+    img.channelNames.push_back(groupChannel(g, "tau"));
+    img.channelNames.push_back(groupChannel(g, "r"));
+  }
+  img.channels = t.channels;
+  writeExr(path, img, describe(t.params));
+}
+
+void saveLsm(const std::string& path, const LsmTable& t) {
+  const int n = t.resolution();
+  ImageF img;
+  img.width = n;
+  img.height = static_cast<int>(t.sigma.indices.size());
+  img.channelNames.push_back("L");
+  img.channels.push_back(t.total);
+  for (size_t e = 0; e < t.iterates.size(); ++e) {
+    img.channelNames.push_back(iterateChannel(static_cast<int>(e)));
+    img.channels.push_back(t.iterates[e]);
+  }
+  writeExr(path, img, withSigma(describe(t.params), t.sigma));
+}
+
+void saveIlsm(const std::string& path, const IlsmTable& t) {
+  const int n = t.resolution();
+  ImageF img;
+  img.width = n;
+  img.height = static_cast<int>(t.sigma.indices.size()) * n;
+  img.channelNames = {"lnL"};
+  img.channels = {t.lnL};
+  writeExr(path, img, withSigma(describe(t.params), t.sigma));
+}
+
+RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected) {
+  Attributes attrs;
+  const ImageF img = readExr(path, &attrs);
+  validateAttributes(path, attrs, describe(expected));
+  const int n = expected.resolution;
+  checkSize(path, img, n, n);
+  RaymapTable t{expected, {}};
+  for (int g = 0; g < kGroupCount; ++g)
+    for (const char* what : {"tau", "r"}) {
+      const std::string name = groupChannel(g, what);
+      t.channels.push_back(channel(path, img, name));
+      checkFinite(path, name, t.channels.back(), n);
+    }
+  return t;
+}
+
+LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::vector<int>& need) {
+  Attributes attrs;
+  const ImageF img = readExr(path, &attrs);
+  validateAttributes(path, attrs, describe(expected));
+  const int n = expected.resolution;
+  LsmTable t;
+  t.params = expected;
+  t.source = path;
+  t.sigma = readSigma(path, attrs, n);
+  requireSamples(path, t.sigma, need);
+  checkSize(path, img, n, static_cast<int>(t.sigma.indices.size()));
+  t.total = channel(path, img, "L");
+  checkFinite(path, "L", t.total, n);
+  for (int e = 0; e <= expected.iterations; ++e) {
+    t.iterates.push_back(channel(path, img, iterateChannel(e)));
+    checkFinite(path, iterateChannel(e), t.iterates.back(), n);
+  }
+  return t;
+}
+
+IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected, const std::vector<int>& need) {
+  Attributes attrs;
+  const ImageF img = readExr(path, &attrs);
+  validateAttributes(path, attrs, describe(expected));
+  const int n = expected.resolution;
+  IlsmTable t;
+  t.params = expected;
+  t.source = path;
+  t.sigma = readSigma(path, attrs, n);
+  requireSamples(path, t.sigma, need);
+  checkSize(path, img, n, static_cast<int>(t.sigma.indices.size()) * n);
+  t.lnL = channel(path, img, "lnL");
+  checkFinite(path, "lnL", t.lnL, n);
+  return t;
+}
+
+}  // namespace folar
