@@ -6,6 +6,7 @@ add_library(folar_core
   icosahedron.cpp
   image_io.cpp
   lut.cpp
+  noise.cpp
   parallel.cpp
   progress.cpp)
 target_include_directories(folar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -160,6 +160,26 @@ TEST(Snoise, GoldenValuesAtLatticeDiagonalAndLargeCoordinates) {
   }
 }
 
+// snoise<float> reads the permutation and gradient from tables of the same float results; far
+// from the origin mod289 leaves the tables' range and the arithmetic path runs. Both must give
+// the source's bits.
+TEST(Snoise, TablesAndArithmeticPathGiveTheSourceBits) {
+  test::Random rng(77);
+  int outside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float scale = std::ldexp(1.0f, static_cast<int>(rng.bits() % 34));  // up to 2^33
+    const Vec3f v = rng.vec3(-1, 1) * scale;
+    const auto corners = detail::simplexCorners(v);
+    const float hi = detail::kPermuteMax - 290;
+    outside += !(corners.i.x >= 0 && corners.i.x <= hi && corners.i.y >= 0 && corners.i.y <= hi &&
+                 corners.i.z >= 0 && corners.i.z <= hi);
+    ASSERT_EQ(test::bitsOf(snoise(v)), test::bitsOf(keijiroFloat(v))) << v.x << " " << v.y << " " << v.z;
+    ASSERT_EQ(test::bitsOf(snoise(v)), test::bitsOf(detail::snoiseArithmetic(v)));
+  }
+  std::printf("[ tables   ] %d of 20000 points outside the tables' range (arithmetic path)\n", outside);
+  EXPECT_GT(outside, 100);
+}
+
 TEST(Snoise, IsDeterministicAndOddFreeAtTheOrigin) {
   // At v = 0 the corner order is degenerate (x0 = 0 ties every comparison, so i1 = 0 and
   // i2 = 1): corners 0 and 1 coincide in hash but not in offset. The value is the source's.

@@ -1,0 +1,21 @@
+#include "noise.h"
+
+namespace folar::detail {
+
+const NoiseTables& noiseTables() {
+  static const NoiseTables tables = [] {
+    NoiseTables t;
+    for (int x = kPermuteMin; x <= kPermuteMax; ++x) {
+      const float xf = static_cast<float>(x);
+      t.permute[x - kPermuteMin] = permute(xf);
+      const Vec3f g = hashGradient(xf);
+      t.gradient[0][x - kPermuteMin] = g.x;
+      t.gradient[1][x - kPermuteMin] = g.y;
+      t.gradient[2][x - kPermuteMin] = g.z;
+    }
+    return t;
+  }();
+  return tables;
+}
+
+}  // namespace folar::detail
