@@ -28,15 +28,20 @@ inline double coordOfSigma(double sigma) { return (std::log10(sigma) + 2.0) / 4.
 // Cell width of the 2D model at density coordinate v: l(v) = 0.5 exp(-4 v^2) / 256 (SPEC 3.2).
 inline double cellWidth(double v) { return 0.5 * std::exp(-4.0 * v * v) / 256.0; }
 
-// Linear interpolation of a sampled function at coordinate t (clamped to [0, 1]).
+// Linear interpolation of a sampled function at a continuous sample index (clamped to the ends).
+template <class T> double interpolateAt(const T* samples, int count, double index) {
+  if (!(index > 0.0)) return samples[0];  // also -inf and NaN
+  if (index >= count - 1) return samples[count - 1];
+  const int i0 = static_cast<int>(index);
+  const double f = index - i0;
+  return (1.0 - f) * samples[i0] + f * samples[i0 + 1];
+}
+
+// Linear interpolation at coordinate t (index t (N - 1), clamped to [0, 1]).
 template <class T> double interpolate(const T* samples, int count, double t) {
   if (!(t > 0.0)) return samples[0];  // also t = -inf (x = 0) and NaN
   if (t >= 1.0) return samples[count - 1];
-  const double index = t * (count - 1);
-  const int i0 = static_cast<int>(index);
-  const int i1 = i0 + 1 < count ? i0 + 1 : count - 1;
-  const double f = index - i0;
-  return (1.0 - f) * samples[i0] + f * samples[i1];
+  return interpolateAt(samples, count, t * (count - 1));
 }
 
 // The two samples a lookup at t reads (equal at the ends and at exact sample positions).

@@ -31,13 +31,18 @@ std::vector<double> attenuationGrid(const std::vector<double>& lambda, double si
   return att;
 }
 
+// The column at x sample u; the first sample reads the 2D model at u's own continuous index
+// (exactly sample u when the resolutions agree), not at u(X(t_u)), which rounding moves off the
+// sample: at the far end neighbouring samples differ by a factor 1e10.
 std::vector<double> integrateColumn(const IlsmParams& p, const std::vector<double>& lsmTotal, const std::vector<double>& lambda,
-                                    const std::vector<double>& att, double x) {
+                                    const std::vector<double>& att, int u) {
+  const double x = lut::axisX(lut::sampleT(u, p.resolution));
   const int n = p.resolution, steps = p.subSteps, nl = static_cast<int>(lsmTotal.size());
   auto radiance = [&](double s) { return lut::interpolate(lsmTotal.data(), nl, lut::coordOfX(std::sqrt(x * x + s * s))); };
   std::vector<double> out(n);
   double fPrev = radiance(lambda[0]);
-  double cumulative = lut::interpolate(lsmTotal.data(), nl, lut::coordOfX(x)) * lambda[0];
+  const double lsmIndex = static_cast<double>(u) * (nl - 1) / (p.resolution - 1);
+  double cumulative = lut::interpolateAt(lsmTotal.data(), nl, lsmIndex) * lambda[0];
   out[0] = cumulative;
   for (int w = 1; w < n; ++w) {
     double interval = 0.0;
@@ -55,10 +60,10 @@ std::vector<double> integrateColumn(const IlsmParams& p, const std::vector<doubl
 
 }  // namespace
 
-std::vector<double> integrateIlsmColumn(const IlsmParams& p, const std::vector<double>& lsmTotal, double sigma, double x) {
+std::vector<double> integrateIlsmColumn(const IlsmParams& p, const std::vector<double>& lsmTotal, double sigma, int u) {
   checkIlsmParams(p);
   const std::vector<double> lambda = lambdaGrid(p);
-  return integrateColumn(p, lsmTotal, lambda, attenuationGrid(lambda, sigma), x);
+  return integrateColumn(p, lsmTotal, lambda, attenuationGrid(lambda, sigma), u);
 }
 
 IlsmTable buildIlsm(const IlsmParams& p, const SigmaSamples& samples, const BuildOptions& options,
@@ -87,8 +92,7 @@ IlsmTable buildIlsm(const IlsmParams& p, const SigmaSamples& samples, const Buil
     const std::vector<double> att = attenuationGrid(lambda, sigma);
     parallelFor(n, 8, options.threads, [&](int64_t b, int64_t e) {
       for (int64_t u = b; u < e; ++u) {
-        const double x = lut::axisX(lut::sampleT(static_cast<int>(u), n));
-        const std::vector<double> column = integrateColumn(p, row->total, lambda, att, x);
+        const std::vector<double> column = integrateColumn(p, row->total, lambda, att, static_cast<int>(u));
         for (int w = 0; w < n; ++w)
           table.lnL[(size_t(slot) * n + w) * n + u] = static_cast<float>(std::log(std::max(column[w], double(FLT_MIN))));
       }

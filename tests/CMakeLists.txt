@@ -16,10 +16,18 @@ folar_test(icosahedron)
 folar_test(frames)
 folar_test(parallel)
 folar_test(image_io OpenEXR::OpenEXR)
-folar_test(cli)
+folar_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
 add_dependencies(cli_test folar)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)
 target_link_libraries(noise_golden_gen PRIVATE folar_core)
+
+# Precompute suites
+function(folar_precompute_test name)
+  folar_test(${name} folar_precompute)
+endfunction()
+folar_precompute_test(raymap)
+folar_precompute_test(lsm)
+folar_precompute_test(ilsm)
