@@ -1,2 +1,5 @@
 add_executable(folar_bench core_bench.cpp)
 target_link_libraries(folar_bench PRIVATE folar_core benchmark::benchmark)
+
+add_executable(folar_precompute_bench precompute_bench.cpp)
+target_link_libraries(folar_precompute_bench PRIVATE folar_precompute benchmark::benchmark)

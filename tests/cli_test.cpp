@@ -70,6 +70,45 @@ TEST(Cli, UnwritableOutputIsAnErrorNamingTheFile) {
   EXPECT_NE(r.output.find("/proc/folar-cannot-write"), std::string::npos) << r.output;
 }
 
+TEST(Cli, PrecomputeBuildsThenReusesAndLutInfoSummarises) {
+  const fs::path dir = freshDir("pre");
+  const std::string args = "precompute --out " + dir.string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1 --quiet";
+  const CommandResult first = run(args);
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  EXPECT_NE(first.output.find("built ray-mapped textures"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("g11.tau"), std::string::npos) << first.output;  // per-channel summary
+  const CommandResult second = run(args);
+  ASSERT_EQ(second.exitCode, 0) << second.output;
+  EXPECT_NE(second.output.find("reusing ray-mapped textures"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("reusing integrated light scattering model"), std::string::npos) << second.output;
+  std::string lsm;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind("lsm-", 0) == 0) lsm = e.path().string();
+  ASSERT_FALSE(lsm.empty());
+  const CommandResult info = run("lut-info " + lsm);
+  ASSERT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("lsm.H = 10"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("sigma.requested = 1"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("non-finite 0"), std::string::npos) << info.output;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, PrecomputeRefusesBadValuesWithoutWritingTables) {
+  const BadCase cases[] = {{"--sigma 0", "[0.01, 100]"},   {"--sigma 1 nan", "--sigma"}, {"--raymap-res 2", "--raymap-res"},
+                           {"--ilsm-res 9999", "--ilsm-res"}, {"--alpha -3", "--alpha"},  {"--threads 1000", "--threads"}};
+  for (const BadCase& c : cases) {
+    const fs::path dir = freshDir("prebad");
+    const CommandResult r = run("precompute --quiet --out " + (dir / "cache").string() + " " + c.args);
+    EXPECT_NE(r.exitCode, 0) << c.args;
+    EXPECT_NE(r.output.find(c.mustMention), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "cache")) << c.args;
+    fs::remove_all(dir);
+  }
+  const CommandResult missing = run("lut-info /nonexistent/table.exr");
+  EXPECT_NE(missing.exitCode, 0);
+  EXPECT_NE(missing.output.find("/nonexistent/table.exr"), std::string::npos) << missing.output;
+}
+
 TEST(Cli, NoSubcommandIsAnError) {
   const CommandResult r = run("");
   EXPECT_NE(r.exitCode, 0);
