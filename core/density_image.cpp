@@ -37,7 +37,7 @@ ImageF densitySlice(const FogParams& fog, SlicePlane plane, int resolution, int 
         FL a;
         for (int i = 0; i < W; ++i) {
           const int c = c0 + i < n ? c0 + i : n - 1;
-          a[i] = ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f;
+          a.set(i, ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f);
         }
         const FL zero(0.0f), bl(b);
         const Vec3T<FL> v = plane == SlicePlane::XY   ? Vec3T<FL>{a, bl, zero}

@@ -39,7 +39,7 @@ template <int W> struct FloatLanes {
     for (int i = 0; i < W; ++i) p[i] = v[i];
   }
   float operator[](int i) const { return v[i]; }
-  float& operator[](int i) { return v[i]; }
+  void set(int i, float x) { v[i] = x; }
 };
 
 template <int W> struct IntLanes {
@@ -49,7 +49,7 @@ template <int W> struct IntLanes {
     for (int i = 0; i < W; ++i) v[i] = s;
   }
   int32_t operator[](int i) const { return v[i]; }
-  int32_t& operator[](int i) { return v[i]; }
+  void set(int i, int32_t x) { v[i] = x; }
 };
 
 // A mask lane is all ones (true) or all zeros (false), as SIMD compares produce.

@@ -26,7 +26,7 @@ RaymapTexel integrateChord(const FogParams& fog, const Vec3f& v, const Vec3f& n,
     FL t;
     for (int i = 0; i < W; ++i) {
       const int m = m0 + i < steps ? m0 + i : steps - 1;
-      t[i] = static_cast<float>(2 * m + 1 - steps) / static_cast<float>(steps) * h;
+      t.set(i, static_cast<float>(2 * m + 1 - steps) / static_cast<float>(steps) * h);
     }
     const Vec3T<FL> p{FL(v.x) + FL(n.x) * t, FL(v.y) + FL(n.y) * t, FL(v.z) + FL(n.z) * t};
     const FL d = density(fog, p);
