@@ -307,39 +307,53 @@ RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected) {
   return t;
 }
 
-LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::vector<int>& need) {
+namespace {
+
+// The parts of an LSM or ILSM file that both share: validated header, the density samples held
+// (which must include the needed ones) and an image of rowsPerSample rows per sample.
+struct SampledFile {
+  ImageF img;
+  SigmaSamples sigma;
+  // A channel, checked to be finite.
+  std::vector<float> finiteChannel(const std::string& path, const std::string& name) const {
+    std::vector<float> values = channel(path, img, name);
+    checkFinite(path, name, values, img.width);
+    return values;
+  }
+};
+
+SampledFile readSampledFile(const std::string& path, const Attributes& expected, int resolution,
+                            const std::vector<int>& need, int rowsPerSample) {
   Attributes attrs;
-  const ImageF img = readExr(path, &attrs);
-  validateAttributes(path, attrs, describe(expected));
-  const int n = expected.resolution;
+  SampledFile f;
+  f.img = readExr(path, &attrs);
+  validateAttributes(path, attrs, expected);
+  f.sigma = readSigma(path, attrs, resolution);
+  requireSamples(path, f.sigma, need);
+  checkSize(path, f.img, resolution, static_cast<int>(f.sigma.indices.size()) * rowsPerSample);
+  return f;
+}
+
+}  // namespace
+
+LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::vector<int>& need) {
+  const SampledFile f = readSampledFile(path, describe(expected), expected.resolution, need, 1);
   LsmTable t;
   t.params = expected;
   t.source = path;
-  t.sigma = readSigma(path, attrs, n);
-  requireSamples(path, t.sigma, need);
-  checkSize(path, img, n, static_cast<int>(t.sigma.indices.size()));
-  t.total = channel(path, img, "L");
-  checkFinite(path, "L", t.total, n);
-  for (int e = 0; e <= expected.iterations; ++e) {
-    t.iterates.push_back(channel(path, img, iterateChannel(e)));
-    checkFinite(path, iterateChannel(e), t.iterates.back(), n);
-  }
+  t.sigma = f.sigma;
+  t.total = f.finiteChannel(path, "L");
+  for (int e = 0; e <= expected.iterations; ++e) t.iterates.push_back(f.finiteChannel(path, iterateChannel(e)));
   return t;
 }
 
 IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected, const std::vector<int>& need) {
-  Attributes attrs;
-  const ImageF img = readExr(path, &attrs);
-  validateAttributes(path, attrs, describe(expected));
-  const int n = expected.resolution;
+  const SampledFile f = readSampledFile(path, describe(expected), expected.resolution, need, expected.resolution);
   IlsmTable t;
   t.params = expected;
   t.source = path;
-  t.sigma = readSigma(path, attrs, n);
-  requireSamples(path, t.sigma, need);
-  checkSize(path, img, n, static_cast<int>(t.sigma.indices.size()) * n);
-  t.lnL = channel(path, img, "lnL");
-  checkFinite(path, "lnL", t.lnL, n);
+  t.sigma = f.sigma;
+  t.lnL = f.finiteChannel(path, "lnL");
   return t;
 }
 
