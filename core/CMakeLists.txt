@@ -6,6 +6,7 @@ add_library(folar_core
   icosahedron.cpp
   image_io.cpp
   lut.cpp
+  lut_sampling.cpp
   noise.cpp
   parallel.cpp
   progress.cpp)

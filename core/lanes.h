@@ -232,7 +232,10 @@ template <int W> inline FloatLanes<W> sqrtLane(FloatLanes<W> x) {
   return r;
 }
 
-// Integer max (indices)
+// Integer min and max (indices)
+inline int32_t minInt(int32_t a, int32_t b) { return b < a ? b : a; }
+inline int64_t minInt(int64_t a, int64_t b) { return b < a ? b : a; }
+template <int W> inline IntLanes<W> minInt(IntLanes<W> a, IntLanes<W> b) { return select(b < a, b, a); }
 inline int32_t maxInt(int32_t a, int32_t b) { return a < b ? b : a; }
 inline int64_t maxInt(int64_t a, int64_t b) { return a < b ? b : a; }
 template <int W> inline IntLanes<W> maxInt(IntLanes<W> a, IntLanes<W> b) {
