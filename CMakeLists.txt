@@ -40,6 +40,7 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(precompute)
+add_subdirectory(raster)
 add_subdirectory(examples)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

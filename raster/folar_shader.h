@@ -1,0 +1,195 @@
+// The FOLAR fragment stage (SPEC section 4, thesis 3.4): one function per step, each templated
+// on the lane type, composed by folarFragment.
+//
+// Inputs per fragment are the thesis's v2f quantities (eye, fragment position, particle centre,
+// radius) and the distance to the opaque background along the ray. World space throughout, except
+// for the laser stages, which work in laser space (the laser on +z from its origin). Ray
+// parameters t are offsets from the chord midpoint M along d (positive toward the eye), so
+// nothing divides by s = sin(angle to the laser) except where SPEC's formulas need it, and there
+// only for s >= 1e-6.
+#pragma once
+
+#include "cg.h"
+#include "density.h"
+#include "elementary.h"
+#include "frames.h"
+#include "icosahedron.h"
+#include "lut_sampling.h"
+
+namespace folar {
+
+enum class MidpointMode { Fragment, Exact };      // SPEC 4 step 5: M = fragment, or M = C + v
+enum class AttenuationMode { Scaled, Thesis };    // SPEC 4 step 10: exp(-sigma s lmax) or exp(-sigma lmax)
+
+struct FolarSettings {
+  MidpointMode midpoint = MidpointMode::Fragment;
+  AttenuationMode attenuation = AttenuationMode::Scaled;
+};
+
+// What a frame's FOLAR fragments share.
+struct FolarScene {
+  float sigma = 1.0f;  // fog density constant (average attenuation cross-section)
+  FogParams fog;
+  LaserFrame laser;
+  FolarSettings settings;
+  const RaymapSampler* raymap = nullptr;
+  const LsmSampler* lsm = nullptr;
+  const IlsmSampler* ilsm = nullptr;
+};
+
+// Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (SPEC 4 step 10).
+inline constexpr float kParallelSine = 1e-6f;
+
+// Step 1: ray offset and direction. d = unit vector toward the eye, w = -d, and the offset
+// v = P - C from the centre to the ray's point nearest it (the negative of the thesis's o).
+template <class F> struct RayOffset {
+  Vec3T<F> d, w, v;
+};
+template <class F> RayOffset<F> rayOffset(const Vec3T<F>& eye, const Vec3T<F>& fragment, const Vec3T<F>& centre) {
+  const Vec3T<F> d = normalize(eye - fragment);
+  const Vec3T<F> l0 = eye - centre;
+  return {d, -d, l0 - d * dot(l0, d)};
+}
+
+// Step 3: texture coordinates in group k: the group's up vector projected onto the plane normal
+// to w, iu = normalize(i_k - (i_k.w) w), ju = w x iu; a = (v.ju)/R, b = (v.iu)/R.
+template <class F> struct GroupCoords {
+  F a, b;
+};
+template <class F> GroupCoords<F> groupCoords(const Vec3T<F>& w, const Vec3T<F>& v, F radius, IntOf<F> group) {
+  // Up vectors by group: (0,0,1) for 0..3, (1,0,0) for 4..7, (0,1,0) for 8..11.
+  using I = IntOf<F>;
+  const auto zUp = group < I(4), xUp = !zUp && group < I(8);
+  const auto yUp = !zUp && !xUp;
+  const Vec3T<F> up{select(xUp, F(1), F(0)), select(yUp, F(1), F(0)), select(zUp, F(1), F(0))};
+  const Vec3T<F> iu = normalize(up - w * dot(up, w));
+  const Vec3T<F> ju = cross(w, iu);
+  return {dot(v, ju) / radius, dot(v, iu) / radius};
+}
+
+// Steps 2-4: facet tracing, the three textures sampled at their coordinates, eq. 30 blend.
+// Returns the normalised (tau_n, r_n).
+template <class F> RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& raymap, const RayOffset<F>& ray, F radius) {
+  using I = IntOf<F>;
+  const auto slots = facetSlots<F>(traceFacet(ray.d));
+  const auto weights = facetWeights(ray.w, slots);
+  F tau(0), r(0), sum(0);
+  for (int s = 0; s < kSlotCount; ++s) {
+    const I group = maxInt(slots[s], I(0));  // a null slot has weight 0; read any texture
+    const GroupCoords<F> c = groupCoords(ray.w, ray.v, radius, group);
+    const RaymapSampler::Sample<F> texel = raymap.sample<F>(group, c.a, c.b);
+    tau = tau + weights[s] * texel.tau;
+    r = r + weights[s] * texel.r;
+    sum = sum + weights[s];
+  }
+  return {tau / sum, r / sum};
+}
+
+// Steps 5-6: the lit range along the ray, as offsets from M: the chord [-r, r] clamped to the
+// part between the background (-r_bg) and the eye (r_cam). SPEC's resolution of eq. 33's
+// swapped bounds: tMin = clamp(-r, -r_bg, r_cam), tMax = clamp(r, -r_bg, r_cam).
+template <class F> struct RayRange {
+  F tMin, tMax;  // empty when tMin > tMax
+};
+template <class F> RayRange<F> chordRange(F r, F rCam, F rBg) {
+  return {cg::clamp(-r, -rBg, rCam), cg::clamp(r, -rBg, rCam)};
+}
+
+// The ray in laser space: p = M, d = direction toward the eye; s = |d.xy| (eq. 38);
+// q = p.dXY / |dXY| (the laser-space lambda*s of M); negC = -c = -(p.dXY)/s^2, the offset from M
+// to the ray's point nearest the laser in XY (0 when dXY = 0 exactly).
+template <class F> struct LaserRay {
+  Vec3T<F> p, d;
+  F s, q, negC;
+};
+template <class F> LaserRay<F> laserRay(const LaserFrame& laser, const Vec3T<F>& midpoint, const Vec3T<F>& dWorld) {
+  const Vec3T<F> p = laser.pointToLaser(midpoint), d = laser.dirToLaser(dWorld);
+  const F s2 = d.x * d.x + d.y * d.y;
+  const F s = sqrtLane(s2);
+  const F pd = p.x * d.x + p.y * d.y;
+  const auto parallel = s2 == F(0);
+  const F safeS = select(parallel, F(1), s), safeS2 = select(parallel, F(1), s2);
+  return {p, d, s, select(parallel, F(0), pd / safeS), select(parallel, F(0), -pd / safeS2)};
+}
+
+// Step 7: the laser is a half-line (laser-space z >= 0): clip the range to p.z + t d.z >= 0.
+template <class F> RayRange<F> clipToHalfLine(RayRange<F> range, const LaserRay<F>& ray) {
+  const F dz = ray.d.z, pz = ray.p.z;
+  const F tCross = -pz / select(dz == F(0), F(1), dz);
+  const auto up = dz > F(0), down = dz < F(0);
+  range.tMin = select(up, maxLane(range.tMin, tCross), range.tMin);
+  range.tMax = select(down, minLane(range.tMax, tCross), range.tMax);
+  // Parallel to the laser's z = 0 plane: all or nothing.
+  const auto behind = dz == F(0) && pz < F(0);
+  range.tMax = select(behind, range.tMin - F(1), range.tMax);
+  return range;
+}
+
+// Step 8: distance between the laser line and the ray (eqs. 36-37): |p . normalize(-dy, dx, 0)|,
+// or |p.xy| when the ray is parallel to the laser.
+template <class F> F laserDistance(const LaserRay<F>& ray) {
+  const auto parallel = ray.s == F(0);
+  const F s = select(parallel, F(1), ray.s);
+  const F across = absLane((ray.p.y * ray.d.x - ray.p.x * ray.d.y) / s);
+  return select(parallel, sqrtLane(ray.p.x * ray.p.x + ray.p.y * ray.p.y), across);
+}
+
+// Step 9: the lit point nearest the laser, as an offset from M: lin = clamp(0, lmin, lmax) in
+// lambda is clamp(-c, tMin, tMax) in t; the point is M + t_in d (SPEC's resolution of eq. 35).
+template <class F> F nearestLitOffset(const RayRange<F>& range, const LaserRay<F>& ray) {
+  return cg::clamp(ray.negC, range.tMin, range.tMax);
+}
+
+// Step 10's Q = (Lx(lmax s) - Lx(lmin s)) / s with lambda s = q + t s, and its s -> 0 limit
+// (tMax - tMin) L_sigma(sqrt(x^2 + q^2)) exp(-sigma |q|).
+template <class F>
+F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray, F x) {
+  const F sigma(scene.sigma);
+  const auto tiny = ray.s < F(kParallelSine);
+  const F s = select(tiny, F(1), ray.s);
+  const F hi = scene.ilsm->integrated(x, ray.q + range.tMax * s);
+  const F lo = scene.ilsm->integrated(x, ray.q + range.tMin * s);
+  const F general = (hi - lo) / s;
+  const F limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
+                  expLane(-sigma * absLane(ray.q));
+  return select(tiny, limit, general);
+}
+
+// Step 10's attenuation A: scaled exp(-sigma s lmax) = exp(-sigma (q + tMax s)), bounded; or the
+// thesis's exp(-sigma lmax) = exp(-sigma (c + tMax)), unbounded as the ray turns parallel.
+template <class F> F laserAttenuation(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray) {
+  const F sigma(scene.sigma);
+  if (scene.settings.attenuation == AttenuationMode::Thesis) return expLane(-sigma * (range.tMax - ray.negC));
+  return expLane(-sigma * (ray.q + range.tMax * ray.s));
+}
+
+// A fragment's raw result: world optical thickness tau = sigma R tau_n and the laser radiance.
+template <class F> struct FolarRaw {
+  F tau, L;
+};
+
+template <class F>
+FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                          const Vec3T<F>& centre, F radius, F backgroundDistance) {
+  const RayOffset<F> ray = rayOffset(eye, fragment, centre);
+  const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);
+  const F tau = F(scene.sigma) * radius * s.tau;
+  const F r = s.r * radius;
+  // Step 5: the chord midpoint, the fragment (thesis) or C + v (exact).
+  const Vec3T<F> m = scene.settings.midpoint == MidpointMode::Exact ? centre + ray.v : fragment;
+  const F rCam = length(eye - m);
+  const F rBg = backgroundDistance - rCam;  // +inf without a background
+  const LaserRay<F> laser = laserRay(scene.laser, m, ray.d);
+  const RayRange<F> range = clipToHalfLine(chordRange(r, rCam, rBg), laser);
+  const F x = laserDistance(laser);
+  const F tIn = nearestLitOffset(range, laser);
+  const Vec3T<F> nIn = m + ray.d * tIn;
+  const F q = integratedRadiance(scene, range, laser, x);
+  const F a = laserAttenuation(scene, range, laser);
+  const F dens = density(scene.fog, (nIn - centre) / radius);
+  const F L = q * a * tau * dens;
+  const auto empty = range.tMin > range.tMax;
+  return {tau, select(empty, F(0), L)};
+}
+
+}  // namespace folar
