@@ -38,7 +38,11 @@ struct FolarScene {
 };
 
 // Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (SPEC 4 step 10).
-inline constexpr float kParallelSine = 1e-6f;
+// SPEC says 1e-6; in float the difference Lx(q + tMax s) - Lx(q + tMin s) cancels: measured at
+// the default table resolution, the general form errs by 0.1% at s = 1e-4, 1.7% at 3e-5, 27% at
+// 3e-6 and is 0 at 1e-6, while the limit agrees with the converged general form within 0.34%
+// for every s <= 1e-2. So the switch is at 1e-4 (docs/spec-resolutions.md).
+inline constexpr float kParallelSine = 1e-4f;
 
 // Step 1: ray offset and direction. d = unit vector toward the eye, w = -d, and the offset
 // v = P - C from the centre to the ray's point nearest it (the negative of the thesis's o).

@@ -244,26 +244,41 @@ FolarScene makeScene(const RaymapSampler& raymap, const LsmSampler& lsm, const I
   return s;
 }
 
-// A ray turning parallel to the laser: Q reaches its s -> 0 limit continuously, and everything stays finite.
+// A ray turning parallel to the laser: Q reaches its s -> 0 limit continuously, and everything
+// stays finite. Default-resolution light scattering tables (only sigma = 1's samples): at the
+// tests' 32-sample resolution the two models agree only within 43%.
 TEST(IntegratedRadiance, ApproachesTheParallelLimitContinuously) {
+  LsmParams lp;
+  IlsmParams ip;
+  ip.lsm = lp;
+  const LsmTable lsmTable = buildLsm(lp, sigmaSamplesFor({1.0}, lp.resolution), {2, nullptr});
+  const IlsmTable ilsmTable = buildIlsm(ip, sigmaSamplesFor({1.0}, ip.resolution), {2, nullptr});
   const RaymapSampler raymap(tables().noisy);
-  const LsmSampler lsm(tables().lsm, 1.0);
-  const IlsmSampler ilsm(tables().ilsm, 1.0);
+  const LsmSampler lsm(lsmTable, 1.0);
+  const IlsmSampler ilsm(ilsmTable, 1.0);
   const FolarScene scene = makeScene(raymap, lsm, ilsm);
   const Vec3f m{0.05f, 0.1f, 0.3f};
   const RayRange<float> range{-0.4f, 0.3f};
-  std::vector<double> q;
-  for (double angle : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 0.0}) {
+  for (double angle : {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1.0001e-4, 0.9999e-4, 3e-5, 1e-5, 1e-6, 1e-7, 0.0}) {
     const Vec3f d = f3(glm::dvec3(std::sin(angle), 0, -std::cos(angle)));
     const LaserRay<float> ray = laserRay(scene.laser, m, d);
-    const float value = integratedRadiance(scene, range, ray, laserDistance(ray));
+    const float x = laserDistance(ray);
+    const float value = integratedRadiance(scene, range, ray, x);
     ASSERT_TRUE(std::isfinite(value)) << angle;
-    q.push_back(value);
+    // The limit for this ray's own q (q is p's component along dXY: it depends on the direction
+    // in which dXY vanishes, and is 0 by convention when dXY is exactly 0).
+    const float limit = (range.tMax - range.tMin) * lsm.radiance(std::sqrt(x * x + ray.q * ray.q)) *
+                        std::exp(-scene.sigma * std::fabs(ray.q));
+    if (angle <= 1e-2) {
+      EXPECT_NEAR(value / limit, 1.0, 0.01) << "angle " << angle;
+    }
   }
-  const double limit = q.back();
-  EXPECT_GT(limit, 0.0);
-  for (size_t i = 2; i + 1 < q.size(); ++i)  // angles 1e-3 .. 1e-7
-    EXPECT_NEAR(q[i] / limit, 1.0, 0.02) << "angle index " << i;
+  // Across the switch the two forms differ by the tables' own consistency (0.34% measured).
+  auto at = [&](double angle) {
+    const LaserRay<float> ray = laserRay(scene.laser, m, f3(glm::dvec3(std::sin(angle), 0, -std::cos(angle))));
+    return integratedRadiance(scene, range, ray, laserDistance(ray));
+  };
+  EXPECT_NEAR(at(1.0001e-4) / at(0.9999e-4), 1.0, 0.006);
 }
 
 TEST(Attenuation, ThesisFormIsUnboundedNearParallelScaledFormIsNot) {
