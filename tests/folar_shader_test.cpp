@@ -1,6 +1,7 @@
 // The FOLAR fragment stage, step by step (SPEC section 4), and SPEC section 6's exact tests of
 // the lookup chain.
 #include "folar_shader.h"
+#include "coloring.h"
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -339,6 +340,41 @@ TEST(FolarFragment, FiniteForParallelRaysAndAnEyeInsideTheSpheroidAndLanesMatch)
     }
   }
   EXPECT_GT(lit, 100);
+}
+
+}  // namespace
+}  // namespace folar
+
+namespace folar {
+namespace {
+
+TEST(Coloring, RealisticFollowsEquations41To46) {
+  RealisticParams p;
+  // No laser light: fog only, aa = alpha_fog (1 - e^-tau), C = fog.rgb aa, C.a = aa^2.
+  const Rgba<float> fogOnly = realisticColor(p, 0.7f, 0.0f);
+  const float aa = 1.0f - std::exp(-0.7f);
+  EXPECT_NEAR(fogOnly.r, 0.8f * aa, 1e-6f);
+  EXPECT_NEAR(fogOnly.a, aa * aa, 1e-6f);
+  EXPECT_TRUE(std::isfinite(fogOnly.g));
+  // Strong laser light: a L >= 1 gives ar = 1/2 and whitening 1 - 1/(aL).
+  const float L = 40.0f;
+  const Rgba<float> lit = realisticColor(p, 0.0f, L);
+  const float white = 1.0f - 1.0f / (0.1f * L);
+  EXPECT_NEAR(lit.r, (1.0f * (1 - white) + white) * 0.5f, 1e-6f);
+  EXPECT_NEAR(lit.g, (0.1f * (1 - white) + white) * 0.5f, 1e-6f);
+  EXPECT_NEAR(lit.a, 0.25f, 1e-6f);
+  // Weak light: a L < 1 means no whitening, the laser's own colour.
+  const Rgba<float> weak = realisticColor(p, 0.0f, 2.0f);
+  const float ar = 1.0f - 1.0f / 1.2f;
+  EXPECT_NEAR(weak.g, 0.1f * ar, 1e-6f);
+}
+
+TEST(Coloring, OverBlendingIsPremultiplied) {
+  const Rgba<float> dst{0.2f, 0.4f, 0.6f, 1.0f}, src{0.1f, 0.0f, 0.0f, 0.25f};
+  const Rgba<float> out = blendOver(src, dst);
+  EXPECT_FLOAT_EQ(out.r, 0.1f + 0.75f * 0.2f);
+  EXPECT_FLOAT_EQ(out.b, 0.75f * 0.6f);
+  EXPECT_FLOAT_EQ(out.a, 1.0f);
 }
 
 }  // namespace
