@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "density_image.h"
+#include "pipeline.h"
+#include "scene.h"
 #include "image_io.h"
 #include "lut.h"
 #include "parallel.h"
@@ -154,6 +156,76 @@ int runPrecompute(const PrecomputeOptions& o) {
   return 0;
 }
 
+struct RenderOptions {
+  std::string scene;
+  std::string out, png;
+  std::string tablesDir = folar::defaultCacheDir();
+  std::string coloring;  // empty: the scene's
+  int threads = 0;
+};
+
+// PNG preview. Raw: R = tau / max tau, G = L / max L (linear), B = ln L mapped from its finite
+// [min, max] to [0, 1] (0 where L = 0). Realistic: RGB clamped to [0, 1], encoded with gamma 1/2.2.
+std::vector<unsigned char> previewPixels(const folar::ImageF& img, bool realistic) {
+  const size_t n = size_t(img.width) * img.height;
+  std::vector<unsigned char> rgb(3 * n);
+  auto to8 = [](double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  if (realistic) {
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to8(std::pow(std::max(0.0f, img.channels[c][i]), 1.0 / 2.2));
+    return rgb;
+  }
+  double maxTau = 0, maxL = 0, minLn = INFINITY, maxLn = -INFINITY;
+  for (size_t i = 0; i < n; ++i) {
+    maxTau = std::max(maxTau, double(img.channels[0][i]));
+    maxL = std::max(maxL, double(img.channels[1][i]));
+    if (std::isfinite(img.channels[2][i])) minLn = std::min(minLn, double(img.channels[2][i])), maxLn = std::max(maxLn, double(img.channels[2][i]));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    rgb[3 * i] = to8(maxTau > 0 ? img.channels[0][i] / maxTau : 0);
+    rgb[3 * i + 1] = to8(maxL > 0 ? img.channels[1][i] / maxL : 0);
+    const double ln = img.channels[2][i];
+    rgb[3 * i + 2] = to8(std::isfinite(ln) && maxLn > minLn ? (ln - minLn) / (maxLn - minLn) : 0);
+  }
+  return rgb;
+}
+
+int runRender(const RenderOptions& o) {
+  folar::Scene scene = folar::loadScene(o.scene);
+  if (o.coloring == "raw") scene.coloring = folar::ColoringMode::Raw;
+  if (o.coloring == "realistic") scene.coloring = folar::ColoringMode::Realistic;
+  const int threads = o.threads == 0 ? folar::defaultThreadCount() : o.threads;
+  folar::TableRequest request;
+  request.raymap.fog = scene.fog;
+  request.raymap.resolution = scene.tables.raymap;
+  request.lsm.resolution = scene.tables.lsm;
+  request.ilsm.resolution = scene.tables.ilsm;
+  request.sigmas = {scene.sigma};
+  request.threads = threads;
+  request.quiet = true;
+  const folar::TableSet set = folar::ensureTables(o.tablesDir, request, std::cout);
+  const folar::RaymapSampler raymap(set.raymap);
+  const folar::LsmSampler lsm(set.lsm, scene.sigma);
+  const folar::IlsmSampler ilsm(set.ilsm, scene.sigma);
+  folar::RenderStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  const folar::ImageF image = folar::renderFolar(scene, {&raymap, &lsm, &ilsm}, threads, &stats);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
+  ensureParentFolder(o.out);
+  folar::writeExr(o.out, image, {{"folar.kind", "render"}, {"folar.scene", o.scene},
+                                 {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"}});
+  if (!o.png.empty()) {
+    ensureParentFolder(o.png);
+    folar::writePng(o.png, image.width, image.height, 3, previewPixels(image, realistic));
+  }
+  std::printf("rendered %s: %dx%d, %lld fragments, %d thread(s), %.1f ms per frame (%s coloring)\n", o.scene.c_str(),
+              image.width, image.height, static_cast<long long>(stats.fragments), threads, seconds * 1e3,
+              realistic ? "realistic" : "raw");
+  std::printf("  wrote %s%s%s\n", o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
+  return 0;
+}
+
 int runLutInfo(const std::string& path) {
   folar::Attributes attrs;
   const folar::ImageF img = folar::readExr(path, &attrs);
@@ -213,6 +285,15 @@ int main(int argc, char** argv) {
   preCmd->add_option("--threads", pre.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   preCmd->add_flag("--quiet", pre.quiet, "No progress lines on stderr");
 
+  RenderOptions render;
+  CLI::App* renderCmd = app.add_subcommand("render", "Render a scene file with FOLAR (OpenEXR, optional PNG preview)");
+  renderCmd->add_option("SCENE", render.scene, "Scene file (JSON, docs/scene-format.md)")->required();
+  renderCmd->add_option("--out", render.out, "OpenEXR output path")->required();
+  renderCmd->add_option("--png", render.png, "PNG preview path");
+  renderCmd->add_option("--threads", render.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
+  renderCmd->add_option("--coloring", render.coloring, "Override the scene's coloring")->check(CLI::IsMember({"raw", "realistic"}));
+  renderCmd->add_option("--tables-dir", render.tablesDir, "Lookup-table cache folder")->capture_default_str();
+
   std::string infoPath;
   CLI::App* infoCmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");
   infoCmd->add_option("FILE", infoPath, "An OpenEXR table file")->required();
@@ -226,6 +307,7 @@ int main(int argc, char** argv) {
     if (*sliceCmd) return runDensitySlice(slice);
     if (*preCmd) return runPrecompute(pre);
     if (*infoCmd) return runLutInfo(infoPath);
+    if (*renderCmd) return runRender(render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "folar: error: %s\n", e.what());
     return 1;

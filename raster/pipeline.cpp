@@ -1,0 +1,311 @@
+#include "pipeline.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+
+#include "parallel.h"
+
+namespace folar {
+
+namespace {
+
+Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+// Guard band: clip x and y to |x|, |y| <= kGuard w, so that fixed-point coordinates stay small.
+constexpr double kGuard = 1024.0;
+
+using Int128 = __int128;
+
+}  // namespace
+
+Projection makeProjection(const Scene& scene) {
+  Projection p;
+  p.camera = scene.camera;
+  p.focal = 1.0 / std::tan(scene.fovYDeg * 3.14159265358979323846 / 360.0);
+  p.aspect = double(scene.width) / double(scene.height);
+  p.width = scene.width;
+  p.height = scene.height;
+  return p;
+}
+
+ClipVertex Projection::toClip(const Vec3d& world) const {
+  const Vec3d rel = world - toD(camera.position);
+  const double xv = dot(rel, toD(camera.right)), yv = dot(rel, toD(camera.up)), depth = dot(rel, toD(camera.forward));
+  return {xv * focal / aspect, yv * focal, depth, world};
+}
+
+std::array<Vec3d, 4> billboardCorners(const Particle& particle, const CameraBasis& camera) {
+  const Vec3d c = toD(particle.center);
+  const double radius = 0.5 * particle.size;
+  Vec3d n = toD(camera.position) - c;
+  const double len = length(n);
+  n = len > 0 ? n / len : -toD(camera.forward);
+  Vec3d right = cross(toD(camera.up), n);
+  if (length(right) < 1e-9) right = toD(camera.right);  // eye straight above or below the centre
+  right = normalize(right);
+  const Vec3d up = cross(n, right);
+  return {c - right * radius - up * radius, c + right * radius - up * radius, c + right * radius + up * radius,
+          c - right * radius + up * radius};
+}
+
+namespace {
+
+// One clipping plane: keep where dist(v) >= 0.
+template <class Dist> std::vector<ClipVertex> clipPlane(const std::vector<ClipVertex>& in, Dist dist) {
+  std::vector<ClipVertex> out;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const ClipVertex& a = in[i];
+    const ClipVertex& b = in[(i + 1) % in.size()];
+    const double da = dist(a), db = dist(b);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) {
+      const double t = da / (da - db);
+      out.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.w + (b.w - a.w) * t,
+                     a.world + (b.world - a.world) * t});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ClipVertex> clipNear(const std::array<ClipVertex, 3>& triangle, double nearPlane) {
+  std::vector<ClipVertex> poly(triangle.begin(), triangle.end());
+  poly = clipPlane(poly, [&](const ClipVertex& v) { return v.w - nearPlane; });
+  if (poly.size() < 3) return {};
+  return poly;
+}
+
+namespace {
+
+std::vector<ClipVertex> clipGuardBand(std::vector<ClipVertex> poly) {
+  poly = clipPlane(poly, [](const ClipVertex& v) { return kGuard * v.w - v.x; });
+  if (poly.size() >= 3) poly = clipPlane(poly, [](const ClipVertex& v) { return kGuard * v.w + v.x; });
+  if (poly.size() >= 3) poly = clipPlane(poly, [](const ClipVertex& v) { return kGuard * v.w - v.y; });
+  if (poly.size() >= 3) poly = clipPlane(poly, [](const ClipVertex& v) { return kGuard * v.w + v.y; });
+  if (poly.size() < 3) return {};
+  return poly;
+}
+
+}  // namespace
+
+bool setupTriangle(const ClipVertex (&v)[3], int width, int height, SetupTriangle& t) {
+  const double scale = double(1 << kSubPixelBits);
+  for (int i = 0; i < 3; ++i) {
+    t.v[i] = v[i];
+    const double sx = (v[i].x / v[i].w * 0.5 + 0.5) * width, sy = (0.5 - v[i].y / v[i].w * 0.5) * height;
+    t.x[i] = std::llround(sx * scale);
+    t.y[i] = std::llround(sy * scale);
+  }
+  auto areaOf = [&] {
+    return Int128(t.x[2] - t.x[1]) * (t.y[0] - t.y[1]) - Int128(t.y[2] - t.y[1]) * (t.x[0] - t.x[1]);
+  };
+  Int128 area = areaOf();
+  if (area == 0) return false;
+  if (area < 0) {
+    std::swap(t.x[1], t.x[2]);
+    std::swap(t.y[1], t.y[2]);
+    std::swap(t.v[1], t.v[2]);
+    area = -area;
+  }
+  t.area = static_cast<int64_t>(area);
+  for (int i = 0; i < 3; ++i) {
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    const int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+    t.includeZero[i] = dy > 0 || (dy == 0 && dx < 0);
+  }
+  const int64_t half = int64_t(1) << (kSubPixelBits - 1), one = int64_t(1) << kSubPixelBits;
+  auto firstPixel = [&](int64_t fixedMin) { return static_cast<int>((fixedMin - half + one - 1) >> kSubPixelBits); };
+  auto lastPixel = [&](int64_t fixedMax) { return static_cast<int>((fixedMax - half) >> kSubPixelBits); };
+  t.minX = std::max(0, firstPixel(std::min({t.x[0], t.x[1], t.x[2]})));
+  t.maxX = std::min(width - 1, lastPixel(std::max({t.x[0], t.x[1], t.x[2]})));
+  t.minY = std::max(0, firstPixel(std::min({t.y[0], t.y[1], t.y[2]})));
+  t.maxY = std::min(height - 1, lastPixel(std::max({t.y[0], t.y[1], t.y[2]})));
+  return t.minX <= t.maxX && t.minY <= t.maxY;
+}
+
+Coverage coverage(const SetupTriangle& t, int px, int py) {
+  const int64_t cx = (int64_t(px) << kSubPixelBits) + (int64_t(1) << (kSubPixelBits - 1));
+  const int64_t cy = (int64_t(py) << kSubPixelBits) + (int64_t(1) << (kSubPixelBits - 1));
+  Coverage c{true, {}};
+  for (int i = 0; i < 3; ++i) {
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    const Int128 e = Int128(t.x[b] - t.x[a]) * (cy - t.y[a]) - Int128(t.y[b] - t.y[a]) * (cx - t.x[a]);
+    c.e[i] = static_cast<int64_t>(e);
+    if (e < 0 || (e == 0 && !t.includeZero[i])) c.covered = false;
+  }
+  return c;
+}
+
+Vec3d interpolateWorld(const SetupTriangle& t, const Coverage& c) {
+  // Barycentrics b_i = e_i / area; perspective-correct: sum b_i P_i / w_i over sum b_i / w_i.
+  Vec3d num{0, 0, 0};
+  double den = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double b = double(c.e[i]) / double(t.area) / t.v[i].w;
+    num = num + t.v[i].world * b;
+    den += b;
+  }
+  return num / den;
+}
+
+namespace {
+
+// A particle's triangles after clipping and setup, and what its fragments share.
+struct PreparedParticle {
+  Vec3f center;
+  float radius;
+  std::vector<SetupTriangle> triangles;
+};
+
+double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye, const Vec3d& dir) {
+  if (!bg) return INFINITY;
+  const double denom = dot(dir, bg->normal);
+  if (denom == 0) return INFINITY;
+  const double t = dot(bg->point - eye, bg->normal) / denom;
+  return t > 0 ? t : INFINITY;
+}
+
+struct Batch {
+  int count = 0;
+  int pixel[kFragmentBatch];
+  float x[kFragmentBatch], y[kFragmentBatch], z[kFragmentBatch], bg[kFragmentBatch];
+};
+
+}  // namespace
+
+ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats) {
+  const Projection proj = makeProjection(scene);
+  const int width = scene.width, height = scene.height;
+  const Vec3d eye = toD(scene.camera.position);
+
+  // Particles back to front (stable for equal distances).
+  std::vector<size_t> order(scene.particles.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return length(toD(scene.particles[a].center) - eye) > length(toD(scene.particles[b].center) - eye);
+  });
+
+  // Vertex stage, clipping and setup, once per particle.
+  std::vector<PreparedParticle> prepared;
+  for (size_t index : order) {
+    const Particle& p = scene.particles[index];
+    const auto corners = billboardCorners(p, scene.camera);
+    ClipVertex cv[4];
+    for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
+    PreparedParticle pp{p.center, 0.5f * p.size, {}};
+    for (const std::array<ClipVertex, 3>& tri : {std::array<ClipVertex, 3>{cv[0], cv[1], cv[2]},
+                                                  std::array<ClipVertex, 3>{cv[0], cv[2], cv[3]}}) {
+      std::vector<ClipVertex> poly = clipNear(tri, scene.nearPlane);
+      if (poly.empty()) continue;
+      poly = clipGuardBand(poly);
+      for (size_t k = 1; k + 1 < poly.size(); ++k) {
+        const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
+        SetupTriangle st;
+        if (setupTriangle(fan, width, height, st)) pp.triangles.push_back(st);
+      }
+    }
+    prepared.push_back(std::move(pp));
+  }
+
+  FolarScene fs;
+  fs.sigma = static_cast<float>(scene.sigma);
+  fs.fog = scene.fog;
+  fs.laser = scene.laser;
+  fs.settings = scene.folar;
+  fs.raymap = tables.raymap;
+  fs.lsm = tables.lsm;
+  fs.ilsm = tables.ilsm;
+
+  ImageF image(width, height, {"R", "G", "B", "A"});
+  const bool realistic = scene.coloring == ColoringMode::Realistic;
+  const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
+  std::atomic<int64_t> fragments{0};
+  const Vec3f eyeF = scene.camera.position;
+
+  parallelFor(int64_t(tilesX) * tilesY, 1, threads, [&](int64_t begin, int64_t end) {
+    using FL = FloatLanes<kFragmentBatch>;
+    for (int64_t tile = begin; tile < end; ++tile) {
+      const int x0 = int(tile % tilesX) * kTileSize, y0 = int(tile / tilesX) * kTileSize;
+      const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
+      int64_t tileFragments = 0;
+      // Realistic coloring blends over the background plane's colour where the pixel ray meets it.
+      if (realistic && scene.background) {
+        for (int py = y0; py <= y1; ++py)
+          for (int px = x0; px <= x1; ++px) {
+            const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
+            const Vec3d dir = normalize(toD(scene.camera.forward) + toD(scene.camera.right) * (nx * proj.aspect / proj.focal) +
+                                        toD(scene.camera.up) * (ny / proj.focal));
+            if (std::isfinite(backgroundDistance(scene.background, eye, dir))) {
+              image.at(0, px, py) = scene.background->color.x;
+              image.at(1, px, py) = scene.background->color.y;
+              image.at(2, px, py) = scene.background->color.z;
+              image.at(3, px, py) = 1.0f;
+            }
+          }
+      }
+      for (const PreparedParticle& particle : prepared) {
+        Batch batch;
+        auto flush = [&] {
+          if (batch.count == 0) return;
+          float bx[kFragmentBatch], by[kFragmentBatch], bz[kFragmentBatch], bb[kFragmentBatch];
+          for (int k = 0; k < kFragmentBatch; ++k) {
+            const int src = k < batch.count ? k : batch.count - 1;  // pad with the last fragment
+            bx[k] = batch.x[src], by[k] = batch.y[src], bz[k] = batch.z[src], bb[k] = batch.bg[src];
+          }
+          const FolarRaw<FL> raw = folarFragment(fs, Vec3T<FL>(eyeF), Vec3T<FL>{FL::load(bx), FL::load(by), FL::load(bz)},
+                                                 Vec3T<FL>(particle.center), FL(particle.radius), FL::load(bb));
+          const Rgba<FL> color = realistic ? realisticColor(scene.realistic, raw.tau, raw.L) : Rgba<FL>{};
+          for (int k = 0; k < batch.count; ++k) {
+            const int px = batch.pixel[k] % width, py = batch.pixel[k] / width;
+            if (!realistic) {
+              image.at(0, px, py) += raw.tau[k];
+              image.at(1, px, py) += raw.L[k];
+            } else {
+              const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py), image.at(3, px, py)};
+              const Rgba<float> out = blendOver(Rgba<float>{color.r[k], color.g[k], color.b[k], color.a[k]}, dst);
+              image.at(0, px, py) = out.r, image.at(1, px, py) = out.g, image.at(2, px, py) = out.b;
+              image.at(3, px, py) = out.a;
+            }
+          }
+          tileFragments += batch.count;
+          batch.count = 0;
+        };
+        for (const SetupTriangle& t : particle.triangles) {
+          const int ax = std::max(t.minX, x0), bx = std::min(t.maxX, x1);
+          const int ay = std::max(t.minY, y0), by = std::min(t.maxY, y1);
+          for (int py = ay; py <= by; ++py)
+            for (int px = ax; px <= bx; ++px) {
+              const Coverage c = coverage(t, px, py);
+              if (!c.covered) continue;
+              const Vec3d world = interpolateWorld(t, c);
+              const Vec3d toFrag = world - eye;
+              const double distance = length(toFrag);
+              const double bg = backgroundDistance(scene.background, eye, toFrag / distance);
+              if (distance > bg) continue;  // depth test: behind the opaque background
+              const int k = batch.count++;
+              batch.pixel[k] = py * width + px;
+              batch.x[k] = float(world.x), batch.y[k] = float(world.y), batch.z[k] = float(world.z);
+              batch.bg[k] = float(bg);
+              if (batch.count == kFragmentBatch) flush();
+            }
+        }
+        flush();
+      }
+      if (!realistic) {
+        for (int py = y0; py <= y1; ++py)
+          for (int px = x0; px <= x1; ++px) {
+            image.at(2, px, py) = logLane(image.at(1, px, py));  // ln L; -inf where L = 0
+            image.at(3, px, py) = 1.0f;
+          }
+      }
+      fragments += tileFragments;
+    }
+  });
+  if (stats) stats->fragments = fragments.load();
+  return image;
+}
+
+}  // namespace folar

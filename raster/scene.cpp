@@ -1,0 +1,198 @@
+#include "scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace folar {
+
+namespace {
+
+using nlohmann::json;
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Walks a JSON document, checking types, ranges and keys, with the JSON path in every message.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw SceneError(file_ + ": " + (where.empty() ? "/" : where) + ": " + what);
+  }
+
+  const json& object(const json& j, const std::string& where, const std::set<std::string>& allowed) const {
+    if (!j.is_object()) fail(where, "expected an object");
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (!allowed.count(it.key())) {
+        std::string list;
+        for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        fail(where + "/" + it.key(), "unknown key; allowed keys here: " + list);
+      }
+    return j;
+  }
+
+  double number(const json& j, const std::string& where, double lo, double hi) const {
+    if (!j.is_number()) fail(where, "expected a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+    const double v = j.get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi)
+      fail(where, "value " + formatNumber(v) + " outside the allowed range [" + formatNumber(lo) + ", " +
+                      formatNumber(hi) + "]");
+    return v;
+  }
+
+  int integer(const json& j, const std::string& where, int lo, int hi) const {
+    if (!j.is_number_integer())
+      fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    const auto v = j.get<long long>();
+    if (v < lo || v > hi)
+      fail(where, "value " + std::to_string(v) + " outside the allowed range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+    return static_cast<int>(v);
+  }
+
+  Vec3d vec3(const json& j, const std::string& where, double lo, double hi, bool nonZero) const {
+    if (!j.is_array() || j.size() != 3) fail(where, "expected an array of 3 numbers");
+    const Vec3d v{number(j[0], where + "/0", lo, hi), number(j[1], where + "/1", lo, hi), number(j[2], where + "/2", lo, hi)};
+    if (nonZero && !(v.x != 0 || v.y != 0 || v.z != 0)) fail(where, "must not be the zero vector");
+    return v;
+  }
+
+  std::string choice(const json& j, const std::string& where, const std::vector<std::string>& allowed) const {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    if (!j.is_string()) fail(where, "expected one of " + list);
+    const std::string v = j.get<std::string>();
+    for (const auto& a : allowed)
+      if (v == a) return v;
+    fail(where, "\"" + v + "\" is not one of " + list);
+  }
+
+  const json& required(const json& j, const std::string& key, const std::string& where) const {
+    if (!j.contains(key)) fail(where + "/" + key, "required key is missing");
+    return j.at(key);
+  }
+
+ private:
+  std::string file_;
+};
+
+Vec3f toFloat(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+
+constexpr double kCoordLimit = 1e6;
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& path) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError(path + ": not valid JSON: " + e.what());
+  }
+  const Reader r(path);
+  Scene s;
+  s.path = path;
+  r.object(root, "", {"camera", "fog", "laser", "particles", "coloring", "folar", "background", "tables"});
+
+  // camera
+  const json& cam = r.object(r.required(root, "camera", ""), "/camera",
+                             {"position", "direction", "target", "up", "fov_y_deg", "width", "height", "near"});
+  const Vec3d position = r.vec3(r.required(cam, "position", "/camera"), "/camera/position", -kCoordLimit, kCoordLimit, false);
+  Vec3d direction;
+  if (cam.contains("direction") == cam.contains("target"))
+    r.fail("/camera", "give exactly one of \"direction\" and \"target\"");
+  if (cam.contains("direction")) {
+    direction = r.vec3(cam["direction"], "/camera/direction", -kCoordLimit, kCoordLimit, true);
+  } else {
+    direction = r.vec3(cam["target"], "/camera/target", -kCoordLimit, kCoordLimit, false) - position;
+    if (!(direction.x != 0 || direction.y != 0 || direction.z != 0)) r.fail("/camera/target", "equals the camera position");
+  }
+  const Vec3d up = r.vec3(r.required(cam, "up", "/camera"), "/camera/up", -kCoordLimit, kCoordLimit, true);
+  try {
+    s.camera = makeCameraBasis(position, direction, up);
+  } catch (const std::invalid_argument& e) {
+    r.fail("/camera/up", e.what());
+  }
+  if (cam.contains("fov_y_deg")) s.fovYDeg = r.number(cam["fov_y_deg"], "/camera/fov_y_deg", 1, 179);
+  if (cam.contains("width")) s.width = r.integer(cam["width"], "/camera/width", 1, 8192);
+  if (cam.contains("height")) s.height = r.integer(cam["height"], "/camera/height", 1, 8192);
+  if (cam.contains("near")) s.nearPlane = r.number(cam["near"], "/camera/near", 1e-6, 1e3);
+
+  // fog
+  const json& fog = r.object(r.required(root, "fog", ""), "/fog",
+                             {"sigma", "alpha", "s0", "v0", "intensity", "color", "opacity"});
+  s.sigma = r.number(r.required(fog, "sigma", "/fog"), "/fog/sigma", 0.01, 100);
+  if (fog.contains("alpha")) s.fog.alpha = float(r.number(fog["alpha"], "/fog/alpha", 0, 100));
+  if (fog.contains("s0")) s.fog.s0 = float(r.number(fog["s0"], "/fog/s0", 1e-6, 1e4));
+  if (fog.contains("v0")) s.fog.v0 = toFloat(r.vec3(fog["v0"], "/fog/v0", -1e4, 1e4, false));
+  if (fog.contains("intensity")) s.fog.intensity = float(r.number(fog["intensity"], "/fog/intensity", 0, 1e6));
+  if (fog.contains("color")) s.realistic.fogColor = toFloat(r.vec3(fog["color"], "/fog/color", 0, 1, false));
+  if (fog.contains("opacity")) s.realistic.fogOpacity = float(r.number(fog["opacity"], "/fog/opacity", 0, 1));
+
+  // laser
+  const json& laser = r.object(r.required(root, "laser", ""), "/laser", {"origin", "direction", "color"});
+  const Vec3d origin = r.vec3(r.required(laser, "origin", "/laser"), "/laser/origin", -kCoordLimit, kCoordLimit, false);
+  const Vec3d dir = r.vec3(r.required(laser, "direction", "/laser"), "/laser/direction", -kCoordLimit, kCoordLimit, true);
+  s.laser = makeLaserFrame(origin, dir);
+  if (laser.contains("color")) s.realistic.laserColor = toFloat(r.vec3(laser["color"], "/laser/color", 0, 1, false));
+
+  // particles
+  const json& particles = r.required(root, "particles", "");
+  if (!particles.is_array() || particles.empty() || particles.size() > 100000)
+    r.fail("/particles", "expected an array of 1 to 100000 particles");
+  for (size_t i = 0; i < particles.size(); ++i) {
+    const std::string where = "/particles/" + std::to_string(i);
+    const json& p = r.object(particles[i], where, {"center", "size"});
+    Particle q;
+    q.center = toFloat(r.vec3(r.required(p, "center", where), where + "/center", -kCoordLimit, kCoordLimit, false));
+    if (p.contains("size")) q.size = float(r.number(p["size"], where + "/size", 1e-4, 1e4));
+    s.particles.push_back(q);
+  }
+
+  if (root.contains("coloring"))
+    s.coloring = r.choice(root["coloring"], "/coloring", {"raw", "realistic"}) == "raw" ? ColoringMode::Raw
+                                                                                       : ColoringMode::Realistic;
+  if (root.contains("folar")) {
+    const json& f = r.object(root["folar"], "/folar", {"midpoint", "attenuation"});
+    if (f.contains("midpoint"))
+      s.folar.midpoint = r.choice(f["midpoint"], "/folar/midpoint", {"fragment", "exact"}) == "exact"
+                             ? MidpointMode::Exact
+                             : MidpointMode::Fragment;
+    if (f.contains("attenuation"))
+      s.folar.attenuation = r.choice(f["attenuation"], "/folar/attenuation", {"scaled", "thesis"}) == "thesis"
+                                ? AttenuationMode::Thesis
+                                : AttenuationMode::Scaled;
+  }
+  if (root.contains("background")) {
+    const json& b = r.object(root["background"], "/background", {"point", "normal", "color"});
+    Background bg;
+    bg.point = r.vec3(r.required(b, "point", "/background"), "/background/point", -kCoordLimit, kCoordLimit, false);
+    bg.normal = r.vec3(r.required(b, "normal", "/background"), "/background/normal", -kCoordLimit, kCoordLimit, true);
+    if (b.contains("color")) bg.color = toFloat(r.vec3(b["color"], "/background/color", 0, 1e3, false));
+    s.background = bg;
+  }
+  if (root.contains("tables")) {
+    const json& t = r.object(root["tables"], "/tables", {"raymap_res", "lsm_res", "ilsm_res"});
+    if (t.contains("raymap_res")) s.tables.raymap = r.integer(t["raymap_res"], "/tables/raymap_res", 4, 4096);
+    if (t.contains("lsm_res")) s.tables.lsm = r.integer(t["lsm_res"], "/tables/lsm_res", 4, 2048);
+    if (t.contains("ilsm_res")) s.tables.ilsm = r.integer(t["ilsm_res"], "/tables/ilsm_res", 4, 512);
+  }
+  return s;
+}
+
+Scene loadScene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+}  // namespace folar
