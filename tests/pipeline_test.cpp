@@ -1,0 +1,302 @@
+// The rasterizer: coverage, perspective-correct varyings, clipping, determinism, golden images.
+#include "pipeline.h"
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "ilsm.h"
+#include "lsm.h"
+#include "raymap.h"
+#include "test_util.h"
+
+namespace folar {
+namespace {
+
+Scene baseScene(int size = 64) {
+  Scene s;
+  s.width = s.height = size;
+  s.camera = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
+  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+  s.particles = {Particle{{0, 0, 0}, 2.0f}};
+  return s;
+}
+
+glm::dvec3 g(const Vec3d& v) { return {v.x, v.y, v.z}; }
+glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+// The pixel centre's ray, independently of the pipeline.
+glm::dvec3 pixelRay(const Scene& s, int px, int py) {
+  const double f = 1.0 / std::tan(s.fovYDeg * M_PI / 360.0), aspect = double(s.width) / s.height;
+  const double nx = (px + 0.5) / s.width * 2 - 1, ny = 1 - (py + 0.5) / s.height * 2;
+  return glm::normalize(g(s.camera.forward) + g(s.camera.right) * (nx * aspect / f) + g(s.camera.up) * (ny / f));
+}
+
+// Where the pixel ray meets the quad (corners counter-clockwise), or no hit; margin > 0 demands
+// the hit be that far inside every edge (in units of the quad's half-width).
+bool rayHitsQuad(const glm::dvec3& eye, const glm::dvec3& dir, const std::array<Vec3d, 4>& q, double margin,
+                 glm::dvec3* hit = nullptr) {
+  const glm::dvec3 a = g(q[0]), b = g(q[1]), d = g(q[3]);
+  const glm::dvec3 u = b - a, v = d - a, n = glm::cross(u, v);
+  const double denom = glm::dot(dir, n);
+  if (denom == 0) return false;
+  const double t = glm::dot(a - eye, n) / denom;
+  if (t <= 0) return false;
+  const glm::dvec3 p = eye + dir * t;
+  const double su = glm::dot(p - a, u) / glm::dot(u, u), sv = glm::dot(p - a, v) / glm::dot(v, v);
+  if (hit) *hit = p;
+  const double m = margin / 2;
+  return su > m && su < 1 - m && sv > m && sv < 1 - m;
+}
+
+struct Raster {
+  std::vector<SetupTriangle> triangles;
+};
+Raster rasterParticle(const Scene& s, const Particle& p) {
+  const Projection proj = makeProjection(s);
+  const auto corners = billboardCorners(p, s.camera);
+  ClipVertex cv[4];
+  for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
+  Raster r;
+  for (const auto& tri : {std::array<ClipVertex, 3>{cv[0], cv[1], cv[2]}, std::array<ClipVertex, 3>{cv[0], cv[2], cv[3]}}) {
+    const auto poly = clipNear(tri, s.nearPlane);
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
+      SetupTriangle st;
+      if (setupTriangle(fan, s.width, s.height, st)) r.triangles.push_back(st);
+    }
+  }
+  return r;
+}
+
+TEST(Billboard, FacesTheEyeWithHalfWidthR) {
+  const Scene s = baseScene();
+  const Particle p{{0.3f, -0.2f, 0.1f}, 1.5f};
+  const auto q = billboardCorners(p, s.camera);
+  const glm::dvec3 c = g(p.center), toEye = glm::normalize(g(s.camera.position) - c);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(glm::dot(g(q[i]) - c, toEye), 0.0, 1e-12);
+    EXPECT_NEAR(glm::distance(g(q[i]), c), 0.75 * std::sqrt(2.0), 1e-12);
+  }
+  // Counter-clockwise seen from the eye: the normal points at the eye.
+  EXPECT_GT(glm::dot(glm::cross(g(q[1]) - g(q[0]), g(q[3]) - g(q[0])), toEye), 0);
+}
+
+// The two triangles of a billboard cover each pixel centre inside the quad exactly once (the
+// shared diagonal included), and none outside.
+TEST(Coverage, TwoTrianglesShadeEveryCoveredPixelExactlyOnce) {
+  test::Random rng(11);
+  int64_t insideChecked = 0, diagonalPixels = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Scene s = baseScene(96);
+    const Vec3f dir = rng.direction();
+    s.camera = makeCameraBasis({-dir.x * 3.0, -dir.y * 3.0, -dir.z * 3.0}, {dir.x, dir.y, dir.z}, {0.3, 1, 0.2});
+    const Particle p{rng.vec3(-0.5f, 0.5f), rng.uniform(0.3f, 1.5f)};
+    const Raster r = rasterParticle(s, p);
+    const auto quad = billboardCorners(p, s.camera);
+    for (int py = 0; py < s.height; ++py)
+      for (int px = 0; px < s.width; ++px) {
+        int count = 0;
+        for (const SetupTriangle& t : r.triangles) count += coverage(t, px, py).covered;
+        ASSERT_LE(count, 1) << "pixel " << px << "," << py << " shaded twice";
+        const glm::dvec3 eye = g(s.camera.position), ray = pixelRay(s, px, py);
+        if (rayHitsQuad(eye, ray, quad, 1e-3)) {
+          ASSERT_EQ(count, 1) << "pixel " << px << "," << py << " inside the quad but not shaded";
+          ++insideChecked;
+          // Within half a pixel of the shared diagonal (corners 0 and 2 on the screen)?
+          const Projection proj = makeProjection(s);
+          const ClipVertex d0 = proj.toClip(quad[0]), d2 = proj.toClip(quad[2]);
+          const glm::dvec2 a((d0.x / d0.w * 0.5 + 0.5) * s.width, (0.5 - d0.y / d0.w * 0.5) * s.height);
+          const glm::dvec2 b((d2.x / d2.w * 0.5 + 0.5) * s.width, (0.5 - d2.y / d2.w * 0.5) * s.height);
+          const glm::dvec2 pc(px + 0.5, py + 0.5), ab = b - a;
+          const double dist = std::fabs(ab.x * (pc.y - a.y) - ab.y * (pc.x - a.x)) / glm::length(ab);
+          diagonalPixels += dist < 0.5;
+        } else if (!rayHitsQuad(eye, ray, quad, -1e-3)) {
+          ASSERT_EQ(count, 0) << "pixel " << px << "," << py << " outside the quad but shaded";
+        }
+      }
+  }
+  std::printf("[ coverage ] %lld inside pixels checked, %lld of them within half a pixel of the shared diagonal\n",
+              static_cast<long long>(insideChecked), static_cast<long long>(diagonalPixels));
+  EXPECT_GT(insideChecked, 20000);
+  EXPECT_GT(diagonalPixels, 50);
+}
+
+// Perspective-correct interpolation of the world position (an attribute affine in world space)
+// equals the exact ray-plane intersection; affine screen-space interpolation would not.
+TEST(Varyings, PerspectiveCorrectWorldPositionIsExact) {
+  Scene s = baseScene(128);
+  s.camera = makeCameraBasis({2.5, 0.3, 0.4}, {-1, -0.1, -0.2}, {0, 1, 0});
+  const Particle p{{0.4f, 0.1f, -0.6f}, 1.8f};
+  const Raster r = rasterParticle(s, p);
+  const auto quad = billboardCorners(p, s.camera);
+  double worst = 0, worstAffine = 0;
+  for (const SetupTriangle& t : r.triangles)
+    for (int py = t.minY; py <= t.maxY; ++py)
+      for (int px = t.minX; px <= t.maxX; ++px) {
+        const Coverage c = coverage(t, px, py);
+        if (!c.covered) continue;
+        glm::dvec3 exact(0);
+        rayHitsQuad(g(s.camera.position), pixelRay(s, px, py), quad, -1, &exact);
+        worst = std::max(worst, glm::distance(g(interpolateWorld(t, c)), exact));
+        glm::dvec3 affine(0);
+        for (int i = 0; i < 3; ++i) affine += g(t.v[i].world) * (double(c.e[i]) / double(t.area));
+        worstAffine = std::max(worstAffine, glm::distance(affine, exact));
+      }
+  std::printf("[ varyings ] max error perspective-correct %.3g, affine %.3g (world units)\n", worst, worstAffine);
+  EXPECT_LT(worst, 1e-4);  // limited by 1/256-pixel vertex snapping
+  EXPECT_GT(worstAffine, 100 * worst);
+}
+
+// The eye inside a particle, a billboard straddling the near plane, and one behind the eye.
+TEST(Clipping, NearPlaneWithTheEyeInsideOrBehindABillboard) {
+  Scene s = baseScene(64);
+  s.camera = makeCameraBasis({0, 0, 0}, {0, 0, -1}, {0, 1, 0});
+  auto covered = [&](const Particle& p) {
+    const Raster r = rasterParticle(s, p);
+    int64_t n = 0, mismatches = 0;
+    const auto quad = billboardCorners(p, s.camera);
+    for (int py = 0; py < s.height; ++py)
+      for (int px = 0; px < s.width; ++px) {
+        int count = 0;
+        for (const SetupTriangle& t : r.triangles) count += coverage(t, px, py).covered;
+        EXPECT_LE(count, 1);
+        n += count;
+        glm::dvec3 hit(0);
+        const glm::dvec3 ray = pixelRay(s, px, py);
+        const bool in = rayHitsQuad(glm::dvec3(0), ray, quad, 1e-3, &hit) && glm::dot(hit, glm::dvec3(0, 0, -1)) > s.nearPlane * 1.01;
+        const bool out = !rayHitsQuad(glm::dvec3(0), ray, quad, -1e-3, &hit) || glm::dot(hit, glm::dvec3(0, 0, -1)) < s.nearPlane * 0.99;
+        if ((in && count != 1) || (out && count != 0)) ++mismatches;
+      }
+    EXPECT_EQ(mismatches, 0);
+    return n;
+  };
+  // Eye inside the spheroid: the billboard, 0.3 in front, covers the whole view.
+  EXPECT_EQ(covered(Particle{{0, 0, -0.3f}, 2.0f}), 64 * 64);
+  // Beside the eye: the billboard faces it edge-on to the view and crosses the near plane.
+  const int64_t side = covered(Particle{{0.6f, 0, -0.05f}, 2.0f});
+  EXPECT_GT(side, 0);
+  EXPECT_LT(side, 64 * 64);
+  // Behind the eye: nothing.
+  EXPECT_EQ(covered(Particle{{0, 0, 1.0f}, 2.0f}), 0);
+}
+
+// Tables at small resolutions for whole-frame tests.
+struct FrameFixture {
+  RaymapTable raymap;
+  LsmTable lsm;
+  IlsmTable ilsm;
+  FrameFixture() {
+    RaymapParams rp;
+    rp.resolution = 64;
+    raymap = buildRaymap(rp, {2, nullptr});
+    LsmParams lp;
+    lp.resolution = 64;
+    lsm = buildLsm(lp, sigmaSamplesFor({1.0}, 64), {2, nullptr});
+    IlsmParams ip;
+    ip.resolution = 64;
+    ip.lsm = lp;
+    ilsm = buildIlsm(ip, sigmaSamplesFor({1.0}, 64), {2, nullptr});
+  }
+};
+const FrameFixture& frame() {
+  static const FrameFixture f;
+  return f;
+}
+
+ImageF render(const Scene& s, int threads, RenderStats* stats = nullptr) {
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, s.sigma);
+  const IlsmSampler ilsm(frame().ilsm, s.sigma);
+  return renderFolar(s, {&raymap, &lsm, &ilsm}, threads, stats);
+}
+
+TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
+  Scene s = baseScene(150);  // not a multiple of the tile size
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
+    s.coloring = mode;
+    const ImageF one = render(s, 1);
+    for (int threads : {2, 3, 8}) {
+      const ImageF many = render(s, threads);
+      for (size_t c = 0; c < 4; ++c)
+        ASSERT_EQ(0, std::memcmp(one.channels[c].data(), many.channels[c].data(), one.channels[c].size() * 4))
+            << "channel " << c << " with " << threads << " threads";
+    }
+  }
+}
+
+TEST(Render, EveryPixelIsAFragmentInTheThesisViewAndOnlyLnLMayBeInfinite) {
+  Scene s = baseScene(64);
+  RenderStats stats;
+  const ImageF img = render(s, 2, &stats);
+  EXPECT_EQ(stats.fragments, 64 * 64);  // the quad slightly overfills the 60-degree view
+  int64_t lit = 0;
+  for (size_t i = 0; i < img.channels[0].size(); ++i) {
+    ASSERT_TRUE(std::isfinite(img.channels[0][i]) && std::isfinite(img.channels[1][i]) && img.channels[3][i] == 1.0f);
+    ASSERT_TRUE(std::isfinite(img.channels[2][i]) || (img.channels[1][i] == 0 && img.channels[2][i] == -INFINITY));
+    lit += img.channels[1][i] > 0;
+  }
+  EXPECT_GT(lit, 500);
+}
+
+TEST(Render, BackgroundHidesFragmentsBehindItAndEndsTheRays) {
+  Scene s = baseScene(64);
+  const ImageF open = render(s, 2);
+  // A wall 0.2 behind the particle's centre, facing the camera: the far part of each chord is cut.
+  s.background = Background{{0, -0.2 * 0.851, -0.2 * 0.526}, {0, 0.851, 0.526}, {0.1f, 0.2f, 0.3f}};
+  RenderStats stats;
+  const ImageF walled = render(s, 2, &stats);
+  EXPECT_EQ(stats.fragments, 64 * 64);  // the billboard lies in front of the wall
+  double openL = 0, walledL = 0;
+  for (size_t i = 0; i < open.channels[1].size(); ++i) openL += open.channels[1][i], walledL += walled.channels[1][i];
+  EXPECT_LT(walledL, openL);
+  // A wall in front of the billboard hides every fragment.
+  s.background = Background{{0, 0.5, 0.3}, {0, 0.851, 0.526}, {0, 0, 0}};
+  render(s, 2, &stats);
+  EXPECT_EQ(stats.fragments, 0);
+}
+
+// Golden images (64 x 64, raw): tests/golden/<name>.exr, made by this test with
+// FOLAR_UPDATE_GOLDEN=1 (tables: raymap 64, LSM 64, ILSM 64; see tests/golden/README.md).
+// A mismatch names the channels and pixels that moved.
+void checkGolden(const std::string& name, const Scene& s) {
+  const ImageF img = render(s, 2);
+  const std::string path = std::string(FOLAR_GOLDEN_DIR) + "/" + name + ".exr";
+  if (std::getenv("FOLAR_UPDATE_GOLDEN")) {
+    writeExr(path, img, {{"folar.golden", "tests/pipeline_test.cpp " + name}});
+    GTEST_SKIP() << "wrote " << path;
+  }
+  const ImageF golden = readExr(path);
+  ASSERT_EQ(golden.width, img.width);
+  for (size_t c = 0; c < golden.channels.size(); ++c) {
+    const size_t src = std::find(img.channelNames.begin(), img.channelNames.end(), golden.channelNames[c]) - img.channelNames.begin();
+    int moved = 0;
+    std::string first;
+    for (size_t i = 0; i < golden.channels[c].size(); ++i)
+      if (test::bitsOf(golden.channels[c][i]) != test::bitsOf(img.channels[src][i])) {
+        if (moved++ < 3)
+          first += " (" + std::to_string(i % img.width) + "," + std::to_string(i / img.width) + "): " +
+                   std::to_string(golden.channels[c][i]) + " -> " + std::to_string(img.channels[src][i]);
+      }
+    EXPECT_EQ(moved, 0) << name << " channel " << golden.channelNames[c] << ": " << moved << " pixels moved;" << first;
+  }
+}
+
+Scene thesisScene(const Vec3d& view, const Vec3d& up) {
+  Scene s = baseScene(64);
+  const Vec3d d = normalize(view);
+  s.camera = makeCameraBasis(d * -1.73, view, up);
+  return s;
+}
+
+TEST(Golden, Group1) { checkGolden("group1-sigma1-64", thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851})); }
+TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
+TEST(Golden, Group3) { checkGolden("group3-sigma1-64", thesisScene({0, 0, -1}, {0, 1, 0})); }
+
+}  // namespace
+}  // namespace folar
