@@ -93,7 +93,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::out_of_range& e) {
+    // JSON has no infinities or NaN: a non-finite number can only be one that overflows a double.
+    throw SceneError(path + ": a number is not finite (" + std::string(e.what()) + "); every number must be a finite double");
+  } catch (const json::exception& e) {
     throw SceneError(path + ": not valid JSON: " + e.what());
   }
   const Reader r(path);

@@ -38,3 +38,7 @@ target_link_libraries(folar_shader_test PRIVATE folar_raster)
 folar_precompute_test(pipeline)
 target_link_libraries(pipeline_test PRIVATE folar_raster)
 target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+folar_test(scene folar_raster)
+target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
+                                              FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+add_dependencies(scene_test folar)

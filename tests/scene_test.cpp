@@ -1,0 +1,114 @@
+// Scene files: the shipped scenes parse, and every malformed case is refused by `folar render`
+// with the file, the JSON path and the allowed values, and no output file.
+#include "scene.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "test_util.h"
+
+namespace folar {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kGood = R"({
+  "camera": {"position": [0, 1.472, 0.910], "direction": [0, -0.851, -0.526], "up": [0, -0.526, -0.851],
+             "fov_y_deg": 60, "width": 32, "height": 32},
+  "fog": {"sigma": 1.0, "alpha": 1.0, "s0": 1.0, "v0": [0, 0, 0], "intensity": 1.0,
+          "color": [0.8, 0.8, 0.8], "opacity": 1.0},
+  "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1], "color": [1, 0.1, 0.1]},
+  "particles": [{"center": [0, 0, 0], "size": 2.0}],
+  "coloring": "raw",
+  "tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12}
+})";
+
+TEST(Scene, ShippedScenesParse) {
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(FOLAR_SCENES_DIR)) {
+    if (e.path().extension() != ".json") continue;
+    const Scene s = loadScene(e.path().string());
+    EXPECT_FALSE(s.particles.empty()) << e.path();
+    ++count;
+  }
+  EXPECT_GE(count, 20);
+}
+
+TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
+  const Scene s = parseScene(kGood, "good.json");
+  EXPECT_EQ(s.width, 32);
+  EXPECT_DOUBLE_EQ(s.sigma, 1.0);
+  EXPECT_NEAR(s.camera.up.y, 0.5258, 1e-4);
+  EXPECT_EQ(s.tables.raymap, 16);
+  std::string withTarget = kGood;
+  withTarget.replace(withTarget.find("\"direction\": [0, -0.851, -0.526]"), 32, "\"target\": [0, 0, 0]           ");
+  const Scene t = parseScene(withTarget, "target.json");
+  EXPECT_NEAR(t.camera.forward.y, -1.472 / std::sqrt(1.472 * 1.472 + 0.910 * 0.910), 1e-6);
+}
+
+struct BadScene {
+  const char* name;
+  const char* find;     // text of kGood to replace
+  const char* replace;  // with this
+  const char* path;     // JSON path the message must name
+  const char* allowed;  // and this allowed range or values
+};
+
+class SceneRefusal : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(SceneRefusal, RenderExitsNonZeroNamingFilePathAndRangeAndWritesNothing) {
+  const BadScene& c = GetParam();
+  std::string text = kGood;
+  const size_t at = text.find(c.find);
+  ASSERT_NE(at, std::string::npos) << c.find;
+  text.replace(at, std::string(c.find).size(), c.replace);
+  const fs::path dir = test::freshDir(std::string("scene_") + c.name);
+  const std::string scenePath = (dir / "bad.json").string();
+  std::ofstream(scenePath) << text;
+  const std::string cmd = std::string(FOLAR_EXE) + " render " + scenePath + " --out " + (dir / "out.exr").string() +
+                          " --png " + (dir / "out.png").string() + " --tables-dir " + (dir / "tables").string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  EXPECT_NE(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find(scenePath), std::string::npos) << out;
+  EXPECT_NE(out.find(c.path), std::string::npos) << out;
+  EXPECT_NE(out.find(c.allowed), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out.exr"));
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
+  EXPECT_FALSE(fs::exists(dir / "tables"));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, SceneRefusal,
+    ::testing::Values(
+        BadScene{"UnknownKey", "\"coloring\": \"raw\"", "\"colour\": \"raw\"", "/colour", "allowed keys here"},
+        BadScene{"UnknownNestedKey", "\"opacity\": 1.0", "\"opacity\": 1.0, \"density\": 2", "/fog/density", "allowed keys"},
+        BadScene{"WrongType", "\"sigma\": 1.0", "\"sigma\": \"thick\"", "/fog/sigma", "[0.01, 100]"},
+        BadScene{"WrongVectorLength", "\"origin\": [-0.310, -0.252, 0]", "\"origin\": [-0.310, -0.252]", "/laser/origin",
+                 "array of 3 numbers"},
+        // JSON cannot spell inf or NaN; an overflowing literal is the non-finite case (the parser
+        // reports the token, not a JSON path).
+        BadScene{"NonFiniteNumber", "\"s0\": 1.0", "\"s0\": 1e999", "'1e999'", "must be a finite double"},
+        BadScene{"ZeroDirection", "\"direction\": [0, 0, 1]", "\"direction\": [0, 0, 0]", "/laser/direction", "zero vector"},
+        BadScene{"UpParallelToView", "\"up\": [0, -0.526, -0.851]", "\"up\": [0, -1.702, -1.052]", "/camera/up", "parallel"},
+        BadScene{"SizeOutOfRange", "\"size\": 2.0", "\"size\": -1", "/particles/0/size", "[0.0001, 10000]"},
+        BadScene{"ResolutionOutOfRange", "\"width\": 32", "\"width\": 0", "/camera/width", "[1, 8192]"},
+        BadScene{"DensityOutOfRange", "\"sigma\": 1.0", "\"sigma\": 500", "/fog/sigma", "[0.01, 100]"},
+        BadScene{"NoParticles", "[{\"center\": [0, 0, 0], \"size\": 2.0}]", "[]", "/particles", "1 to 100000"},
+        BadScene{"BadColoring", "\"coloring\": \"raw\"", "\"coloring\": \"fancy\"", "/coloring", "\"realistic\""},
+        BadScene{"BadFolarSetting", "\"coloring\": \"raw\"", "\"folar\": {\"midpoint\": \"centre\"}", "/folar/midpoint",
+                 "\"exact\""},
+        BadScene{"MissingRequiredKey", "\"sigma\": 1.0, ", "", "/fog/sigma", "required"},
+        BadScene{"NotJson", "\"coloring\": \"raw\"", "\"coloring\": raw", "bad.json", "not valid JSON"}),
+    [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace folar
