@@ -379,3 +379,30 @@ TEST(Coloring, OverBlendingIsPremultiplied) {
 
 }  // namespace
 }  // namespace folar
+
+namespace folar {
+namespace {
+
+// SPEC 4 step 5: with midpoint = exact, M = C + v is the chord's midpoint, so M +- r d are on the
+// spheroid's surface (alpha = 0: r_n = h); the fragment (the thesis's M) is not, in general.
+TEST(Midpoint, ExactMidpointCentresTheChordTheFragmentDoesNot) {
+  const RaymapSampler sampler(tables().smooth);
+  test::Random rng(8);
+  int fragmentOff = 0, checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3f eye = rng.direction() * 1.73f, fragment = rng.vec3(-0.7f, 0.7f);
+    const RayOffset<float> ray = rayOffset(eye, fragment, Vec3f{0, 0, 0});
+    if (dot(ray.v, ray.v) > 0.8f) continue;
+    const float r = sampleFacets(sampler, ray, 1.0f).r;
+    const Vec3f m = ray.v;  // C + v with C = 0
+    EXPECT_NEAR(length(m + ray.d * r), 1.0f, 2e-3f);
+    EXPECT_NEAR(length(m - ray.d * r), 1.0f, 2e-3f);
+    fragmentOff += std::fabs(length(fragment + ray.d * r) - 1.0f) > 0.05f;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(fragmentOff, checked / 2);
+}
+
+}  // namespace
+}  // namespace folar
