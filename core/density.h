@@ -29,7 +29,10 @@ template <class F> inline F texture(const FogParams& fog, const Vec3T<F>& v) {
   return cg::clamp(F(fog.alpha) * fbm(p) + F(1), F(0), F(2));
 }
 
+// Outside the unit sphere Distrib is +0 and Texture is finite and >= 0, so the product is +0:
+// the fBm is skipped there (for lanes, when no lane is inside), with the same bits.
 template <class F> inline F density(const FogParams& fog, const Vec3T<F>& v) {
+  if (!anyOf(dot(v, v) < F(1))) return F(0);
   return texture(fog, v) * distrib(fog, v);
 }
 

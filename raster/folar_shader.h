@@ -79,6 +79,8 @@ template <class F> RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& ra
   const auto weights = facetWeights(ray.w, slots);
   F tau(0), r(0), sum(0);
   for (int s = 0; s < kSlotCount; ++s) {
+    // A slot weighing 0 in every lane (always the null slot) adds exactly +0: skip its fetches.
+    if (!anyOf(weights[s] > F(0))) continue;
     const I group = maxInt(slots[s], I(0));  // a null slot has weight 0; read any texture
     const GroupCoords<F> c = groupCoords(ray.w, ray.v, radius, group);
     const RaymapSampler::Sample<F> texel = raymap.sample<F>(group, c.a, c.b);

@@ -1,0 +1,177 @@
+// FOLAR fragment stages and whole frames. Items are fragments: items_per_second is fragments/s,
+// time_per_item the time of one fragment (SI prefix: 120n = 120 ns).
+//   build/benchmarks/folar_raster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The tables are the thesis defaults, built into (or reused from) build/lut-cache.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "coloring.h"
+#include "folar_shader.h"
+#include "lut_sampling.h"
+#include "parallel.h"
+#include "pipeline.h"
+#include "scene.h"
+#include "tables.h"
+
+namespace folar {
+namespace {
+
+constexpr int kW = 8;
+using FL = FloatLanes<kW>;
+constexpr int kCount = 4096;
+
+struct World {
+  TableSet tables;
+  RaymapSampler raymap;
+  LsmSampler lsm;
+  IlsmSampler ilsm;
+  FolarScene scene;
+  std::vector<Vec3f> eyes, fragments;
+  static TableSet load() {
+    TableRequest r;
+    r.sigmas = {1.0};
+    r.threads = defaultThreadCount();
+    r.quiet = true;
+    std::ostringstream log;
+    return ensureTables(defaultCacheDir(), r, log);
+  }
+  World() : tables(load()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
+    scene.sigma = 1.0f;
+    scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+    scene.raymap = &raymap;
+    scene.lsm = &lsm;
+    scene.ilsm = &ilsm;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> u(-0.9f, 0.9f);
+    const Vec3f eye{0.0f, 1.472f, 0.910f};
+    for (int i = 0; i < kCount; ++i) {
+      eyes.push_back(eye);
+      fragments.push_back({u(rng), u(rng) * 0.5f, u(rng)});
+    }
+  }
+};
+const World& world() {
+  static const World w;
+  return w;
+}
+
+void setCounters(benchmark::State& state, int64_t perIteration) {
+  state.SetItemsProcessed(state.iterations() * perIteration);
+  state.counters["time_per_item"] =
+      benchmark::Counter(double(perIteration), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+Vec3T<FL> lanesOf(const std::vector<Vec3f>& v, int i) {
+  float x[kW], y[kW], z[kW];
+  for (int k = 0; k < kW; ++k) x[k] = v[i + k].x, y[k] = v[i + k].y, z[k] = v[i + k].z;
+  return {FL::load(x), FL::load(y), FL::load(z)};
+}
+
+// A stage over all fragments, scalar (Lanes = false) or 8 lanes; fn(eye, fragment) -> value.
+template <bool Lanes, class Fn> void runStage(benchmark::State& state, Fn fn) {
+  const World& w = world();
+  for (auto _ : state) {
+    if constexpr (Lanes) {
+      FL acc(0.0f);
+      for (int i = 0; i < kCount; i += kW) acc = acc + fn(lanesOf(w.eyes, i), lanesOf(w.fragments, i));
+      benchmark::DoNotOptimize(acc);
+    } else {
+      float acc = 0;
+      for (int i = 0; i < kCount; ++i) acc += fn(w.eyes[i], w.fragments[i]);
+      benchmark::DoNotOptimize(acc);
+    }
+  }
+  setCounters(state, kCount);
+}
+
+#define FOLAR_STAGE_BENCH(NAME, BODY)                                                  \
+  void BM_##NAME##_Scalar(benchmark::State& s) {                                      \
+    runStage<false>(s, [](const auto& eye, const auto& frag) { BODY });               \
+  }                                                                                   \
+  void BM_##NAME##_Lanes8(benchmark::State& s) {                                      \
+    runStage<true>(s, [](const auto& eye, const auto& frag) { BODY });                \
+  }                                                                                   \
+  BENCHMARK(BM_##NAME##_Scalar);                                                      \
+  BENCHMARK(BM_##NAME##_Lanes8);
+
+template <class V> using FOf = std::remove_cvref_t<decltype(std::declval<V>().x)>;
+
+FOLAR_STAGE_BENCH(Stage_FacetTracing, {
+  using F = FOf<decltype(eye)>;
+  return F(toFloat(traceFacet(rayOffset(eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0})).d)));
+})
+FOLAR_STAGE_BENCH(Stage_TableSampling, {
+  using F = FOf<decltype(eye)>;
+  return world().raymap.sample<F>(IntOf<F>(3), frag.x, frag.y).tau;
+})
+FOLAR_STAGE_BENCH(Stage_FacetInterpolation, {
+  using F = FOf<decltype(eye)>;
+  return sampleFacets(world().raymap, rayOffset(eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0})), F(1.0f)).tau;
+})
+FOLAR_STAGE_BENCH(Stage_LaserRange, {
+  using F = FOf<decltype(eye)>;
+  const auto ray = rayOffset(eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0}));
+  const LaserRay<F> lr = laserRay(world().scene.laser, frag, ray.d);
+  const RayRange<F> range = clipToHalfLine(chordRange(F(0.5f), length(eye - frag), F(INFINITY)), lr);
+  return laserDistance(lr) + nearestLitOffset(range, lr);
+})
+FOLAR_STAGE_BENCH(Stage_IntegratedTableSampling, {
+  using F = FOf<decltype(eye)>;
+  return world().ilsm.integrated(absLane(frag.x) + F(0.01f), frag.y);
+})
+FOLAR_STAGE_BENCH(Stage_Density, {
+  (void)eye;
+  return density(world().scene.fog, frag);
+})
+FOLAR_STAGE_BENCH(Stage_Coloring, {
+  using F = FOf<decltype(eye)>;
+  return realisticColor(RealisticParams{}, absLane(frag.x), absLane(frag.y) * F(100.0f)).a;
+})
+FOLAR_STAGE_BENCH(Fragment_Complete, {
+  using F = FOf<decltype(eye)>;
+  return folarFragment(world().scene, eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0}), F(1.0f), F(INFINITY)).L;
+})
+
+// The complete fragment against one density (fBm) evaluation, timed in the same run.
+void BM_Fragment_RatioToDensity(benchmark::State& state) {
+  const World& w = world();
+  double densitySeconds = 0, fragmentSeconds = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    float a = 0;
+    for (int i = 0; i < kCount; ++i) a += density(w.scene.fog, w.fragments[i]);
+    auto t1 = std::chrono::steady_clock::now();
+    float b = 0;
+    for (int i = 0; i < kCount; ++i) b += folarFragment(w.scene, w.eyes[i], w.fragments[i], Vec3f{0, 0, 0}, 1.0f, INFINITY).L;
+    auto t2 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(a + b);
+    densitySeconds += std::chrono::duration<double>(t1 - t0).count();
+    fragmentSeconds += std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.counters["fragment_over_density"] = fragmentSeconds / densitySeconds;
+}
+BENCHMARK(BM_Fragment_RatioToDensity);
+
+// Whole frames: scene A (one particle filling the view) and B (10 particles at one place).
+void BM_Frame(benchmark::State& state, const char* scenePath) {
+  const World& w = world();
+  Scene scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  scene.width = scene.height = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  RenderStats stats;
+  for (auto _ : state) benchmark::DoNotOptimize(renderFolar(scene, {&w.raymap, &w.lsm, &w.ilsm}, threads, &stats));
+  state.SetItemsProcessed(state.iterations() * stats.fragments);
+  state.counters["fragments"] = double(stats.fragments);
+}
+BENCHMARK_CAPTURE(BM_Frame, SceneA, "bench-a.json")
+    ->Args({512, 1})->Args({512, 2})->Args({1024, 1})->Args({1024, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, SceneB, "bench-b.json")->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace folar
+
+BENCHMARK_MAIN();
