@@ -76,7 +76,10 @@ class LsmSampler {
 class IlsmSampler {
  public:
   IlsmSampler(const IlsmTable& table, double sigma);
-  template <class F> F integrated(F x, F mu) const;
+  template <class F> F integrated(F x, F mu) const { return integratedAt(coordOfX(x), mu); }
+  // The x coordinate u = (ln x + 10)/20, for callers that read several mu at one x.
+  template <class F> static F coordOfX(F x) { return (logLane(x) + F(10.0f)) / F(20.0f); }
+  template <class F> F integratedAt(F ux, F mu) const;
 
  private:
   template <class F> F lnSlice(const float* slice, F ux, F uw) const;
@@ -114,10 +117,9 @@ template <class F> F IlsmSampler::lnSlice(const float* slice, F ux, F uw) const 
   return cg::lerp(near, far, w.f);
 }
 
-template <class F> F IlsmSampler::integrated(F x, F mu) const {
+template <class F> F IlsmSampler::integratedAt(F ux, F mu) const {
   const F x0(static_cast<float>(lut::axisX(0.0)));
   const F am = absLane(mu);
-  const F ux = (logLane(x) + F(10.0f)) / F(20.0f);
   const F ux0 = select(ux != ux, F(0), ux);  // x = NaN never reaches here; keep the fetch in range
   // lambda < X(0): L(X(0)) * lambda / X(0); w = 0 is the X(0) sample.
   const auto below = am < x0;

@@ -153,8 +153,9 @@ F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const La
   const F sigma(scene.sigma);
   const auto tiny = ray.s < F(kParallelSine);
   const F s = select(tiny, F(1), ray.s);
-  const F hi = scene.ilsm->integrated(x, ray.q + range.tMax * s);
-  const F lo = scene.ilsm->integrated(x, ray.q + range.tMin * s);
+  const F ux = IlsmSampler::coordOfX(x);
+  const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
+  const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
   const F general = (hi - lo) / s;
   const F limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
                   expLane(-sigma * absLane(ray.q));
@@ -187,6 +188,8 @@ FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Ve
   const F rBg = backgroundDistance - rCam;  // +inf without a background
   const LaserRay<F> laser = laserRay(scene.laser, m, ray.d);
   const RayRange<F> range = clipToHalfLine(chordRange(r, rCam, rBg), laser);
+  const auto empty = range.tMin > range.tMax;
+  if (!anyOf(!empty)) return {tau, F(0)};  // no lane sees the laser: L is exactly 0 below too
   const F x = laserDistance(laser);
   const F tIn = nearestLitOffset(range, laser);
   const Vec3T<F> nIn = m + ray.d * tIn;
@@ -194,7 +197,6 @@ FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Ve
   const F a = laserAttenuation(scene, range, laser);
   const F dens = density(scene.fog, (nIn - centre) / radius);
   const F L = q * a * tau * dens;
-  const auto empty = range.tMin > range.tMax;
   return {tau, select(empty, F(0), L)};
 }
 
