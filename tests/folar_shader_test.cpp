@@ -11,6 +11,7 @@
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
+#include "test_tables.h"
 #include "test_util.h"
 
 namespace folar {
@@ -21,23 +22,16 @@ Vec3f f3(const glm::dvec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
 // Tables at small resolutions, shared by the tests.
 struct Tables {
-  RaymapTable noisy, smooth;
-  LsmTable lsm;
-  IlsmTable ilsm;
-  Tables() {
+  test::TestTables noisyTables = test::buildTestTables(64, 32);
+  RaymapTable& noisy = noisyTables.raymap;
+  RaymapTable smooth = buildRaymap([] {
     RaymapParams p;
     p.resolution = 64;
-    noisy = buildRaymap(p, {2, nullptr});
     p.fog.alpha = 0;
-    smooth = buildRaymap(p, {2, nullptr});
-    LsmParams lp;
-    lp.resolution = 32;
-    lsm = buildLsm(lp, sigmaSamplesFor({1.0}, 32), {2, nullptr});
-    IlsmParams ip;
-    ip.resolution = 32;
-    ip.lsm = lp;
-    ilsm = buildIlsm(ip, sigmaSamplesFor({1.0}, 32), {2, nullptr});
-  }
+    return p;
+  }(), {2, nullptr});
+  LsmTable& lsm = noisyTables.lsm;
+  IlsmTable& ilsm = noisyTables.ilsm;
 };
 const Tables& tables() {
   static const Tables t;

@@ -12,6 +12,7 @@
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
+#include "test_tables.h"
 #include "test_util.h"
 
 namespace folar {
@@ -186,26 +187,9 @@ TEST(Clipping, NearPlaneWithTheEyeInsideOrBehindABillboard) {
 }
 
 // Tables at small resolutions for whole-frame tests.
-struct FrameFixture {
-  RaymapTable raymap;
-  LsmTable lsm;
-  IlsmTable ilsm;
-  FrameFixture() {
-    RaymapParams rp;
-    rp.resolution = 64;
-    raymap = buildRaymap(rp, {2, nullptr});
-    LsmParams lp;
-    lp.resolution = 64;
-    lsm = buildLsm(lp, sigmaSamplesFor({1.0}, 64), {2, nullptr});
-    IlsmParams ip;
-    ip.resolution = 64;
-    ip.lsm = lp;
-    ilsm = buildIlsm(ip, sigmaSamplesFor({1.0}, 64), {2, nullptr});
-  }
-};
-const FrameFixture& frame() {
-  static const FrameFixture f;
-  return f;
+const test::TestTables& frame() {
+  static const test::TestTables t = test::buildTestTables(64, 64);
+  return t;
 }
 
 ImageF render(const Scene& s, int threads, RenderStats* stats = nullptr) {
