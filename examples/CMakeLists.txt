@@ -1,4 +1,4 @@
 # build/folar: the command-line tool, a thin layer over the libraries.
 add_executable(folar folar.cpp)
-target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster CLI11::CLI11)
+target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11)
 set_target_properties(folar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

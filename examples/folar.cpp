@@ -14,6 +14,7 @@
 
 #include "density_image.h"
 #include "pipeline.h"
+#include "raymarch.h"
 #include "scene.h"
 #include "image_io.h"
 #include "lut.h"
@@ -161,6 +162,8 @@ struct RenderOptions {
   std::string out, png;
   std::string tablesDir = folar::defaultCacheDir();
   std::string coloring;  // empty: the scene's
+  std::string method = "folar";
+  double step = 0.01;
   int threads = 0;
 };
 
@@ -207,21 +210,34 @@ int runRender(const RenderOptions& o) {
   const folar::RaymapSampler raymap(set.raymap);
   const folar::LsmSampler lsm(set.lsm, scene.sigma);
   const folar::IlsmSampler ilsm(set.ilsm, scene.sigma);
-  folar::RenderStats stats;
+  int64_t work = 0;
+  const char* workName = "fragments";
   const auto start = std::chrono::steady_clock::now();
-  const folar::ImageF image = folar::renderFolar(scene, {&raymap, &lsm, &ilsm}, threads, &stats);
+  folar::ImageF image;
+  if (o.method == "raymarch") {
+    folar::RaymarchSettings settings;
+    settings.step = o.step;
+    folar::RaymarchStats stats;
+    image = folar::renderRaymarch(scene, lsm, settings, threads, &stats);
+    work = stats.samples;
+    workName = "density samples";
+  } else {
+    folar::RenderStats stats;
+    image = folar::renderFolar(scene, {&raymap, &lsm, &ilsm}, threads, &stats);
+    work = stats.fragments;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
   ensureParentFolder(o.out);
-  folar::writeExr(o.out, image, {{"folar.kind", "render"}, {"folar.scene", o.scene},
+  folar::writeExr(o.out, image, {{"folar.kind", "render"}, {"folar.method", o.method}, {"folar.scene", o.scene},
                                  {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"}});
   if (!o.png.empty()) {
     ensureParentFolder(o.png);
     folar::writePng(o.png, image.width, image.height, 3, previewPixels(image, realistic));
   }
-  std::printf("rendered %s: %dx%d, %lld fragments, %d thread(s), %.1f ms per frame (%s coloring)\n", o.scene.c_str(),
-              image.width, image.height, static_cast<long long>(stats.fragments), threads, seconds * 1e3,
-              realistic ? "realistic" : "raw");
+  std::printf("rendered %s with %s: %dx%d, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n",
+              o.scene.c_str(), o.method.c_str(), image.width, image.height, static_cast<long long>(work), workName,
+              threads, seconds * 1e3, realistic ? "realistic" : "raw");
   std::printf("  wrote %s%s%s\n", o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
   return 0;
 }
@@ -293,6 +309,10 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--threads", render.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   renderCmd->add_option("--coloring", render.coloring, "Override the scene's coloring")->check(CLI::IsMember({"raw", "realistic"}));
   renderCmd->add_option("--tables-dir", render.tablesDir, "Lookup-table cache folder")->capture_default_str();
+  renderCmd->add_option("--method", render.method, "Rendering method")
+      ->check(CLI::IsMember({"folar", "raymarch"}))
+      ->capture_default_str();
+  renderCmd->add_option("--step", render.step, "Ray-march step (world units)")->check(finiteIn(1e-4, 1))->capture_default_str();
 
   std::string infoPath;
   CLI::App* infoCmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");

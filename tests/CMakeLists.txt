@@ -42,3 +42,5 @@ folar_test(scene folar_raster)
 target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
                                               FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
 add_dependencies(scene_test folar)
+folar_precompute_test(baseline)
+target_link_libraries(baseline_test PRIVATE folar_baseline)

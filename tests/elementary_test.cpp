@@ -73,7 +73,8 @@ TEST(Elementary, Atan2WithinFourUlpOnRandomPairs) {
   Sweep s;
   for (int i = 0; i < 2000000; ++i) {
     const float scale = std::ldexp(1.0f, static_cast<int>(rng.bits() % 60) - 30);
-    const float y = rng.uniform(-1, 1) * scale, x = rng.uniform(-1, 1) * std::ldexp(1.0f, static_cast<int>(rng.bits() % 60) - 30);
+    const float y = rng.uniform(-1, 1) * scale, xm = rng.uniform(-1, 1);  // one draw per declarator
+    const float x = xm * std::ldexp(1.0f, static_cast<int>(rng.bits() % 60) - 30);
     const double e = test::ulpError(atan2Lane(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x)));
     if (e > s.maxUlp) s.maxUlp = e, s.worstInput = y / x;
     ++s.count;

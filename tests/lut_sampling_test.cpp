@@ -89,7 +89,8 @@ TEST(IlsmSampler, MatchesTheDoubleLookupAndTheLanes) {
     float xs[W], mus[W];
     for (int k = 0; k < W; ++k) {
       xs[k] = std::exp(rng.uniform(-10.0f, 2.0f));
-      mus[k] = (rng.unit() < 0.5f ? -1.0f : 1.0f) * std::exp(rng.uniform(-12.0f, 2.0f));
+      const float sign = rng.unit() < 0.5f ? -1.0f : 1.0f;  // drawn in a fixed order
+      mus[k] = sign * std::exp(rng.uniform(-12.0f, 2.0f));
     }
     const FL lanes = s.integrated(FL::load(xs), FL::load(mus));
     for (int k = 0; k < W; ++k) {

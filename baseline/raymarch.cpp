@@ -1,0 +1,129 @@
+#include "raymarch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "coloring.h"
+#include "density.h"
+#include "parallel.h"
+#include "pipeline.h"
+
+namespace folar {
+
+namespace {
+
+Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+struct SampleRange {
+  int64_t first, last;
+};
+
+// Sample indices whose position may lie inside some particle, merged and sorted. Conservative by
+// one step and a relative margin, so every sample outside them has density exactly 0.
+std::vector<SampleRange> occupiedSamples(const Scene& scene, const Vec3d& eye, const Vec3d& dir, double step,
+                                         int64_t lastSample) {
+  std::vector<SampleRange> ranges;
+  for (const Particle& p : scene.particles) {
+    const Vec3d c = toD(p.center) - eye;
+    const double radius = 0.5 * p.size;
+    const double b = dot(c, dir), c2 = dot(c, c) - b * b;
+    const double r2 = radius * radius * (1 + 1e-6);
+    if (c2 >= r2) continue;
+    const double h = std::sqrt(r2 - c2);
+    const int64_t first = std::max<int64_t>(0, static_cast<int64_t>(std::floor((b - h) / step)) - 1);
+    const int64_t last = std::min(lastSample, static_cast<int64_t>(std::ceil((b + h) / step)) + 1);
+    if (first <= last) ranges.push_back({first, last});
+  }
+  std::sort(ranges.begin(), ranges.end(), [](const SampleRange& a, const SampleRange& b) { return a.first < b.first; });
+  std::vector<SampleRange> merged;
+  for (const SampleRange& r : ranges) {
+    if (!merged.empty() && r.first <= merged.back().last + 1)
+      merged.back().last = std::max(merged.back().last, r.last);
+    else
+      merged.push_back(r);
+  }
+  return merged;
+}
+
+}  // namespace
+
+MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye, const Vec3d& dir, double maxDistance,
+                     const RaymarchSettings& settings) {
+  const double step = settings.step;
+  const int64_t lastSample = static_cast<int64_t>(std::floor(maxDistance / step));
+  const std::vector<SampleRange> ranges =
+      settings.skipEmptySpace ? occupiedSamples(scene, eye, dir, step, lastSample)
+                              : std::vector<SampleRange>{{0, lastSample}};
+  const float sigma = static_cast<float>(scene.sigma), stepF = static_cast<float>(step);
+  float tau = 0.0f, L = 0.0f, sigmaPrev = 0.0f;
+  int64_t evaluated = 0;
+  for (const SampleRange& r : ranges) {
+    // Every skipped sample has density 0: it adds (0 + 0)/2 * step = +0 to tau and nothing to L.
+    for (int64_t i = r.first; i <= r.last; ++i) {
+      const double t = static_cast<double>(i) * step;
+      const Vec3f x{float(eye.x + dir.x * t), float(eye.y + dir.y * t), float(eye.z + dir.z * t)};
+      float sigmaI = 0.0f;
+      for (const Particle& p : scene.particles)
+        sigmaI += sigma * density(scene.fog, (x - p.center) / (0.5f * p.size));
+      tau += 0.5f * (sigmaPrev + sigmaI) * stepF;
+      const Vec3f inLaser = scene.laser.pointToLaser(x);
+      if (sigmaI > 0.0f && inLaser.z >= 0.0f) {
+        const float distance = std::sqrt(inLaser.x * inLaser.x + inLaser.y * inLaser.y);
+        L += sigmaI * lsm.radiance(distance) * expLane(-tau) * stepF;
+      }
+      sigmaPrev = sigmaI;
+    }
+    evaluated += r.last - r.first + 1;
+  }
+  return {tau, L, evaluated};
+}
+
+ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
+                      RaymarchStats* stats) {
+  const Projection proj = makeProjection(scene);
+  const int width = scene.width, height = scene.height;
+  const Vec3d eye = toD(scene.camera.position);
+  ImageF image(width, height, {"R", "G", "B", "A"});
+  const bool realistic = scene.coloring == ColoringMode::Realistic;
+  std::atomic<int64_t> samples{0};
+  parallelFor(height, 1, threads, [&](int64_t begin, int64_t end) {
+    int64_t local = 0;
+    for (int64_t py = begin; py < end; ++py)
+      for (int px = 0; px < width; ++px) {
+        const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
+        const Vec3d dir = normalize(toD(scene.camera.forward) + toD(scene.camera.right) * (nx * proj.aspect / proj.focal) +
+                                    toD(scene.camera.up) * (ny / proj.focal));
+        double maxDistance = settings.renderDistance;
+        bool hitsBackground = false;
+        if (scene.background) {
+          const double denom = dot(dir, scene.background->normal);
+          const double tb = denom != 0 ? dot(scene.background->point - eye, scene.background->normal) / denom : -1;
+          if (tb > 0) {
+            hitsBackground = true;
+            maxDistance = std::min(maxDistance, tb);
+          }
+        }
+        const MarchResult m = marchRay(scene, lsm, eye, dir, maxDistance, settings);
+        local += m.evaluated;
+        const int y = static_cast<int>(py);
+        if (realistic) {
+          const Rgba<float> bg = hitsBackground ? Rgba<float>{scene.background->color.x, scene.background->color.y,
+                                                              scene.background->color.z, 1.0f}
+                                                : Rgba<float>{0, 0, 0, 0};
+          const Rgba<float> c = blendOver(realisticColor(scene.realistic, m.tau, m.L), bg);
+          image.at(0, px, y) = c.r, image.at(1, px, y) = c.g, image.at(2, px, y) = c.b, image.at(3, px, y) = c.a;
+        } else {
+          image.at(0, px, y) = m.tau;
+          image.at(1, px, y) = m.L;
+          image.at(2, px, y) = logLane(m.L);
+          image.at(3, px, y) = 1.0f;
+        }
+      }
+    samples += local;
+  });
+  if (stats) stats->samples = samples.load();
+  return image;
+}
+
+}  // namespace folar

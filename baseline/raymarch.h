@@ -1,0 +1,42 @@
+// The thesis's ray-casting baseline (SPEC section 5, thesis 3.5).
+//
+// Per pixel: samples at t_i = i * step along the ray from the eye, i = 0 .. floor(distance / step)
+// (render distance 5, or the opaque background if nearer), accumulated in order of i:
+// sigma_i = sum over particles of sigma * Density((x_i - C_j) / R_j);
+// tau_i = tau_{i-1} + (sigma_{i-1} + sigma_i) / 2 * step; T_i = exp(-tau_i);
+// L += sigma_i * L_sigma(x_i) * T_i * step, x_i = distance of the sample from the laser line, and
+// no in-scatter where laser-space z < 0 (the laser is a half-line). Density is core/'s, the same
+// code the FOLAR fragment stage calls.
+#pragma once
+
+#include "image_io.h"
+#include "lut_sampling.h"
+#include "scene.h"
+
+namespace folar {
+
+struct RaymarchSettings {
+  double step = 0.01;
+  double renderDistance = 5.0;
+  bool skipEmptySpace = true;  // same bits either way (tested); false marches every sample
+};
+
+// One ray's result.
+struct MarchResult {
+  float tau, L;
+  int64_t evaluated;  // samples whose density was evaluated
+};
+
+// Marches one ray (unit direction dir from eye) through the scene's particles.
+MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye, const Vec3d& dir,
+                     double maxDistance, const RaymarchSettings& settings);
+
+struct RaymarchStats {
+  int64_t samples = 0;  // density samples evaluated (all particles at one position count once)
+};
+
+// Renders the scene by ray marching: the same channels as renderFolar (raw or realistic).
+ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
+                      RaymarchStats* stats = nullptr);
+
+}  // namespace folar
