@@ -3,6 +3,7 @@
 add_library(folar_core
   density_image.cpp
   frames.cpp
+  image_compare.cpp
   icosahedron.cpp
   image_io.cpp
   lut.cpp

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "density_image.h"
+#include "image_compare.h"
 #include "pipeline.h"
 #include "raymarch.h"
 #include "scene.h"
@@ -242,6 +243,95 @@ int runRender(const RenderOptions& o) {
   return 0;
 }
 
+struct CompareOptions {
+  std::string a, b;
+  std::string channels;  // comma-separated; empty = all of A's
+  double fail = 1e-6, failPercent = 0, hardFail = INFINITY;
+  std::string diff, heatmap;
+};
+
+// Exit codes: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error.
+int runCompare(const CompareOptions& o) {
+  folar::ImageF a, b;
+  try {
+    a = folar::readExr(o.a);
+    b = folar::readExr(o.b);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
+    return 4;
+  }
+  std::vector<std::string> names;
+  if (o.channels.empty()) {
+    names = a.channelNames;
+  } else {
+    std::stringstream list(o.channels);
+    std::string item;
+    while (std::getline(list, item, ',')) names.push_back(item);
+  }
+  if (a.channelNames.size() != b.channelNames.size() && o.channels.empty()) {
+    std::fprintf(stderr, "folar compare: channel mismatch: %zu and %zu channels\n", a.channelNames.size(), b.channelNames.size());
+    return 3;
+  }
+  folar::Comparison cmp;
+  try {
+    cmp = folar::compareImages(a, b, names, o.fail);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "folar compare: %s\n", e.what());
+    return 3;
+  }
+  const double pixels = double(a.width) * a.height;
+  std::printf("%s vs %s: %dx%d\n", o.a.c_str(), o.b.c_str(), a.width, a.height);
+  bool hard = cmp.nonFinite > 0, over = false, tooMany = false;
+  for (const auto& c : cmp.channels) {
+    std::printf("  %-3s SSE %s (over %lld px)  RMSE %.6g  PSNR %.2f dB  mean abs %.6g  max abs %.6g at (%d, %d)  "
+                "mean rel %.6g  SSIM %.5f  over %g: %lld (%.3f%%)\n",
+                c.name.c_str(), c.sse.defined ? std::to_string(c.sse.value).c_str() : "undefined (constant channel)",
+                static_cast<long long>(c.sse.count), c.rmse, c.psnr, c.meanAbs, c.maxAbs, c.maxX, c.maxY, c.meanRelative,
+                c.ssim, o.fail, static_cast<long long>(c.overThreshold), 100.0 * c.overThreshold / pixels);
+    hard |= c.maxAbs > o.hardFail;
+    over |= c.overThreshold > 0;
+    tooMany |= 100.0 * c.overThreshold / pixels > o.failPercent;
+  }
+  if (cmp.nonFinite) std::printf("  non-finite values: %lld (first: %s)\n", static_cast<long long>(cmp.nonFinite), cmp.firstNonFinite.c_str());
+  if (!o.diff.empty() || !o.heatmap.empty()) {
+    folar::ImageF diff(a.width, a.height, names);
+    std::vector<float> worst(size_t(a.width) * a.height, 0.0f);
+    float peak = 0;
+    for (size_t c = 0; c < names.size(); ++c) {
+      const auto& va = a.channels[std::find(a.channelNames.begin(), a.channelNames.end(), names[c]) - a.channelNames.begin()];
+      const auto& vb = b.channels[std::find(b.channelNames.begin(), b.channelNames.end(), names[c]) - b.channelNames.begin()];
+      for (size_t i = 0; i < worst.size(); ++i) {
+        const float d = std::isfinite(va[i]) && std::isfinite(vb[i]) ? std::fabs(va[i] - vb[i]) : (va[i] == vb[i] ? 0.0f : INFINITY);
+        diff.channels[c][i] = d;
+        if (std::isfinite(d)) worst[i] = std::max(worst[i], d), peak = std::max(peak, d);
+      }
+    }
+    if (!o.diff.empty()) folar::writeExr(o.diff, diff, {{"folar.kind", "compare-diff"}});
+    if (!o.heatmap.empty()) {
+      // Heat map of the largest absolute difference over the channels, scaled to its maximum:
+      // black -> red -> yellow -> white.
+      std::vector<unsigned char> rgb(3 * worst.size());
+      for (size_t i = 0; i < worst.size(); ++i) {
+        const double t = peak > 0 ? worst[i] / peak : 0;
+        rgb[3 * i] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t, 0.0, 1.0)));
+        rgb[3 * i + 1] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t - 1, 0.0, 1.0)));
+        rgb[3 * i + 2] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t - 2, 0.0, 1.0)));
+      }
+      folar::writePng(o.heatmap, a.width, a.height, 3, rgb);
+    }
+  }
+  if (hard || tooMany) {
+    std::printf("FAILURE\n");
+    return 2;
+  }
+  if (over) {
+    std::printf("WARNING\n");
+    return 1;
+  }
+  std::printf("PASS\n");
+  return 0;
+}
+
 int runLutInfo(const std::string& path) {
   folar::Attributes attrs;
   const folar::ImageF img = folar::readExr(path, &attrs);
@@ -314,6 +404,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   renderCmd->add_option("--step", render.step, "Ray-march step (world units)")->check(finiteIn(1e-4, 1))->capture_default_str();
 
+  CompareOptions cmpOpt;
+  CLI::App* compareCmd = app.add_subcommand("compare", "Compare two OpenEXR images (exit 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error)");
+  compareCmd->add_option("A", cmpOpt.a, "Reference image")->required();
+  compareCmd->add_option("B", cmpOpt.b, "Image to compare")->required();
+  compareCmd->add_option("--channels", cmpOpt.channels, "Comma-separated channels (default: all)");
+  compareCmd->add_option("--fail", cmpOpt.fail, "Absolute difference that counts a pixel as differing")->check(finiteIn(0, 1e30))->capture_default_str();
+  compareCmd->add_option("--failpercent", cmpOpt.failPercent, "Percent of differing pixels allowed before failure")->check(finiteIn(0, 100))->capture_default_str();
+  compareCmd->add_option("--hardfail", cmpOpt.hardFail, "Any difference above this fails")->check(CLI::PositiveNumber);
+  compareCmd->add_option("--diff", cmpOpt.diff, "Write |A - B| per channel as OpenEXR");
+  compareCmd->add_option("--heatmap", cmpOpt.heatmap, "Write a PNG heat map of the largest difference");
+
   std::string infoPath;
   CLI::App* infoCmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");
   infoCmd->add_option("FILE", infoPath, "An OpenEXR table file")->required();
@@ -328,6 +429,7 @@ int main(int argc, char** argv) {
     if (*preCmd) return runPrecompute(pre);
     if (*infoCmd) return runLutInfo(infoPath);
     if (*renderCmd) return runRender(render);
+    if (*compareCmd) return runCompare(cmpOpt);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "folar: error: %s\n", e.what());
     return 1;

@@ -44,3 +44,6 @@ target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
 add_dependencies(scene_test folar)
 folar_precompute_test(baseline)
 target_link_libraries(baseline_test PRIVATE folar_baseline)
+folar_test(image_compare)
+target_compile_definitions(image_compare_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
+add_dependencies(image_compare_test folar)
