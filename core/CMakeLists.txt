@@ -6,6 +6,7 @@ add_library(folar_core
   image_compare.cpp
   icosahedron.cpp
   image_io.cpp
+  image_preview.cpp
   lut.cpp
   lut_sampling.cpp
   noise.cpp

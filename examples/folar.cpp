@@ -14,8 +14,10 @@
 
 #include "density_image.h"
 #include "image_compare.h"
+#include "image_preview.h"
 #include "pipeline.h"
 #include "raymarch.h"
+#include "study.h"
 #include "scene.h"
 #include "image_io.h"
 #include "lut.h"
@@ -168,32 +170,6 @@ struct RenderOptions {
   int threads = 0;
 };
 
-// PNG preview. Raw: R = tau / max tau, G = L / max L (linear), B = ln L mapped from its finite
-// [min, max] to [0, 1] (0 where L = 0). Realistic: RGB clamped to [0, 1], encoded with gamma 1/2.2.
-std::vector<unsigned char> previewPixels(const folar::ImageF& img, bool realistic) {
-  const size_t n = size_t(img.width) * img.height;
-  std::vector<unsigned char> rgb(3 * n);
-  auto to8 = [](double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
-  if (realistic) {
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to8(std::pow(std::max(0.0f, img.channels[c][i]), 1.0 / 2.2));
-    return rgb;
-  }
-  double maxTau = 0, maxL = 0, minLn = INFINITY, maxLn = -INFINITY;
-  for (size_t i = 0; i < n; ++i) {
-    maxTau = std::max(maxTau, double(img.channels[0][i]));
-    maxL = std::max(maxL, double(img.channels[1][i]));
-    if (std::isfinite(img.channels[2][i])) minLn = std::min(minLn, double(img.channels[2][i])), maxLn = std::max(maxLn, double(img.channels[2][i]));
-  }
-  for (size_t i = 0; i < n; ++i) {
-    rgb[3 * i] = to8(maxTau > 0 ? img.channels[0][i] / maxTau : 0);
-    rgb[3 * i + 1] = to8(maxL > 0 ? img.channels[1][i] / maxL : 0);
-    const double ln = img.channels[2][i];
-    rgb[3 * i + 2] = to8(std::isfinite(ln) && maxLn > minLn ? (ln - minLn) / (maxLn - minLn) : 0);
-  }
-  return rgb;
-}
-
 int runRender(const RenderOptions& o) {
   folar::Scene scene = folar::loadScene(o.scene);
   if (o.coloring == "raw") scene.coloring = folar::ColoringMode::Raw;
@@ -234,7 +210,7 @@ int runRender(const RenderOptions& o) {
                                  {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"}});
   if (!o.png.empty()) {
     ensureParentFolder(o.png);
-    folar::writePng(o.png, image.width, image.height, 3, previewPixels(image, realistic));
+    folar::writePng(o.png, image.width, image.height, 3, folar::previewRgb(image, realistic));
   }
   std::printf("rendered %s with %s: %dx%d, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n",
               o.scene.c_str(), o.method.c_str(), image.width, image.height, static_cast<long long>(work), workName,
@@ -294,31 +270,10 @@ int runCompare(const CompareOptions& o) {
   }
   if (cmp.nonFinite) std::printf("  non-finite values: %lld (first: %s)\n", static_cast<long long>(cmp.nonFinite), cmp.firstNonFinite.c_str());
   if (!o.diff.empty() || !o.heatmap.empty()) {
-    folar::ImageF diff(a.width, a.height, names);
-    std::vector<float> worst(size_t(a.width) * a.height, 0.0f);
-    float peak = 0;
-    for (size_t c = 0; c < names.size(); ++c) {
-      const auto& va = a.channels[std::find(a.channelNames.begin(), a.channelNames.end(), names[c]) - a.channelNames.begin()];
-      const auto& vb = b.channels[std::find(b.channelNames.begin(), b.channelNames.end(), names[c]) - b.channelNames.begin()];
-      for (size_t i = 0; i < worst.size(); ++i) {
-        const float d = std::isfinite(va[i]) && std::isfinite(vb[i]) ? std::fabs(va[i] - vb[i]) : (va[i] == vb[i] ? 0.0f : INFINITY);
-        diff.channels[c][i] = d;
-        if (std::isfinite(d)) worst[i] = std::max(worst[i], d), peak = std::max(peak, d);
-      }
-    }
+    folar::ImageF diff;
+    const std::vector<unsigned char> heat = folar::differenceHeatmap(a, b, names, &diff);
     if (!o.diff.empty()) folar::writeExr(o.diff, diff, {{"folar.kind", "compare-diff"}});
-    if (!o.heatmap.empty()) {
-      // Heat map of the largest absolute difference over the channels, scaled to its maximum:
-      // black -> red -> yellow -> white.
-      std::vector<unsigned char> rgb(3 * worst.size());
-      for (size_t i = 0; i < worst.size(); ++i) {
-        const double t = peak > 0 ? worst[i] / peak : 0;
-        rgb[3 * i] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t, 0.0, 1.0)));
-        rgb[3 * i + 1] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t - 1, 0.0, 1.0)));
-        rgb[3 * i + 2] = static_cast<unsigned char>(std::lround(255 * std::clamp(3 * t - 2, 0.0, 1.0)));
-      }
-      folar::writePng(o.heatmap, a.width, a.height, 3, rgb);
-    }
+    if (!o.heatmap.empty()) folar::writePng(o.heatmap, a.width, a.height, 3, heat);
   }
   if (hard || tooMany) {
     std::printf("FAILURE\n");
@@ -415,6 +370,24 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--diff", cmpOpt.diff, "Write |A - B| per channel as OpenEXR");
   compareCmd->add_option("--heatmap", cmpOpt.heatmap, "Write a PNG heat map of the largest difference");
 
+  folar::StudyOptions study;
+  study.out = "build/out/reproduce";
+  study.scenesDir = "examples/scenes";
+  study.tablesDir = folar::defaultCacheDir();
+  int studyThreads = 0;
+  CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
+  reproduceCmd->add_option("--out", study.out, "Report folder")->capture_default_str();
+  reproduceCmd->add_option("--scenes", study.scenesDir, "Folder of the thesis's scene files")->capture_default_str();
+  reproduceCmd->add_option("--tables-dir", study.tablesDir, "Lookup-table cache folder")->capture_default_str();
+  reproduceCmd->add_option("--size", study.size, "Render width and height")->check(CLI::Range(8, 4096))->capture_default_str();
+  reproduceCmd->add_option("--budget", study.budgetSeconds, "Seconds for the timing sweeps")->check(finiteIn(0, 36000))->capture_default_str();
+  reproduceCmd->add_option("--converged-step", study.convergedStep, "Step of the converged ray-march")->check(finiteIn(1e-4, 0.01))->capture_default_str();
+  reproduceCmd->add_flag("--full", study.full, "The thesis's sizes (512^2 renders, sweeps to 3000^2)");
+  reproduceCmd->add_option("--raymap-res", study.tables.raymap, "Ray-mapped texture resolution")->check(CLI::Range(4, 4096))->capture_default_str();
+  reproduceCmd->add_option("--lsm-res", study.tables.lsm, "LSM resolution")->check(CLI::Range(4, 2048))->capture_default_str();
+  reproduceCmd->add_option("--ilsm-res", study.tables.ilsm, "ILSM resolution")->check(CLI::Range(4, 512))->capture_default_str();
+  reproduceCmd->add_option("--threads", studyThreads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
+
   std::string infoPath;
   CLI::App* infoCmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");
   infoCmd->add_option("FILE", infoPath, "An OpenEXR table file")->required();
@@ -430,6 +403,11 @@ int main(int argc, char** argv) {
     if (*infoCmd) return runLutInfo(infoPath);
     if (*renderCmd) return runRender(render);
     if (*compareCmd) return runCompare(cmpOpt);
+    if (*reproduceCmd) {
+      study.threads = studyThreads == 0 ? folar::defaultThreadCount() : studyThreads;
+      folar::runStudy(study, std::cout);
+      return 0;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "folar: error: %s\n", e.what());
     return 1;

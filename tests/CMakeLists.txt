@@ -17,7 +17,8 @@ folar_test(frames)
 folar_test(parallel)
 folar_test(image_io OpenEXR::OpenEXR)
 folar_test(cli folar_precompute)
-target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
+target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
+                                            FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
 add_dependencies(cli_test folar)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).

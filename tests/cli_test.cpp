@@ -8,6 +8,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -107,6 +109,38 @@ TEST(Cli, PrecomputeRefusesBadValuesWithoutWritingTables) {
   const CommandResult missing = run("lut-info /nonexistent/table.exr");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("/nonexistent/table.exr"), std::string::npos) << missing.output;
+}
+
+// A tiny reproduce run writes every file of the report, and the report links only files that exist.
+TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
+  const fs::path dir = freshDir("reproduce");
+  const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
+                              " --scenes " + FOLAR_SCENES_DIR + " --size 12 --budget 1 --raymap-res 16 --lsm-res 12" +
+                              " --ilsm-res 12 --converged-step 0.005 --threads 2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* f : {"report.md", "sse.csv", "timing.csv"}) EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
+  int scenes = 0;
+  for (const auto& e : fs::directory_iterator(FOLAR_SCENES_DIR)) {
+    const std::string name = e.path().stem().string();
+    if (name.rfind("group", 0) != 0) continue;
+    ++scenes;
+    for (const char* suffix : {"-folar.exr", "-raymarch.exr", "-folar.png", "-raymarch.png", "-heat.png"})
+      EXPECT_TRUE(fs::exists(dir / "report" / "images" / (name + suffix))) << name << suffix;
+  }
+  EXPECT_EQ(scenes, 19);
+  std::ifstream in(dir / "report" / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("| group1-sigma1 | FOLAR vs converged |"), std::string::npos);
+  EXPECT_NE(report.find("| FOLAR | A |"), std::string::npos);
+  for (size_t at = report.find("](images/"); at != std::string::npos; at = report.find("](images/", at + 1)) {
+    const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
+    EXPECT_TRUE(fs::exists(dir / "report" / link)) << link;
+  }
+  std::ifstream csv(dir / "report" / "sse.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "scene,pair,channel,sse,pixels");
+  fs::remove_all(dir);
 }
 
 TEST(Cli, NoSubcommandIsAnError) {

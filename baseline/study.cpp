@@ -1,0 +1,205 @@
+#include "study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "image_compare.h"
+#include "image_preview.h"
+#include "lut_sampling.h"
+#include "pipeline.h"
+#include "raymarch.h"
+#include "tables.h"
+
+namespace folar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string fmt(double v, const char* format = "%.4f") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// Writes a text file atomically.
+void writeText(const std::string& path, const std::string& text) {
+  writeAtomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  });
+}
+
+struct Samplers {
+  const RaymapSampler* raymap;
+  std::map<double, LsmSampler> lsm;
+  std::map<double, IlsmSampler> ilsm;
+};
+
+ImageF renderWith(const Scene& scene, const Samplers& s, const std::string& method, double step, int threads) {
+  if (method == "folar")
+    return renderFolar(scene, {s.raymap, &s.lsm.at(scene.sigma), &s.ilsm.at(scene.sigma)}, threads);
+  RaymarchSettings settings;
+  settings.step = step;
+  return renderRaymarch(scene, s.lsm.at(scene.sigma), settings, threads);
+}
+
+// The thesis's figures (SPEC section 6) for the report, frame times in ms.
+const std::map<std::pair<std::string, int>, double> kThesisMs = {
+    {{"FOLAR A", 1000}, 5.75}, {{"FOLAR A", 2000}, 5.75}, {{"FOLAR A", 3000}, 5.75}, {{"FOLAR B", 1000}, 6.5},
+    {{"FOLAR B", 1200}, 8.3},  {{"FOLAR B", 3000}, 44},   {{"ray-march A", 500}, 65}, {{"ray-march A", 1000}, 256},
+    {{"ray-march A", 2000}, 1590}, {{"ray-march B", 50}, 160}, {{"ray-march B", 300}, 2200}};
+
+}  // namespace
+
+void runStudy(const StudyOptions& o, std::ostream& log) {
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(fs::path(o.out) / "images");
+  const int size = o.full ? 512 : o.size;
+
+  // The thesis's scenes, groups 1-5.
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const auto& e : fs::directory_iterator(o.scenesDir)) {
+    const std::string name = e.path().stem().string();
+    if (e.path().extension() == ".json" && name.rfind("group", 0) == 0) scenes.emplace_back(name, loadScene(e.path().string()));
+  }
+  std::sort(scenes.begin(), scenes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (scenes.empty()) throw std::runtime_error(o.scenesDir + ": no group*.json scenes");
+  std::set<double> sigmas;
+  for (auto& [name, s] : scenes) {
+    s.width = s.height = size;
+    sigmas.insert(s.sigma);
+  }
+  Scene benchA = loadScene(o.scenesDir + "/bench-a.json"), benchB = loadScene(o.scenesDir + "/bench-b.json");
+  sigmas.insert(benchA.sigma);
+
+  // Tables for every density used.
+  TableRequest request;
+  request.raymap.fog = scenes.front().second.fog;
+  request.raymap.resolution = o.tables.raymap;
+  request.lsm.resolution = o.tables.lsm;
+  request.ilsm.resolution = o.tables.ilsm;
+  request.sigmas.assign(sigmas.begin(), sigmas.end());
+  request.threads = o.threads;
+  request.quiet = true;
+  const TableSet tables = ensureTables(o.tablesDir, request, log);
+  const RaymapSampler raymap(tables.raymap);
+  Samplers samplers{&raymap, {}, {}};
+  for (double s : sigmas) {
+    samplers.lsm.emplace(s, LsmSampler(tables.lsm, s));
+    samplers.ilsm.emplace(s, IlsmSampler(tables.ilsm, s));
+  }
+
+  // Renders and SSE.
+  std::ostringstream sseCsv, images, sseTable;
+  sseCsv << "scene,pair,channel,sse,pixels\n";
+  sseTable << "| scene | pair | SSE tau (R) | SSE L (G) | SSE ln L (B) (pixels) |\n| --- | --- | ---: | ---: | --- |\n";
+  images << "| scene | FOLAR | ray-march (step 0.01) | difference (heat map, R G B) |\n| --- | --- | --- | --- |\n";
+  for (const auto& [name, scene] : scenes) {
+    const bool raw = scene.coloring == ColoringMode::Raw;
+    const ImageF folar = renderWith(scene, samplers, "folar", 0, o.threads);
+    const ImageF march = renderWith(scene, samplers, "raymarch", 0.01, o.threads);
+    const std::string base = (fs::path(o.out) / "images" / name).string();
+    writeExr(base + "-folar.exr", folar);
+    writeExr(base + "-raymarch.exr", march);
+    writePng(base + "-folar.png", size, size, 3, previewRgb(folar, !raw));
+    writePng(base + "-raymarch.png", size, size, 3, previewRgb(march, !raw));
+    writePng(base + "-heat.png", size, size, 3, differenceHeatmap(march, folar, {"R", "G", "B"}));
+    images << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name << "-raymarch.png) | ![](images/"
+           << name << "-heat.png) |\n";
+    log << "rendered " << name << " (" << fmt(seconds(start), "%.1f") << " s)\n";
+    // SSE for groups 1-3 (raw), against step 0.01 and a converged march.
+    if (!raw || name.rfind("group4", 0) == 0) continue;
+    const ImageF converged = renderWith(scene, samplers, "raymarch", o.convergedStep, o.threads);
+    writeExr(base + "-converged.exr", converged);
+    const std::pair<const char*, std::pair<const ImageF*, const ImageF*>> pairs[] = {
+        {"FOLAR vs step 0.01", {&march, &folar}},
+        {"FOLAR vs converged", {&converged, &folar}},
+        {"step 0.01 vs converged", {&converged, &march}}};
+    for (const auto& [label, imgs] : pairs) {
+      const Comparison c = compareImages(*imgs.first, *imgs.second, {"R", "G", "B"}, 1e30);
+      sseTable << "| " << name << " | " << label;
+      for (const auto& ch : c.channels) {
+        const std::string value = ch.sse.defined ? fmt(ch.sse.value) : "undefined";
+        sseTable << " | " << value << (ch.name == "B" ? " (" + std::to_string(ch.sse.count) + ")" : "");
+        sseCsv << name << "," << label << "," << ch.name << "," << value << "," << ch.sse.count << "\n";
+      }
+      sseTable << " |\n";
+    }
+  }
+
+  // Timing sweeps within the budget: each size's time predicts the next (time ~ pixels).
+  std::ostringstream timingCsv, timingTable;
+  timingCsv << "method,scene,size,ms,fragments_or_samples\n";
+  timingTable << "| method | scene | size | ms per frame | thesis ms | ray-march / FOLAR |\n| --- | --- | ---: | ---: | ---: | ---: |\n";
+  const auto sweepStart = std::chrono::steady_clock::now();
+  const std::vector<int> folarSizes = o.full ? std::vector<int>{500, 1000, 1200, 2000, 3000} : std::vector<int>{64, 128, 256, 512, 1000};
+  const std::vector<int> marchSizes = o.full ? std::vector<int>{50, 300, 500, 1000} : std::vector<int>{32, 50, 64, 128};
+  std::map<std::pair<std::string, int>, double> folarMs;
+  for (const char* method : {"folar", "raymarch"})
+    for (const auto* bench : {&benchA, &benchB}) {
+      const std::string sceneName = bench == &benchA ? "A" : "B";
+      double lastMs = 0;
+      int lastSize = 0;
+      for (int s : (std::string(method) == "folar" ? folarSizes : marchSizes)) {
+        const double predicted = lastSize ? lastMs * (double(s) * s) / (double(lastSize) * lastSize) / 1e3 : 0;
+        if (seconds(sweepStart) + predicted > o.budgetSeconds) break;
+        Scene sc = *bench;
+        sc.width = sc.height = s;
+        renderWith(sc, samplers, method, 0.01, o.threads);  // warm up caches
+        const auto t0 = std::chrono::steady_clock::now();
+        renderWith(sc, samplers, method, 0.01, o.threads);
+        const double ms = seconds(t0) * 1e3;
+        lastMs = ms, lastSize = s;
+        const std::string label = std::string(method) == "folar" ? "FOLAR" : "ray-march";
+        if (label == "FOLAR") folarMs[{sceneName, s}] = ms;
+        const auto thesis = kThesisMs.find({label + " " + sceneName, s});
+        std::string ratio = "";
+        if (label == "ray-march" && folarMs.count({sceneName, s})) ratio = fmt(ms / folarMs[{sceneName, s}], "%.1f");
+        timingTable << "| " << label << " | " << sceneName << " | " << s << " | " << fmt(ms, "%.1f") << " | "
+                    << (thesis != kThesisMs.end() ? fmt(thesis->second, "%.1f") : "") << " | " << ratio << " |\n";
+        timingCsv << label << "," << sceneName << "," << s << "," << fmt(ms, "%.3f") << "\n";
+      }
+    }
+
+  std::ostringstream report;
+  report << "# FOLAR against the ray-march: the thesis's study\n\n"
+         << "Made by `folar reproduce` in " << fmt(seconds(start), "%.0f") << " s with " << o.threads
+         << " thread(s). Renders " << size << " x " << size << " of the thesis's groups 1-5 (SPEC section 6); "
+         << "tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm << "^2, ILSM " << o.tables.ilsm
+         << "^3; converged reference: ray-march step " << o.convergedStep << ". Numbers are also in `sse.csv` and "
+         << "`timing.csv`; images (OpenEXR and PNG previews) in `images/`.\n\n"
+         << "## Normalised SSE (SPEC section 6)\n\n0 = identical up to a positive affine map, 2 = uncorrelated, 4 = "
+         << "inverted. ln L is compared where both images have L > 0 (pixel count in brackets). The step-0.01 "
+         << "march does not resolve the beam core (SPEC section 5), so the converged comparison is the fairer one. "
+         << "SPEC's independent figures at 64^2: FOLAR vs step 0.01, tau 0.011 / 0.015 / 0.020 and L 0.66 / 0.58 / "
+         << "0.08 for groups 1 / 2 / 3; step 0.01 vs 0.001, L 0.25 / 0.35.\n\n"
+         << sseTable.str() << "\n## Images\n\nPreviews: raw R = tau / max, G = L / max, B = ln L over its range; "
+         << "realistic RGB with gamma 1/2.2. Heat map: largest |ray-march - FOLAR| over R, G, B, scaled to its "
+         << "maximum (black, red, yellow, white).\n\n"
+         << images.str() << "\n## Frame times\n\nScene A: one particle filling the view; B: ten particles at one place "
+         << "(10 fragments per pixel). Wall time of one frame after a warm-up frame, within a budget of "
+         << fmt(o.budgetSeconds, "%.0f") << " s; the thesis's times are a Radeon RX 580 in Unity, ours a 2-core CPU: "
+         << "compare the ratios, not the times.\n\n"
+         << timingTable.str()
+         << "\n## Not in this report yet\n\nThe speed-against-accuracy chart, the failure map over view directions and "
+         << "the head-motion experiment are still to come.\n";
+  writeText((fs::path(o.out) / "report.md").string(), report.str());
+  writeText((fs::path(o.out) / "sse.csv").string(), sseCsv.str());
+  writeText((fs::path(o.out) / "timing.csv").string(), timingCsv.str());
+  log << "wrote " << (fs::path(o.out) / "report.md").string() << " in " << fmt(seconds(start), "%.1f") << " s\n";
+}
+
+}  // namespace folar

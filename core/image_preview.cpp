@@ -1,0 +1,78 @@
+#include "image_preview.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace folar {
+
+namespace {
+
+unsigned char to8(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+
+const std::vector<float>& channelNamed(const ImageF& img, const std::string& name) {
+  for (size_t c = 0; c < img.channelNames.size(); ++c)
+    if (img.channelNames[c] == name) return img.channels[c];
+  throw std::invalid_argument("channel '" + name + "' is missing");
+}
+
+}  // namespace
+
+std::vector<unsigned char> previewRgb(const ImageF& img, bool realistic) {
+  const size_t n = size_t(img.width) * img.height;
+  const std::vector<float>&r = channelNamed(img, "R"), &g = channelNamed(img, "G"), &b = channelNamed(img, "B");
+  std::vector<unsigned char> rgb(3 * n);
+  if (realistic) {
+    for (size_t i = 0; i < n; ++i) {
+      rgb[3 * i] = to8(std::pow(std::max(0.0f, r[i]), 1.0 / 2.2));
+      rgb[3 * i + 1] = to8(std::pow(std::max(0.0f, g[i]), 1.0 / 2.2));
+      rgb[3 * i + 2] = to8(std::pow(std::max(0.0f, b[i]), 1.0 / 2.2));
+    }
+    return rgb;
+  }
+  double maxTau = 0, maxL = 0, minLn = INFINITY, maxLn = -INFINITY;
+  for (size_t i = 0; i < n; ++i) {
+    maxTau = std::max(maxTau, double(r[i]));
+    maxL = std::max(maxL, double(g[i]));
+    if (std::isfinite(b[i])) minLn = std::min(minLn, double(b[i])), maxLn = std::max(maxLn, double(b[i]));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    rgb[3 * i] = to8(maxTau > 0 ? r[i] / maxTau : 0);
+    rgb[3 * i + 1] = to8(maxL > 0 ? g[i] / maxL : 0);
+    rgb[3 * i + 2] = to8(std::isfinite(b[i]) && maxLn > minLn ? (b[i] - minLn) / (maxLn - minLn) : 0);
+  }
+  return rgb;
+}
+
+std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+                                             ImageF* diff) {
+  const size_t n = size_t(a.width) * a.height;
+  if (diff) *diff = ImageF(a.width, a.height, channels);
+  std::vector<float> worst(n, 0.0f);
+  std::vector<uint8_t> unbounded(n, 0);
+  float peak = 0;
+  for (size_t c = 0; c < channels.size(); ++c) {
+    const std::vector<float>&va = channelNamed(a, channels[c]), &vb = channelNamed(b, channels[c]);
+    for (size_t i = 0; i < n; ++i) {
+      const bool finite = std::isfinite(va[i]) && std::isfinite(vb[i]);
+      const float d = finite ? std::fabs(va[i] - vb[i]) : (va[i] == vb[i] ? 0.0f : INFINITY);
+      if (diff) diff->channels[c][i] = d;
+      if (std::isfinite(d)) {
+        worst[i] = std::max(worst[i], d);
+        peak = std::max(peak, d);
+      } else {
+        unbounded[i] = 1;
+      }
+    }
+  }
+  std::vector<unsigned char> rgb(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const double t = unbounded[i] ? 1.0 : (peak > 0 ? worst[i] / peak : 0);
+    rgb[3 * i] = to8(3 * t);
+    rgb[3 * i + 1] = to8(3 * t - 1);
+    rgb[3 * i + 2] = to8(3 * t - 2);
+  }
+  return rgb;
+}
+
+}  // namespace folar
