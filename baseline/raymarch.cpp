@@ -91,19 +91,10 @@ ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchS
     int64_t local = 0;
     for (int64_t py = begin; py < end; ++py)
       for (int px = 0; px < width; ++px) {
-        const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
-        const Vec3d dir = normalize(toD(scene.camera.forward) + toD(scene.camera.right) * (nx * proj.aspect / proj.focal) +
-                                    toD(scene.camera.up) * (ny / proj.focal));
-        double maxDistance = settings.renderDistance;
-        bool hitsBackground = false;
-        if (scene.background) {
-          const double denom = dot(dir, scene.background->normal);
-          const double tb = denom != 0 ? dot(scene.background->point - eye, scene.background->normal) / denom : -1;
-          if (tb > 0) {
-            hitsBackground = true;
-            maxDistance = std::min(maxDistance, tb);
-          }
-        }
+        const Vec3d dir = proj.pixelDirection(px, static_cast<int>(py));
+        const double tb = backgroundDistance(scene.background, eye, dir);
+        const bool hitsBackground = std::isfinite(tb);
+        const double maxDistance = std::min(settings.renderDistance, tb);
         const MarchResult m = marchRay(scene, lsm, eye, dir, maxDistance, settings);
         local += m.evaluated;
         const int y = static_cast<int>(py);

@@ -36,6 +36,19 @@ ClipVertex Projection::toClip(const Vec3d& world) const {
   return {xv * focal / aspect, yv * focal, depth, world};
 }
 
+Vec3d Projection::pixelDirection(int px, int py) const {
+  const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
+  return normalize(toD(camera.forward) + toD(camera.right) * (nx * aspect / focal) + toD(camera.up) * (ny / focal));
+}
+
+double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye, const Vec3d& dir) {
+  if (!bg) return INFINITY;
+  const double denom = dot(dir, bg->normal);
+  if (denom == 0) return INFINITY;
+  const double t = dot(bg->point - eye, bg->normal) / denom;
+  return t > 0 ? t : INFINITY;
+}
+
 std::array<Vec3d, 4> billboardCorners(const Particle& particle, const CameraBasis& camera) {
   const Vec3d c = toD(particle.center);
   const double radius = 0.5 * particle.size;
@@ -160,14 +173,6 @@ struct PreparedParticle {
   std::vector<SetupTriangle> triangles;
 };
 
-double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye, const Vec3d& dir) {
-  if (!bg) return INFINITY;
-  const double denom = dot(dir, bg->normal);
-  if (denom == 0) return INFINITY;
-  const double t = dot(bg->point - eye, bg->normal) / denom;
-  return t > 0 ? t : INFINITY;
-}
-
 struct Batch {
   int count = 0;
   int pixel[kFragmentBatch];
@@ -235,10 +240,7 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
       if (realistic && scene.background) {
         for (int py = y0; py <= y1; ++py)
           for (int px = x0; px <= x1; ++px) {
-            const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
-            const Vec3d dir = normalize(toD(scene.camera.forward) + toD(scene.camera.right) * (nx * proj.aspect / proj.focal) +
-                                        toD(scene.camera.up) * (ny / proj.focal));
-            if (std::isfinite(backgroundDistance(scene.background, eye, dir))) {
+            if (std::isfinite(backgroundDistance(scene.background, eye, proj.pixelDirection(px, py)))) {
               image.at(0, px, py) = scene.background->color.x;
               image.at(1, px, py) = scene.background->color.y;
               image.at(2, px, py) = scene.background->color.z;

@@ -38,7 +38,13 @@ struct Projection {
   double aspect;  // width / height
   int width, height;
   ClipVertex toClip(const Vec3d& world) const;
+  // Unit direction of the ray from the eye through pixel (px, py)'s centre (row 0 at the top).
+  Vec3d pixelDirection(int px, int py) const;
 };
+
+// Distance along the unit ray (eye, dir) to the opaque background plane; +inf without one, or
+// when the plane is behind the eye or parallel to the ray.
+double backgroundDistance(const std::optional<Background>& background, const Vec3d& eye, const Vec3d& dir);
 Projection makeProjection(const Scene& scene);
 
 // The quad of a particle facing the eye: corners C +- R right +- R up, counter-clockwise as seen

@@ -30,7 +30,7 @@ Scene baseScene(int size = 64) {
 glm::dvec3 g(const Vec3d& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
-// The pixel centre's ray, independently of the pipeline.
+// The pixel centre's ray, written out here independently of Projection::pixelDirection.
 glm::dvec3 pixelRay(const Scene& s, int px, int py) {
   const double f = 1.0 / std::tan(s.fovYDeg * M_PI / 360.0), aspect = double(s.width) / s.height;
   const double nx = (px + 0.5) / s.width * 2 - 1, ny = 1 - (py + 0.5) / s.height * 2;
