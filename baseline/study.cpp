@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <set>
@@ -103,6 +105,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   }
 
   // Renders and SSE.
+  std::map<std::string, ImageF> convergedOf;  // groups 1-3 at sigma 1, for the speed/accuracy sweep
   std::ostringstream sseCsv, images, sseTable;
   sseCsv << "scene,pair,channel,sse,pixels\n";
   sseTable << "| scene | pair | SSE tau (R) | SSE L (G) | SSE ln L (B) (pixels) |\n| --- | --- | ---: | ---: | --- |\n";
@@ -124,6 +127,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
     if (!raw || name.rfind("group4", 0) == 0) continue;
     const ImageF converged = renderWith(scene, samplers, "raymarch", o.convergedStep, o.threads);
     writeExr(base + "-converged.exr", converged);
+    if (scene.sigma == 1.0) convergedOf[name] = converged;
     const std::pair<const char*, std::pair<const ImageF*, const ImageF*>> pairs[] = {
         {"FOLAR vs step 0.01", {&march, &folar}},
         {"FOLAR vs converged", {&converged, &folar}},
@@ -174,6 +178,68 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
       }
     }
 
+  // Speed against accuracy: FOLAR at several ray-mapped texture resolutions and with each of its
+  // two SPEC choices, the ray-march at several steps; SSE against the converged march.
+  std::ostringstream speedCsv;
+  speedCsv << "method,variant,scene,ms,sse_tau,sse_L\n";
+  auto timeFrame = [&](const std::function<ImageF()>& render, ImageF& out) {
+    out = render();  // warm-up
+    const auto t0 = std::chrono::steady_clock::now();
+    out = render();
+    return seconds(t0) * 1e3;
+  };
+  auto record = [&](const char* method, const std::string& variant, const std::string& name, double ms,
+                    const ImageF& img) {
+    const Comparison c = compareImages(convergedOf.at(name), img, {"R", "G"}, 1e30);
+    auto sse = [](const ChannelComparison& ch) { return ch.sse.defined ? fmt(ch.sse.value) : std::string("undefined"); };
+    speedCsv << method << "," << variant << "," << name << "," << fmt(ms, "%.3f") << "," << sse(c.channels[0]) << ","
+             << sse(c.channels[1]) << "\n";
+  };
+  std::vector<int> raymapSizes;
+  for (int r : {64, 128, 256})
+    if (r < o.tables.raymap) raymapSizes.push_back(r);
+  raymapSizes.push_back(o.tables.raymap);
+  for (const auto& [name, scene] : scenes) {
+    if (!convergedOf.count(name)) continue;
+    ImageF img;
+    for (int res : raymapSizes) {
+      TableRequest r = request;
+      r.raymap.resolution = res;
+      r.sigmas = {scene.sigma};
+      std::ostringstream quiet;
+      const TableSet t = ensureTables(o.tablesDir, r, quiet);
+      const RaymapSampler rs(t.raymap);
+      Samplers local{&rs, {}, {}};
+      local.lsm.emplace(scene.sigma, LsmSampler(t.lsm, scene.sigma));
+      local.ilsm.emplace(scene.sigma, IlsmSampler(t.ilsm, scene.sigma));
+      const double ms = timeFrame([&] { return renderWith(scene, local, "folar", 0, o.threads); }, img);
+      record("FOLAR", "raymap " + std::to_string(res), name, ms, img);
+    }
+    for (int variant = 0; variant < 2; ++variant) {
+      Scene v = scene;
+      if (variant == 0) v.folar.midpoint = MidpointMode::Exact;
+      if (variant == 1) v.folar.attenuation = AttenuationMode::Thesis;
+      const double ms = timeFrame([&] { return renderWith(v, samplers, "folar", 0, o.threads); }, img);
+      record("FOLAR", variant == 0 ? "midpoint exact" : "attenuation thesis", name, ms, img);
+    }
+    for (double step : {0.04, 0.02, 0.01, 0.005}) {
+      const double ms = timeFrame([&] { return renderWith(scene, samplers, "raymarch", step, o.threads); }, img);
+      record("ray-march", "step " + fmt(step, "%g"), name, ms, img);
+    }
+    log << "speed/accuracy sweep " << name << " (" << fmt(seconds(start), "%.1f") << " s)\n";
+  }
+  const std::string speedCsvPath = (fs::path(o.out) / "speed_accuracy.csv").string();
+  writeText(speedCsvPath, speedCsv.str());
+  const std::string chartPath = (fs::path(o.out) / "speed_accuracy.png").string();
+  std::string chartNote;
+  if (!o.plotScript.empty()) {
+    const std::string cmd = "/usr/bin/python3 '" + o.plotScript + "' '" + speedCsvPath + "' '" + chartPath + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (status != 0) chartNote = "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
+  } else {
+    chartNote = "The chart was not drawn (no plot script given).";
+  }
+
   std::ostringstream report;
   report << "# FOLAR against the ray-march: the thesis's study\n\n"
          << "Made by `folar reproduce` in " << fmt(seconds(start), "%.0f") << " s with " << o.threads
@@ -193,9 +259,13 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
          << "(10 fragments per pixel). Wall time of one frame after a warm-up frame, within a budget of "
          << fmt(o.budgetSeconds, "%.0f") << " s; the thesis's times are a Radeon RX 580 in Unity, ours a 2-core CPU: "
          << "compare the ratios, not the times.\n\n"
-         << timingTable.str()
-         << "\n## Not in this report yet\n\nThe speed-against-accuracy chart, the failure map over view directions and "
-         << "the head-motion experiment are still to come.\n";
+         << timingTable.str() << "\n## Speed against accuracy\n\nGroups 1-3 at sigma 1: FOLAR with ray-mapped "
+         << "textures of several resolutions and with each of its two SPEC choices (midpoint exact, the thesis's "
+         << "attenuation), the ray-march at several steps; y = normalised SSE against the converged march (step "
+         << o.convergedStep << "), x = time per frame. Numbers: `speed_accuracy.csv`.\n\n"
+         << (chartNote.empty() ? "![speed against accuracy](speed_accuracy.png)\n" : chartNote + "\n")
+         << "\n## Not in this report yet\n\nThe failure map over view directions and the head-motion experiment "
+         << "are still to come.\n";
   writeText((fs::path(o.out) / "report.md").string(), report.str());
   writeText((fs::path(o.out) / "sse.csv").string(), sseCsv.str());
   writeText((fs::path(o.out) / "timing.csv").string(), timingCsv.str());

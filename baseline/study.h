@@ -20,9 +20,11 @@ struct StudyOptions {
   bool full = false;                       // thesis sizes: 512^2 renders, sweeps up to 3000^2
   TableResolutions tables;                 // lookup-table resolutions
   int threads = 1;
+  std::string plotScript;                  // speed-against-accuracy chart (python3 + matplotlib); empty: none
 };
 
-// Writes DIR/report.md, DIR/sse.csv, DIR/timing.csv and DIR/images/*.{exr,png}; progress on log.
+// Writes DIR/report.md, DIR/sse.csv, DIR/timing.csv, DIR/speed_accuracy.csv (and .png when the
+// plot script runs) and DIR/images/*.{exr,png}; progress on log.
 void runStudy(const StudyOptions& options, std::ostream& log);
 
 }  // namespace folar

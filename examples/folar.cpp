@@ -374,10 +374,12 @@ int main(int argc, char** argv) {
   study.out = "build/out/reproduce";
   study.scenesDir = "examples/scenes";
   study.tablesDir = folar::defaultCacheDir();
+  study.plotScript = "examples/plot_speed_accuracy.py";
   int studyThreads = 0;
   CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
   reproduceCmd->add_option("--out", study.out, "Report folder")->capture_default_str();
   reproduceCmd->add_option("--scenes", study.scenesDir, "Folder of the thesis's scene files")->capture_default_str();
+  reproduceCmd->add_option("--plot-script", study.plotScript, "Chart script (python3 + matplotlib)")->capture_default_str();
   reproduceCmd->add_option("--tables-dir", study.tablesDir, "Lookup-table cache folder")->capture_default_str();
   reproduceCmd->add_option("--size", study.size, "Render width and height")->check(CLI::Range(8, 4096))->capture_default_str();
   reproduceCmd->add_option("--budget", study.budgetSeconds, "Seconds for the timing sweeps")->check(finiteIn(0, 36000))->capture_default_str();

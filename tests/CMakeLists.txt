@@ -18,7 +18,8 @@ folar_test(parallel)
 folar_test(image_io OpenEXR::OpenEXR)
 folar_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
-                                            FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+                                            FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_speed_accuracy.py")
 add_dependencies(cli_test folar)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
@@ -41,7 +42,8 @@ target_link_libraries(pipeline_test PRIVATE folar_raster)
 target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 folar_test(scene folar_raster)
 target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
-                                              FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+                                              FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_speed_accuracy.py")
 add_dependencies(scene_test folar)
 folar_precompute_test(baseline)
 target_link_libraries(baseline_test PRIVATE folar_baseline)
