@@ -199,7 +199,11 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   for (int r : {64, 128, 256})
     if (r < o.tables.raymap) raymapSizes.push_back(r);
   raymapSizes.push_back(o.tables.raymap);
-  for (const auto& [name, scene] : scenes) {
+  for (const auto& entry : scenes) {
+    // Named references, not structured bindings: lambdas below capture them (clang 14 cannot
+    // capture a structured binding).
+    const std::string& name = entry.first;
+    const Scene& scene = entry.second;
     if (!convergedOf.count(name)) continue;
     ImageF img;
     for (int res : raymapSizes) {
