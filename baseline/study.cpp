@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "icosahedron.h"
 #include "image_compare.h"
 #include "image_preview.h"
 #include "lut_sampling.h"
@@ -235,13 +236,100 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   const std::string speedCsvPath = (fs::path(o.out) / "speed_accuracy.csv").string();
   writeText(speedCsvPath, speedCsv.str());
   const std::string chartPath = (fs::path(o.out) / "speed_accuracy.png").string();
-  std::string chartNote;
-  if (!o.plotScript.empty()) {
-    const std::string cmd = "/usr/bin/python3 '" + o.plotScript + "' '" + speedCsvPath + "' '" + chartPath + "' 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (status != 0) chartNote = "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
-  } else {
-    chartNote = "The chart was not drawn (no plot script given).";
+  // Runs the chart script; returns an empty note on success, else what went wrong.
+  auto drawChart = [&](const char* kind, const std::string& csvPath, const std::string& pngPath) -> std::string {
+    if (o.plotScript.empty()) return "The chart was not drawn (no plot script given).";
+    const std::string cmd = "/usr/bin/python3 '" + o.plotScript + "' " + kind + " '" + csvPath + "' '" + pngPath + "' 2>&1";
+    if (std::system(cmd.c_str()) != 0) return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
+    return {};
+  };
+  const std::string chartNote = drawChart("speed", speedCsvPath, chartPath);
+
+  // Failure map: FOLAR against the ray-march (step 0.01) over view directions around the
+  // particle (Fibonacci sphere, camera 1.73 from the centre), Group 1's particle, laser and
+  // density; default settings and the thesis's attenuation.
+  struct MapRow {
+    Vec3d dir;
+    double angleGroup, angleLaser, sseTau, sseL, sseLThesis;
+    bool tauDefined, lDefined, lThesisDefined;
+  };
+  std::vector<MapRow> map;
+  const Scene* mapBase = nullptr;
+  for (const auto& entry : scenes)
+    if (entry.first == "group1-sigma1") mapBase = &entry.second;
+  if (mapBase && o.mapDirections > 0) {
+    const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+    const Vec3d laserDir{mapBase->laser.ez.x, mapBase->laser.ez.y, mapBase->laser.ez.z};
+    for (int k = 0; k < o.mapDirections; ++k) {
+      const double y = 1.0 - 2.0 * (k + 0.5) / o.mapDirections, rad = std::sqrt(std::max(0.0, 1 - y * y));
+      const Vec3d dir{std::cos(golden * k) * rad, y, std::sin(golden * k) * rad};
+      Scene sc = *mapBase;
+      sc.width = sc.height = o.mapSize;
+      const Vec3d hint = std::fabs(dir.y) > 0.99 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0};
+      sc.camera = makeCameraBasis(dir * -1.73, dir, hint);
+      const ImageF march = renderWith(sc, samplers, "raymarch", 0.01, o.threads);
+      const ImageF folar = renderWith(sc, samplers, "folar", 0, o.threads);
+      Scene thesis = sc;
+      thesis.folar.attenuation = AttenuationMode::Thesis;
+      const ImageF folarThesis = renderWith(thesis, samplers, "folar", 0, o.threads);
+      const Comparison c = compareImages(march, folar, {"R", "G"}, 1e30);
+      const Comparison ct = compareImages(march, folarThesis, {"G"}, 1e30);
+      double angleGroup = 180;
+      for (const Vec3f& n : icosahedronVertices())
+        angleGroup = std::min(angleGroup, std::acos(std::clamp(dot(dir, Vec3d{n.x, n.y, n.z}), -1.0, 1.0)) * 180 / 3.14159265358979323846);
+      const double angleLaser = std::acos(std::clamp(std::fabs(dot(dir, laserDir)), 0.0, 1.0)) * 180 / 3.14159265358979323846;
+      map.push_back({dir, angleGroup, angleLaser, c.channels[0].sse.value, c.channels[1].sse.value, ct.channels[0].sse.value,
+                     c.channels[0].sse.defined, c.channels[1].sse.defined, ct.channels[0].sse.defined});
+    }
+    log << "failure map: " << map.size() << " directions (" << fmt(seconds(start), "%.1f") << " s)\n";
+  }
+  std::ostringstream mapCsv;
+  mapCsv << "x,y,z,angle_group_deg,angle_laser_deg,sse_tau,sse_L,sse_L_thesis\n";
+  for (const MapRow& r : map)
+    mapCsv << fmt(r.dir.x) << "," << fmt(r.dir.y) << "," << fmt(r.dir.z) << "," << fmt(r.angleGroup, "%.2f") << ","
+           << fmt(r.angleLaser, "%.2f") << "," << (r.tauDefined ? fmt(r.sseTau) : "undefined") << ","
+           << (r.lDefined ? fmt(r.sseL) : "undefined") << "," << (r.lThesisDefined ? fmt(r.sseLThesis) : "undefined") << "\n";
+  const std::string mapCsvPath = (fs::path(o.out) / "failure_map.csv").string();
+  writeText(mapCsvPath, mapCsv.str());
+  const std::string mapNote = map.empty() ? "No directions were mapped." : drawChart("failure", mapCsvPath, (fs::path(o.out) / "failure_map.png").string());
+  // The worst directions (default settings) with their images, and a summary by angle bands.
+  std::vector<const MapRow*> ranked;
+  for (const MapRow& r : map)
+    if (r.lDefined) ranked.push_back(&r);
+  std::sort(ranked.begin(), ranked.end(), [](const MapRow* a, const MapRow* b) { return a->sseL > b->sseL; });
+  std::ostringstream worst, bands;
+  worst << "| view direction | angle to group | angle to laser | SSE tau | SSE L | SSE L (thesis attenuation) | FOLAR | ray-march |\n"
+        << "| --- | ---: | ---: | ---: | ---: | ---: | --- | --- |\n";
+  for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
+    const MapRow& r = *ranked[i];
+    Scene sc = *mapBase;
+    sc.width = sc.height = std::max(o.mapSize, 64);
+    sc.camera = makeCameraBasis(r.dir * -1.73, r.dir, std::fabs(r.dir.y) > 0.99 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0});
+    const std::string stem = "worst" + std::to_string(i + 1);
+    const std::string base = (fs::path(o.out) / "images" / stem).string();
+    writePng(base + "-folar.png", sc.width, sc.height, 3, previewRgb(renderWith(sc, samplers, "folar", 0, o.threads), false));
+    writePng(base + "-raymarch.png", sc.width, sc.height, 3, previewRgb(renderWith(sc, samplers, "raymarch", 0.01, o.threads), false));
+    worst << "| (" << fmt(r.dir.x, "%.3f") << ", " << fmt(r.dir.y, "%.3f") << ", " << fmt(r.dir.z, "%.3f") << ") | "
+          << fmt(r.angleGroup, "%.1f") << " | " << fmt(r.angleLaser, "%.1f") << " | " << fmt(r.sseTau) << " | " << fmt(r.sseL)
+          << " | " << (r.lThesisDefined ? fmt(r.sseLThesis) : "undefined") << " | ![](images/" << stem
+          << "-folar.png) | ![](images/" << stem << "-raymarch.png) |\n";
+  }
+  bands << "| angle to laser | directions | median SSE L (default) | median SSE L (thesis) |\n| --- | ---: | ---: | ---: |\n";
+  for (double lo : {0.0, 10.0, 30.0, 60.0}) {
+    const double hi = lo == 0 ? 10 : lo == 10 ? 30 : lo == 30 ? 60 : 90.01;
+    std::vector<double> a, t;
+    for (const MapRow& r : map)
+      if (r.angleLaser >= lo && r.angleLaser < hi) {
+        if (r.lDefined) a.push_back(r.sseL);
+        if (r.lThesisDefined) t.push_back(r.sseLThesis);
+      }
+    auto median = [](std::vector<double> v) {
+      if (v.empty()) return std::string("-");
+      std::sort(v.begin(), v.end());
+      return fmt(v[v.size() / 2]);
+    };
+    bands << "| " << fmt(lo, "%.0f") << "-" << fmt(std::min(hi, 90.0), "%.0f") << " deg | " << a.size() << " | " << median(a)
+          << " | " << median(t) << " |\n";
   }
 
   std::ostringstream report;
@@ -268,8 +356,12 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
          << "attenuation), the ray-march at several steps; y = normalised SSE against the converged march (step "
          << o.convergedStep << "), x = time per frame. Numbers: `speed_accuracy.csv`.\n\n"
          << (chartNote.empty() ? "![speed against accuracy](speed_accuracy.png)\n" : chartNote + "\n")
-         << "\n## Not in this report yet\n\nThe failure map over view directions and the head-motion experiment "
-         << "are still to come.\n";
+         << "\n## Where FOLAR fails: view directions\n\n" << map.size() << " view directions on a Fibonacci sphere "
+         << "around Group 1's particle (camera 1.73 from the centre, " << o.mapSize << "^2, sigma 1): SSE of FOLAR "
+         << "against the step-0.01 ray-march of the same view. Numbers: `failure_map.csv`.\n\n"
+         << (mapNote.empty() ? "![failure map](failure_map.png)\n" : mapNote + "\n") << "\n" << bands.str()
+         << "\nThe worst directions (default settings):\n\n" << worst.str()
+         << "\n## Not in this report yet\n\nThe head-motion experiment (stereo issue) is still to come.\n";
   writeText((fs::path(o.out) / "report.md").string(), report.str());
   writeText((fs::path(o.out) / "sse.csv").string(), sseCsv.str());
   writeText((fs::path(o.out) / "timing.csv").string(), timingCsv.str());

@@ -20,7 +20,9 @@ struct StudyOptions {
   bool full = false;                       // thesis sizes: 512^2 renders, sweeps up to 3000^2
   TableResolutions tables;                 // lookup-table resolutions
   int threads = 1;
-  std::string plotScript;                  // speed-against-accuracy chart (python3 + matplotlib); empty: none
+  std::string plotScript;                  // chart script (python3 + matplotlib); empty: no charts
+  int mapDirections = 200;                 // failure map: view directions on a Fibonacci sphere
+  int mapSize = 32;                        // failure map: image width and height
 };
 
 // Writes DIR/report.md, DIR/sse.csv, DIR/timing.csv, DIR/speed_accuracy.csv (and .png when the

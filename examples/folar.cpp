@@ -374,7 +374,7 @@ int main(int argc, char** argv) {
   study.out = "build/out/reproduce";
   study.scenesDir = "examples/scenes";
   study.tablesDir = folar::defaultCacheDir();
-  study.plotScript = "examples/plot_speed_accuracy.py";
+  study.plotScript = "examples/plot_study.py";
   int studyThreads = 0;
   CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
   reproduceCmd->add_option("--out", study.out, "Report folder")->capture_default_str();
@@ -384,6 +384,8 @@ int main(int argc, char** argv) {
   reproduceCmd->add_option("--size", study.size, "Render width and height")->check(CLI::Range(8, 4096))->capture_default_str();
   reproduceCmd->add_option("--budget", study.budgetSeconds, "Seconds for the timing sweeps")->check(finiteIn(0, 36000))->capture_default_str();
   reproduceCmd->add_option("--converged-step", study.convergedStep, "Step of the converged ray-march")->check(finiteIn(1e-4, 0.01))->capture_default_str();
+  reproduceCmd->add_option("--map-directions", study.mapDirections, "Failure map: view directions")->check(CLI::Range(0, 100000))->capture_default_str();
+  reproduceCmd->add_option("--map-size", study.mapSize, "Failure map: image size")->check(CLI::Range(4, 1024))->capture_default_str();
   reproduceCmd->add_flag("--full", study.full, "The thesis's sizes (512^2 renders, sweeps to 3000^2)");
   reproduceCmd->add_option("--raymap-res", study.tables.raymap, "Ray-mapped texture resolution")->check(CLI::Range(4, 4096))->capture_default_str();
   reproduceCmd->add_option("--lsm-res", study.tables.lsm, "LSM resolution")->check(CLI::Range(4, 2048))->capture_default_str();

@@ -19,7 +19,7 @@ folar_test(image_io OpenEXR::OpenEXR)
 folar_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
                                             FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_speed_accuracy.py")
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_study.py")
 add_dependencies(cli_test folar)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
@@ -43,7 +43,7 @@ target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRE
 folar_test(scene folar_raster)
 target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
                                               FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_speed_accuracy.py")
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_study.py")
 add_dependencies(scene_test folar)
 folar_precompute_test(baseline)
 target_link_libraries(baseline_test PRIVATE folar_baseline)

@@ -116,13 +116,15 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   const fs::path dir = freshDir("reproduce");
   const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
                               " --scenes " + FOLAR_SCENES_DIR + " --size 12 --budget 1 --raymap-res 16 --lsm-res 12" +
-                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --plot-script " + FOLAR_PLOT_SCRIPT);
+                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8 --plot-script " +
+                              FOLAR_PLOT_SCRIPT);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* f : {"report.md", "sse.csv", "timing.csv", "speed_accuracy.csv"})
+  for (const char* f : {"report.md", "sse.csv", "timing.csv", "speed_accuracy.csv", "failure_map.csv"})
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
   // The chart needs Debian's python3-matplotlib (.ci/setup installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
     EXPECT_TRUE(fs::exists(dir / "report" / "speed_accuracy.png")) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "report" / "failure_map.png")) << r.output;
   }
   int scenes = 0;
   for (const auto& e : fs::directory_iterator(FOLAR_SCENES_DIR)) {
