@@ -61,7 +61,7 @@ ImageF renderWith(const Scene& scene, const Samplers& s, const std::string& meth
 
 // The thesis's figures (SPEC section 6) for the report, frame times in ms.
 const std::map<std::pair<std::string, int>, double> kThesisMs = {
-    {{"FOLAR A", 1000}, 5.75}, {{"FOLAR A", 2000}, 5.75}, {{"FOLAR A", 3000}, 5.75}, {{"FOLAR B", 1000}, 6.5},
+    {{"FOLAR A", 500}, 5.75}, {{"FOLAR A", 1000}, 5.75}, {{"FOLAR A", 2000}, 5.75}, {{"FOLAR A", 3000}, 5.75}, {{"FOLAR B", 1000}, 6.5},
     {{"FOLAR B", 1200}, 8.3},  {{"FOLAR B", 3000}, 44},   {{"ray-march A", 500}, 65}, {{"ray-march A", 1000}, 256},
     {{"ray-march A", 2000}, 1590}, {{"ray-march B", 50}, 160}, {{"ray-march B", 300}, 2200}};
 
@@ -148,10 +148,12 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   // Timing sweeps within the budget: each size's time predicts the next (time ~ pixels).
   std::ostringstream timingCsv, timingTable;
   timingCsv << "method,scene,size,ms,fragments_or_samples\n";
-  timingTable << "| method | scene | size | ms per frame | thesis ms | ray-march / FOLAR |\n| --- | --- | ---: | ---: | ---: | ---: |\n";
+  timingTable << "| method | scene | size | ms per frame | thesis ms | ray-march / FOLAR | thesis ray-march / FOLAR |\n"
+              << "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
   const auto sweepStart = std::chrono::steady_clock::now();
-  const std::vector<int> folarSizes = o.full ? std::vector<int>{500, 1000, 1200, 2000, 3000} : std::vector<int>{64, 128, 256, 512, 1000};
-  const std::vector<int> marchSizes = o.full ? std::vector<int>{50, 300, 500, 1000} : std::vector<int>{32, 50, 64, 128};
+  const std::vector<int> folarSizes = o.full ? std::vector<int>{50, 300, 500, 1000, 1200, 2000, 3000}
+                                             : std::vector<int>{32, 50, 64, 128, 256, 512, 1000};
+  const std::vector<int> marchSizes = o.full ? std::vector<int>{50, 300, 500, 1000, 2000} : std::vector<int>{32, 50, 64, 128};
   std::map<std::pair<std::string, int>, double> folarMs;
   for (const char* method : {"folar", "raymarch"})
     for (const auto* bench : {&benchA, &benchB}) {
@@ -173,8 +175,12 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
         const auto thesis = kThesisMs.find({label + " " + sceneName, s});
         std::string ratio = "";
         if (label == "ray-march" && folarMs.count({sceneName, s})) ratio = fmt(ms / folarMs[{sceneName, s}], "%.1f");
+        std::string thesisRatio;
+        const auto tf = kThesisMs.find({"FOLAR " + sceneName, s}), tr = kThesisMs.find({"ray-march " + sceneName, s});
+        if (label == "ray-march" && tf != kThesisMs.end() && tr != kThesisMs.end()) thesisRatio = fmt(tr->second / tf->second, "%.1f");
         timingTable << "| " << label << " | " << sceneName << " | " << s << " | " << fmt(ms, "%.1f") << " | "
-                    << (thesis != kThesisMs.end() ? fmt(thesis->second, "%.1f") : "") << " | " << ratio << " |\n";
+                    << (thesis != kThesisMs.end() ? fmt(thesis->second, "%.1f") : "") << " | " << ratio << " | "
+                    << thesisRatio << " |\n";
         timingCsv << label << "," << sceneName << "," << s << "," << fmt(ms, "%.3f") << "\n";
       }
     }

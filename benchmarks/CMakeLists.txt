@@ -5,5 +5,5 @@ add_executable(folar_precompute_bench precompute_bench.cpp)
 target_link_libraries(folar_precompute_bench PRIVATE folar_precompute benchmark::benchmark)
 
 add_executable(folar_raster_bench raster_bench.cpp)
-target_link_libraries(folar_raster_bench PRIVATE folar_raster folar_precompute benchmark::benchmark)
+target_link_libraries(folar_raster_bench PRIVATE folar_raster folar_precompute folar_baseline benchmark::benchmark)
 target_compile_definitions(folar_raster_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")

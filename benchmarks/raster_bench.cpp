@@ -14,6 +14,7 @@
 #include "lut_sampling.h"
 #include "parallel.h"
 #include "pipeline.h"
+#include "raymarch.h"
 #include "scene.h"
 #include "tables.h"
 
@@ -168,8 +169,24 @@ void BM_Frame(benchmark::State& state, const char* scenePath) {
   state.counters["fragments"] = double(stats.fragments);
 }
 BENCHMARK_CAPTURE(BM_Frame, SceneA, "bench-a.json")
-    ->Args({512, 1})->Args({512, 2})->Args({1024, 1})->Args({1024, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Frame, SceneB, "bench-b.json")->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({128, 2})->Args({256, 2})->Args({512, 1})->Args({512, 2})->Args({1024, 1})->Args({1024, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, SceneB, "bench-b.json")
+    ->Args({64, 2})->Args({128, 2})->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The ray-march baseline (step 0.01) on the same scenes, sizes and threads; items are density samples.
+void BM_RaymarchFrame(benchmark::State& state, const char* scenePath) {
+  const World& w = world();
+  Scene scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  scene.width = scene.height = static_cast<int>(state.range(0));
+  RaymarchStats stats;
+  for (auto _ : state) benchmark::DoNotOptimize(renderRaymarch(scene, w.lsm, {}, static_cast<int>(state.range(1)), &stats));
+  state.SetItemsProcessed(state.iterations() * stats.samples);
+}
+BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneA, "bench-a.json")
+    ->Args({128, 1})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneB, "bench-b.json")
+    ->Args({64, 2})->Args({128, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace folar
