@@ -226,10 +226,14 @@ template <int W> inline FloatLanes<W> toFloat(IntLanes<W> x) {
 // sqrt is correctly rounded by IEEE 754 (and -fno-math-errno keeps it inline).
 inline float sqrtLane(float x) { return std::sqrt(x); }
 inline double sqrtLane(double x) { return std::sqrt(x); }
-template <int W> inline FloatLanes<W> sqrtLane(FloatLanes<W> x) {
+// An exactly specified library function applied lane by lane.
+template <int W, class Fn> inline FloatLanes<W> perLane(FloatLanes<W> x, Fn fn) {
   FloatLanes<W> r;
-  for (int i = 0; i < W; ++i) r.v[i] = std::sqrt(x.v[i]);
+  for (int i = 0; i < W; ++i) r.v[i] = fn(x.v[i]);
   return r;
+}
+template <int W> inline FloatLanes<W> sqrtLane(FloatLanes<W> x) {
+  return perLane(x, [](float f) { return std::sqrt(f); });
 }
 
 // Integer min and max (indices)
@@ -271,16 +275,12 @@ template <class F> inline F copySign(F a, F b) {
   return asFloat((asInt(a) & I(~LaneTraits<F>::kSignMask)) | (asInt(b) & sign));
 }
 
-// IEEE floor (keeps -0, NaN and infinities), from a truncating conversion so that the same
-// instructions serve every lane width.
 // IEEE floor is exact, so any correct implementation gives the same bits; with SSE4.1
 // (x86-64-v2, see CMakeLists.txt) it is one roundss/roundps instruction.
 inline float floorLane(float x) { return std::floor(x); }
 inline double floorLane(double x) { return std::floor(x); }
 template <int W> inline FloatLanes<W> floorLane(FloatLanes<W> x) {
-  FloatLanes<W> r;
-  for (int i = 0; i < W; ++i) r.v[i] = std::floor(x.v[i]);
-  return r;
+  return perLane(x, [](float f) { return std::floor(f); });
 }
 
 // IEEE 754-2008 minNum/maxNum: if exactly one operand is NaN, the other is returned.

@@ -81,10 +81,14 @@ template <class F> inline GradientIndex<F> gradientIndex(F hash) {
   return {gx, floorLane(j - F(7) * gx)};
 }
 
-// True where the octahedron fold h = 1 - |x| - |y| is exactly 0 in exact arithmetic.
-template <class F> inline MaskOf<F> gradientTie(const GradientIndex<F>& gi) {
-  return F(14) - absLane(F(4) * gi.gx - F(13)) - absLane(F(4) * gi.gy - F(13)) == F(0);
+// 14 h in exact arithmetic, h = 1 - |x| - |y| with x = (4 x_ - 13) / 14: an even integer, exact
+// in float. The fold (h <= 0) and the ties (h == 0) are decided on it.
+template <class F> inline F foldMeasure(const GradientIndex<F>& gi) {
+  return F(14) - absLane(F(4) * gi.gx - F(13)) - absLane(F(4) * gi.gy - F(13));
 }
+
+// True where the octahedron fold h = 1 - |x| - |y| is exactly 0 in exact arithmetic.
+template <class F> inline MaskOf<F> gradientTie(const GradientIndex<F>& gi) { return foldMeasure(gi) == F(0); }
 
 template <class F> Vec3T<F> detail::hashGradient(F hash) {
   const GradientIndex<F> gi = gradientIndex(hash);
@@ -92,7 +96,7 @@ template <class F> Vec3T<F> detail::hashGradient(F hash) {
   const F y = (gi.gy * F(2) + F(0.5)) / F(7) - F(1);
   const F h = F(1) - absLane(x) - absLane(y);
   // sh = -step(h, 0), with h <= 0 decided exactly on the integer grid
-  const auto fold = F(14) - absLane(F(4) * gi.gx - F(13)) - absLane(F(4) * gi.gy - F(13)) <= F(0);
+  const auto fold = foldMeasure(gi) <= F(0);
   const F sh = -select(fold, F(1), F(0));
   const F sx = floorLane(x) * F(2) + F(1);
   const F sy = floorLane(y) * F(2) + F(1);

@@ -164,6 +164,25 @@ Vec3d interpolateWorld(const SetupTriangle& t, const Coverage& c) {
   return num / den;
 }
 
+std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj, double nearPlane) {
+  const auto corners = billboardCorners(particle, proj.camera);
+  ClipVertex cv[4];
+  for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
+  std::vector<SetupTriangle> triangles;
+  for (const std::array<ClipVertex, 3>& tri :
+       {std::array<ClipVertex, 3>{cv[0], cv[1], cv[2]}, std::array<ClipVertex, 3>{cv[0], cv[2], cv[3]}}) {
+    std::vector<ClipVertex> poly = clipNear(tri, nearPlane);
+    if (poly.empty()) continue;
+    poly = clipGuardBand(poly);
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
+      SetupTriangle st;
+      if (setupTriangle(fan, proj.width, proj.height, st)) triangles.push_back(st);
+    }
+  }
+  return triangles;
+}
+
 namespace {
 
 // A particle's triangles after clipping and setup, and what its fragments share.
@@ -197,22 +216,7 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
   std::vector<PreparedParticle> prepared;
   for (size_t index : order) {
     const Particle& p = scene.particles[index];
-    const auto corners = billboardCorners(p, scene.camera);
-    ClipVertex cv[4];
-    for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
-    PreparedParticle pp{p.center, 0.5f * p.size, {}};
-    for (const std::array<ClipVertex, 3>& tri : {std::array<ClipVertex, 3>{cv[0], cv[1], cv[2]},
-                                                  std::array<ClipVertex, 3>{cv[0], cv[2], cv[3]}}) {
-      std::vector<ClipVertex> poly = clipNear(tri, scene.nearPlane);
-      if (poly.empty()) continue;
-      poly = clipGuardBand(poly);
-      for (size_t k = 1; k + 1 < poly.size(); ++k) {
-        const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
-        SetupTriangle st;
-        if (setupTriangle(fan, width, height, st)) pp.triangles.push_back(st);
-      }
-    }
-    prepared.push_back(std::move(pp));
+    prepared.push_back({p.center, 0.5f * p.size, billboardTriangles(p, proj, scene.nearPlane)});
   }
 
   FolarScene fs;

@@ -73,6 +73,10 @@ struct Coverage {
 };
 Coverage coverage(const SetupTriangle& t, int px, int py);
 
+// A particle's billboard through the vertex stage, near-plane and guard-band clipping and setup:
+// the triangles the rasterizer covers (two, or a fan after clipping; none behind the eye).
+std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj, double nearPlane);
+
 // Perspective-correct world position at a covered pixel.
 Vec3d interpolateWorld(const SetupTriangle& t, const Coverage& c);
 

@@ -54,24 +54,12 @@ bool rayHitsQuad(const glm::dvec3& eye, const glm::dvec3& dir, const std::array<
   return su > m && su < 1 - m && sv > m && sv < 1 - m;
 }
 
+// The rasterizer's own triangles for one particle.
 struct Raster {
   std::vector<SetupTriangle> triangles;
 };
 Raster rasterParticle(const Scene& s, const Particle& p) {
-  const Projection proj = makeProjection(s);
-  const auto corners = billboardCorners(p, s.camera);
-  ClipVertex cv[4];
-  for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
-  Raster r;
-  for (const auto& tri : {std::array<ClipVertex, 3>{cv[0], cv[1], cv[2]}, std::array<ClipVertex, 3>{cv[0], cv[2], cv[3]}}) {
-    const auto poly = clipNear(tri, s.nearPlane);
-    for (size_t k = 1; k + 1 < poly.size(); ++k) {
-      const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
-      SetupTriangle st;
-      if (setupTriangle(fan, s.width, s.height, st)) r.triangles.push_back(st);
-    }
-  }
-  return r;
+  return {billboardTriangles(p, makeProjection(s), s.nearPlane)};
 }
 
 TEST(Billboard, FacesTheEyeWithHalfWidthR) {
