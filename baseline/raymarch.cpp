@@ -79,25 +79,34 @@ MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye
   return {tau, L, evaluated};
 }
 
-ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
-                      RaymarchStats* stats) {
-  const Projection proj = makeProjection(scene);
-  const int width = scene.width, height = scene.height;
-  const Vec3d eye = toD(scene.camera.position);
-  ImageF image(width, height, {"R", "G", "B", "A"});
+std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
+                                        const RaymarchSettings& settings, int threads, RaymarchStats* stats) {
+  std::vector<ImageF> images;
+  std::vector<int64_t> firstRow;
+  int64_t rows = 0;
+  for (const View& v : views) {
+    images.emplace_back(v.projection.width, v.projection.height, std::vector<std::string>{"R", "G", "B", "A"});
+    firstRow.push_back(rows);
+    rows += v.projection.height;
+  }
   const bool realistic = scene.coloring == ColoringMode::Realistic;
   std::atomic<int64_t> samples{0};
-  parallelFor(height, 1, threads, [&](int64_t begin, int64_t end) {
+  parallelFor(rows, 1, threads, [&](int64_t begin, int64_t end) {
     int64_t local = 0;
-    for (int64_t py = begin; py < end; ++py)
-      for (int px = 0; px < width; ++px) {
-        const Vec3d dir = proj.pixelDirection(px, static_cast<int>(py));
+    for (int64_t row = begin; row < end; ++row) {
+      size_t vi = views.size() - 1;
+      while (firstRow[vi] > row) --vi;
+      const Projection& proj = views[vi].projection;
+      ImageF& image = images[vi];
+      const Vec3d eye = toD(proj.camera.position);
+      const int y = static_cast<int>(row - firstRow[vi]);
+      for (int px = 0; px < proj.width; ++px) {
+        const Vec3d dir = proj.pixelDirection(px, y);
         const double tb = backgroundDistance(scene.background, eye, dir);
         const bool hitsBackground = std::isfinite(tb);
         const double maxDistance = std::min(settings.renderDistance, tb);
         const MarchResult m = marchRay(scene, lsm, eye, dir, maxDistance, settings);
         local += m.evaluated;
-        const int y = static_cast<int>(py);
         if (realistic) {
           const Rgba<float> bg = hitsBackground ? Rgba<float>{scene.background->color.x, scene.background->color.y,
                                                               scene.background->color.z, 1.0f}
@@ -111,10 +120,16 @@ ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchS
           image.at(3, px, y) = 1.0f;
         }
       }
+    }
     samples += local;
   });
   if (stats) stats->samples = samples.load();
-  return image;
+  return images;
+}
+
+ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
+                      RaymarchStats* stats) {
+  return renderRaymarchViews(scene, {monoView(scene)}, lsm, settings, threads, stats).front();
 }
 
 }  // namespace folar

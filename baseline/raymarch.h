@@ -11,6 +11,7 @@
 
 #include "image_io.h"
 #include "lut_sampling.h"
+#include "pipeline.h"
 #include "scene.h"
 
 namespace folar {
@@ -38,5 +39,10 @@ struct RaymarchStats {
 // Renders the scene by ray marching: the same channels as renderFolar (raw or realistic).
 ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
                       RaymarchStats* stats = nullptr);
+
+// Renders several views (raster/pipeline.h; each marches from its own eye through its own
+// pixels) in one job: the rows of all views are shared among the workers. One image per view.
+std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
+                                        const RaymarchSettings& settings, int threads, RaymarchStats* stats = nullptr);
 
 }  // namespace folar

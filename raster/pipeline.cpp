@@ -4,8 +4,10 @@
 #include <atomic>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "parallel.h"
+#include "particle_shader.h"
 
 namespace folar {
 
@@ -30,15 +32,63 @@ Projection makeProjection(const Scene& scene) {
   return p;
 }
 
+Projection makeFovProjection(const CameraBasis& camera, const EyeFov& fov, int width, int height) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  const double tl = std::tan(fov.left * deg), tr = std::tan(fov.right * deg);
+  const double tu = std::tan(fov.up * deg), td = std::tan(fov.down * deg);
+  Projection p;
+  p.camera = camera;
+  p.focal = 2.0 / (tu + td);
+  p.aspect = (tl + tr) / (tu + td);
+  p.shiftX = (tr - tl) / (tu + td);
+  p.shiftY = (tu - td) / (tu + td);
+  p.width = width;
+  p.height = height;
+  return p;
+}
+
 ClipVertex Projection::toClip(const Vec3d& world) const {
   const Vec3d rel = world - toD(camera.position);
   const double xv = dot(rel, toD(camera.right)), yv = dot(rel, toD(camera.up)), depth = dot(rel, toD(camera.forward));
-  return {xv * focal / aspect, yv * focal, depth, world};
+  // Without a shift the plain form, so a symmetric frustum keeps the mono bits (no -0 + 0).
+  const double x = shiftX == 0 ? xv * focal : xv * focal - shiftX * depth;
+  const double y = shiftY == 0 ? yv * focal : yv * focal - shiftY * depth;
+  return {x / aspect, y, depth, world};
 }
 
 Vec3d Projection::pixelDirection(int px, int py) const {
   const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
-  return normalize(toD(camera.forward) + toD(camera.right) * (nx * aspect / focal) + toD(camera.up) * (ny / focal));
+  // The inverse of toClip: xv / depth = (nx aspect + shiftX) / focal, yv / depth = (ny + shiftY) / focal.
+  return normalize(toD(camera.forward) + toD(camera.right) * ((nx * aspect + shiftX) / focal) +
+                   toD(camera.up) * ((ny + shiftY) / focal));
+}
+
+View monoView(const Scene& scene) { return {makeProjection(scene), scene.camera}; }
+
+Vec3f eyePosition(const CameraBasis& head, double ipd, int side) {
+  const Vec3d p = toD(head.position) + toD(head.right) * (side * 0.5 * ipd);
+  return {float(p.x), float(p.y), float(p.z)};
+}
+
+std::array<View, 2> stereoViews(const Scene& scene) {
+  if (!scene.stereo) throw std::invalid_argument(scene.path + ": the scene has no stereo section");
+  const StereoParams& st = *scene.stereo;
+  std::array<View, 2> views;
+  for (int e = 0; e < 2; ++e) {
+    CameraBasis eye = scene.camera;
+    eye.position = eyePosition(scene.camera, st.ipd, e == 0 ? -1 : 1);
+    if (st.fovLeft) {
+      views[e].projection = makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, st.width, st.height);
+    } else {
+      Scene perEye = scene;
+      perEye.camera = eye;
+      perEye.width = st.width;
+      perEye.height = st.height;
+      views[e].projection = makeProjection(perEye);
+    }
+    views[e].facing = st.facing == BillboardFacing::Eye ? eye : scene.camera;
+  }
+  return views;
 }
 
 double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye, const Vec3d& dir) {
@@ -49,18 +99,20 @@ double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye,
   return t > 0 ? t : INFINITY;
 }
 
-std::array<Vec3d, 4> billboardCorners(const Particle& particle, const CameraBasis& camera) {
+Billboard billboardQuad(const Particle& particle, const CameraBasis& facing) {
   const Vec3d c = toD(particle.center);
   const double radius = 0.5 * particle.size;
-  Vec3d n = toD(camera.position) - c;
+  Vec3d n = toD(facing.position) - c;
   const double len = length(n);
-  n = len > 0 ? n / len : -toD(camera.forward);
-  Vec3d right = cross(toD(camera.up), n);
-  if (length(right) < 1e-9) right = toD(camera.right);  // eye straight above or below the centre
+  n = len > 0 ? n / len : -toD(facing.forward);
+  Vec3d right = cross(toD(facing.up), n);
+  if (length(right) < 1e-9) right = toD(facing.right);  // eye straight above or below the centre
   right = normalize(right);
   const Vec3d up = cross(n, right);
-  return {c - right * radius - up * radius, c + right * radius - up * radius, c + right * radius + up * radius,
-          c - right * radius + up * radius};
+  return {{c - right * radius - up * radius, c + right * radius - up * radius, c + right * radius + up * radius,
+           c - right * radius + up * radius},
+          right,
+          up};
 }
 
 namespace {
@@ -165,7 +217,10 @@ Vec3d interpolateWorld(const SetupTriangle& t, const Coverage& c) {
 }
 
 std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj, double nearPlane) {
-  const auto corners = billboardCorners(particle, proj.camera);
+  return quadTriangles(billboardCorners(particle, proj.camera), proj, nearPlane);
+}
+
+std::vector<SetupTriangle> quadTriangles(const std::array<Vec3d, 4>& corners, const Projection& proj, double nearPlane) {
   ClipVertex cv[4];
   for (int i = 0; i < 4; ++i) cv[i] = proj.toClip(corners[i]);
   std::vector<SetupTriangle> triangles;
@@ -189,6 +244,7 @@ namespace {
 struct PreparedParticle {
   Vec3f center;
   float radius;
+  Vec3f right, up;  // the quad's axes
   std::vector<SetupTriangle> triangles;
 };
 
@@ -198,46 +254,65 @@ struct Batch {
   float x[kFragmentBatch], y[kFragmentBatch], z[kFragmentBatch], bg[kFragmentBatch];
 };
 
-}  // namespace
+Vec3f toF(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats) {
-  const Projection proj = makeProjection(scene);
-  const int width = scene.width, height = scene.height;
-  const Vec3d eye = toD(scene.camera.position);
-
-  // Particles back to front (stable for equal distances).
+// One view's particles, back to front as seen from the point the billboards face (stable for
+// equal distances; engines sort once for the centre eye in stereo), through the vertex stage,
+// clipping and setup.
+std::vector<PreparedParticle> prepareParticles(const Scene& scene, const View& view) {
+  const Vec3d from = toD(view.facing.position);
   std::vector<size_t> order(scene.particles.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return length(toD(scene.particles[a].center) - eye) > length(toD(scene.particles[b].center) - eye);
+    return length(toD(scene.particles[a].center) - from) > length(toD(scene.particles[b].center) - from);
   });
-
-  // Vertex stage, clipping and setup, once per particle.
   std::vector<PreparedParticle> prepared;
   for (size_t index : order) {
     const Particle& p = scene.particles[index];
-    prepared.push_back({p.center, 0.5f * p.size, billboardTriangles(p, proj, scene.nearPlane)});
+    const Billboard quad = billboardQuad(p, view.facing);
+    prepared.push_back({p.center, 0.5f * p.size, toF(quad.right), toF(quad.up),
+                        quadTriangles(quad.corners, view.projection, scene.nearPlane)});
   }
+  return prepared;
+}
 
-  FolarScene fs;
-  fs.sigma = static_cast<float>(scene.sigma);
-  fs.fog = scene.fog;
-  fs.laser = scene.laser;
-  fs.settings = scene.folar;
-  fs.raymap = tables.raymap;
-  fs.lsm = tables.lsm;
-  fs.ilsm = tables.ilsm;
+using FL = FloatLanes<kFragmentBatch>;
 
-  ImageF image(width, height, {"R", "G", "B", "A"});
+// The rasterizer and blending for any fragment stage: shade(view index, particle, world position
+// lanes, background distance lanes) returns tau and L, colored as the scene says.
+template <class Shade>
+std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
+                                     const Shade& shade) {
+  struct ViewJob {
+    const View* view;
+    std::vector<PreparedParticle> particles;
+    int tilesX;
+    int64_t firstTile;
+  };
+  std::vector<ViewJob> jobs;
+  std::vector<ImageF> images;
+  int64_t tiles = 0;
+  for (const View& v : views) {
+    const int w = v.projection.width, h = v.projection.height;
+    const int tilesX = (w + kTileSize - 1) / kTileSize, tilesY = (h + kTileSize - 1) / kTileSize;
+    jobs.push_back({&v, prepareParticles(scene, v), tilesX, tiles});
+    tiles += int64_t(tilesX) * tilesY;
+    images.emplace_back(w, h, std::vector<std::string>{"R", "G", "B", "A"});
+  }
   const bool realistic = scene.coloring == ColoringMode::Realistic;
-  const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
   std::atomic<int64_t> fragments{0};
-  const Vec3f eyeF = scene.camera.position;
 
-  parallelFor(int64_t(tilesX) * tilesY, 1, threads, [&](int64_t begin, int64_t end) {
-    using FL = FloatLanes<kFragmentBatch>;
-    for (int64_t tile = begin; tile < end; ++tile) {
-      const int x0 = int(tile % tilesX) * kTileSize, y0 = int(tile / tilesX) * kTileSize;
+  parallelFor(tiles, 1, threads, [&](int64_t begin, int64_t end) {
+    for (int64_t job = begin; job < end; ++job) {
+      size_t vi = jobs.size() - 1;
+      while (jobs[vi].firstTile > job) --vi;
+      const ViewJob& vj = jobs[vi];
+      const Projection& proj = vj.view->projection;
+      ImageF& image = images[vi];
+      const int width = proj.width, height = proj.height;
+      const Vec3d eye = toD(proj.camera.position);
+      const int64_t tile = job - vj.firstTile;
+      const int x0 = int(tile % vj.tilesX) * kTileSize, y0 = int(tile / vj.tilesX) * kTileSize;
       const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
       int64_t tileFragments = 0;
       // Realistic coloring blends over the background plane's colour where the pixel ray meets it.
@@ -252,7 +327,7 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
             }
           }
       }
-      for (const PreparedParticle& particle : prepared) {
+      for (const PreparedParticle& particle : vj.particles) {
         Batch batch;
         auto flush = [&] {
           if (batch.count == 0) return;
@@ -261,8 +336,8 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
             const int src = k < batch.count ? k : batch.count - 1;  // pad with the last fragment
             bx[k] = batch.x[src], by[k] = batch.y[src], bz[k] = batch.z[src], bb[k] = batch.bg[src];
           }
-          const FolarRaw<FL> raw = folarFragment(fs, Vec3T<FL>(eyeF), Vec3T<FL>{FL::load(bx), FL::load(by), FL::load(bz)},
-                                                 Vec3T<FL>(particle.center), FL(particle.radius), FL::load(bb));
+          const FolarRaw<FL> raw =
+              shade(vi, particle, Vec3T<FL>{FL::load(bx), FL::load(by), FL::load(bz)}, FL::load(bb));
           const Rgba<FL> color = realistic ? realisticColor(scene.realistic, raw.tau, raw.L) : Rgba<FL>{};
           for (int k = 0; k < batch.count; ++k) {
             const int px = batch.pixel[k] % width, py = batch.pixel[k] / width;
@@ -311,7 +386,44 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
     }
   });
   if (stats) stats->fragments = fragments.load();
-  return image;
+  return images;
+}
+
+}  // namespace
+
+std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views, const FrameTables& tables,
+                                     int threads, RenderStats* stats) {
+  FolarScene fs;
+  fs.sigma = static_cast<float>(scene.sigma);
+  fs.fog = scene.fog;
+  fs.laser = scene.laser;
+  fs.settings = scene.folar;
+  fs.raymap = tables.raymap;
+  fs.lsm = tables.lsm;
+  fs.ilsm = tables.ilsm;
+  return renderBillboards(scene, views, threads, stats,
+                          [&](size_t view, const PreparedParticle& particle, const Vec3T<FL>& world, FL bg) {
+                            const Vec3T<FL> eye(views[view].projection.camera.position);
+                            return folarFragment(fs, eye, world, Vec3T<FL>(particle.center), FL(particle.radius), bg);
+                          });
+}
+
+ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats) {
+  return renderFolarViews(scene, {monoView(scene)}, tables, threads, stats).front();
+}
+
+std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
+                                        int threads, RenderStats* stats) {
+  ParticleScene ps;
+  ps.sigma = static_cast<float>(scene.sigma);
+  ps.fog = scene.fog;
+  ps.laser = scene.laser;
+  ps.lsm = &lsm;
+  return renderBillboards(scene, views, threads, stats,
+                          [&](size_t, const PreparedParticle& particle, const Vec3T<FL>& world, FL) {
+                            return particleFragment(ps, world, Vec3T<FL>(particle.center), FL(particle.radius),
+                                                    Vec3T<FL>(particle.right), Vec3T<FL>(particle.up));
+                          });
 }
 
 }  // namespace folar

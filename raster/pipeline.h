@@ -31,25 +31,59 @@ struct ClipVertex {
   Vec3d world;
 };
 
-// Clip-space projection of a world point for a camera (vertical field of view, aspect W/H).
+// Clip-space projection of a world point for a camera: with view-space coordinates (xv, yv, depth)
+// along (right, up, forward), clip x = (xv focal - shiftX depth) / aspect, y = yv focal - shiftY
+// depth, w = depth. A symmetric frustum has focal = 1 / tan(fov_y / 2), aspect = W / H and no
+// shift; an asymmetric one (four angles, as OpenXR's XrFovf) comes from makeFovProjection.
 struct Projection {
   CameraBasis camera;
-  double focal;   // 1 / tan(fov_y / 2)
-  double aspect;  // width / height
+  double focal;   // 1 / tan(fov_y / 2); 2 / (tan up + tan down) for four angles
+  double aspect;  // width / height; (tan left + tan right) / (tan up + tan down) for four angles
+  double shiftX = 0, shiftY = 0;  // (tan right - tan left), (tan up - tan down), over (tan up + tan down)
   int width, height;
   ClipVertex toClip(const Vec3d& world) const;
   // Unit direction of the ray from the eye through pixel (px, py)'s centre (row 0 at the top).
   Vec3d pixelDirection(int px, int py) const;
 };
 
+// The projection of a camera through a frustum given by four angles (degrees; EyeFov).
+Projection makeFovProjection(const CameraBasis& camera, const EyeFov& fov, int width, int height);
+
+// What one image is rendered for: the eye (its projection's camera: the eye's position, the
+// head's axes) and the basis the billboards face (position and up hint).
+struct View {
+  Projection projection;
+  CameraBasis facing;
+};
+
+// The scene's camera as one view (billboards face it).
+View monoView(const Scene& scene);
+
+// The position of an eye: the head's position + side * ipd / 2 * the head's right vector, side -1
+// for the left eye and +1 for the right, in double, stored as float.
+Vec3f eyePosition(const CameraBasis& head, double ipd, int side);
+
+// The two eyes of a scene with a stereo section, left then right (throws std::invalid_argument
+// without one). Each eye's projection comes from its four angles or, without them, the camera's
+// field of view and the per-eye resolution; billboards face the head's centre or each eye.
+std::array<View, 2> stereoViews(const Scene& scene);
+
 // Distance along the unit ray (eye, dir) to the opaque background plane; +inf without one, or
 // when the plane is behind the eye or parallel to the ray.
 double backgroundDistance(const std::optional<Background>& background, const Vec3d& eye, const Vec3d& dir);
 Projection makeProjection(const Scene& scene);
 
-// The quad of a particle facing the eye: corners C +- R right +- R up, counter-clockwise as seen
-// from the eye, right and up perpendicular to (eye - C) (camera up as the hint).
-std::array<Vec3d, 4> billboardCorners(const Particle& particle, const CameraBasis& camera);
+// The quad of a particle facing a point: corners C +- R right +- R up, counter-clockwise as seen
+// from facing.position, right and up perpendicular to (facing.position - C) (facing.up as the
+// hint). The quad's own axes are returned too: they are the classic particle shader's (u, v).
+struct Billboard {
+  std::array<Vec3d, 4> corners;
+  Vec3d right, up;
+};
+Billboard billboardQuad(const Particle& particle, const CameraBasis& facing);
+inline std::array<Vec3d, 4> billboardCorners(const Particle& particle, const CameraBasis& facing) {
+  return billboardQuad(particle, facing).corners;
+}
 
 // Sutherland-Hodgman against w >= near. Returns 0 or 3..4 vertices (a convex polygon).
 std::vector<ClipVertex> clipNear(const std::array<ClipVertex, 3>& triangle, double nearPlane);
@@ -73,8 +107,10 @@ struct Coverage {
 };
 Coverage coverage(const SetupTriangle& t, int px, int py);
 
-// A particle's billboard through the vertex stage, near-plane and guard-band clipping and setup:
-// the triangles the rasterizer covers (two, or a fan after clipping; none behind the eye).
+// A billboard through the vertex stage, near-plane and guard-band clipping and setup: the
+// triangles the rasterizer covers (two, or a fan after clipping; none behind the eye).
+std::vector<SetupTriangle> quadTriangles(const std::array<Vec3d, 4>& corners, const Projection& proj, double nearPlane);
+// The same for a particle's quad facing the projection's own eye.
 std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj, double nearPlane);
 
 // Perspective-correct world position at a covered pixel.
@@ -93,5 +129,16 @@ struct RenderStats {
 
 // Renders the scene with FOLAR. Channels R, G, B, A: raw coloring (tau, L, ln L, 1) or realistic.
 ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats = nullptr);
+
+// Renders several views of the scene with FOLAR (the FOLAR math uses each view's eye) in one
+// job: the tiles of all views are shared among the workers, each tile owned by one worker, so
+// the bits do not depend on the thread count. One image per view.
+std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views, const FrameTables& tables,
+                                     int threads, RenderStats* stats = nullptr);
+
+// The classic particle fog (raster/particle_shader.h) through the same rasterizer, views and
+// coloring: one image per view.
+std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
+                                        int threads, RenderStats* stats = nullptr);
 
 }  // namespace folar

@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -87,6 +88,66 @@ Vec3f toFloat(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
 constexpr double kCoordLimit = 1e6;
 
+EyeFov parseFov(const Reader& r, const json& j, const std::string& where) {
+  r.object(j, where, {"left", "right", "up", "down"});
+  EyeFov f;
+  f.left = r.number(r.required(j, "left", where), where + "/left", -89, 89);
+  f.right = r.number(r.required(j, "right", where), where + "/right", -89, 89);
+  f.up = r.number(r.required(j, "up", where), where + "/up", -89, 89);
+  f.down = r.number(r.required(j, "down", where), where + "/down", -89, 89);
+  if (!(f.left + f.right >= 1))
+    r.fail(where, "left + right = " + formatNumber(f.left + f.right) +
+                      " degrees does not form a frustum; allowed: left + right >= 1 (each angle in [-89, 89])");
+  if (!(f.up + f.down >= 1))
+    r.fail(where, "up + down = " + formatNumber(f.up + f.down) +
+                      " degrees does not form a frustum; allowed: up + down >= 1 (each angle in [-89, 89])");
+  return f;
+}
+
+StereoParams parseStereo(const Reader& r, const json& j, const Scene& s) {
+  r.object(j, "/stereo", {"ipd", "fov_deg", "width", "height", "billboard_facing"});
+  StereoParams st;
+  if (j.contains("ipd")) st.ipd = r.number(j["ipd"], "/stereo/ipd", 0, 10);
+  if (j.contains("fov_deg")) {
+    const json& f = j["fov_deg"];
+    if (f.is_string()) {
+      if (r.choice(f, "/stereo/fov_deg", {"headset"}) == "headset") st.fovLeft = kHeadsetFovLeftEye;
+      st.fovRight = mirrored(*st.fovLeft);
+    } else if (f.is_object() && (f.contains("left_eye") || f.contains("right_eye"))) {
+      r.object(f, "/stereo/fov_deg", {"left_eye", "right_eye"});
+      st.fovLeft = parseFov(r, r.required(f, "left_eye", "/stereo/fov_deg"), "/stereo/fov_deg/left_eye");
+      st.fovRight = parseFov(r, r.required(f, "right_eye", "/stereo/fov_deg"), "/stereo/fov_deg/right_eye");
+    } else {
+      if (!f.is_object())
+        r.fail("/stereo/fov_deg", "expected \"headset\", {left, right, up, down} (the left eye's; the right eye mirrors it) "
+                                  "or {left_eye: {...}, right_eye: {...}}");
+      st.fovLeft = parseFov(r, f, "/stereo/fov_deg");
+      st.fovRight = mirrored(*st.fovLeft);
+    }
+  }
+  st.height = j.contains("height") ? r.integer(j["height"], "/stereo/height", 1, 8192) : s.height;
+  if (j.contains("width")) {
+    st.width = r.integer(j["width"], "/stereo/width", 1, 8192);
+  } else if (st.fovLeft) {
+    // Square pixels: the width follows the left eye's frustum aspect.
+    const double deg = 3.14159265358979323846 / 180;
+    const EyeFov& f = *st.fovLeft;
+    const double aspect = (std::tan(f.left * deg) + std::tan(f.right * deg)) / (std::tan(f.up * deg) + std::tan(f.down * deg));
+    const double w = std::max(1.0, std::round(st.height * aspect));
+    if (w > 8192)
+      r.fail("/stereo/height", "the square-pixel width " + formatNumber(w) +
+                                   " of this field of view exceeds 8192; give /stereo/width (allowed [1, 8192]) or a smaller height");
+    st.width = static_cast<int>(w);
+  } else {
+    st.width = s.width;
+  }
+  if (j.contains("billboard_facing"))
+    st.facing = r.choice(j["billboard_facing"], "/stereo/billboard_facing", {"center", "eye"}) == "eye"
+                    ? BillboardFacing::Eye
+                    : BillboardFacing::Center;
+  return st;
+}
+
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& path) {
@@ -102,7 +163,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
   const Reader r(path);
   Scene s;
   s.path = path;
-  r.object(root, "", {"camera", "fog", "laser", "particles", "coloring", "folar", "background", "tables"});
+  r.object(root, "", {"camera", "fog", "laser", "particles", "coloring", "folar", "background", "tables", "stereo"});
 
   // camera
   const json& cam = r.object(r.required(root, "camera", ""), "/camera",
@@ -187,6 +248,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     if (t.contains("lsm_res")) s.tables.lsm = r.integer(t["lsm_res"], "/tables/lsm_res", 4, 2048);
     if (t.contains("ilsm_res")) s.tables.ilsm = r.integer(t["ilsm_res"], "/tables/ilsm_res", 4, 512);
   }
+  if (root.contains("stereo")) s.stereo = parseStereo(r, root["stereo"], s);
   return s;
 }
 

@@ -32,6 +32,33 @@ struct Background {
 
 enum class ColoringMode { Raw, Realistic };
 
+// A field of view as four angles in degrees, each the extent from the view axis towards its side
+// (OpenXR's XrFovf with angleLeft = -left and angleDown = -down). A frustum needs left + right > 0
+// and up + down > 0; an angle may be negative (a frustum entirely to one side of the axis).
+struct EyeFov {
+  double left, right, up, down;
+};
+
+// A mirrored copy for the other eye: left and right swapped.
+inline EyeFov mirrored(const EyeFov& f) { return {f.right, f.left, f.up, f.down}; }
+
+// The built-in "headset" preset (docs/scene-format.md): the left eye's angles; the right eye
+// mirrors them. Illustrative of a consumer headset's per-eye field (about 94 x 96 degrees,
+// wider towards the temple and downwards), not a measured profile of a particular device.
+inline constexpr EyeFov kHeadsetFovLeftEye{50.0, 44.0, 46.0, 50.0};
+
+enum class BillboardFacing { Center, Eye };
+
+// Stereo rendering (docs/scene-format.md): the scene's camera is the head; the eyes sit at
+// +-ipd/2 along its right vector with its axes. Without a field of view each eye uses the
+// camera's own symmetric frustum and resolution, so ipd 0 gives each eye the mono image.
+struct StereoParams {
+  double ipd = 0.064;
+  std::optional<EyeFov> fovLeft, fovRight;  // both or neither
+  int width = 0, height = 0;                // per-eye resolution
+  BillboardFacing facing = BillboardFacing::Center;
+};
+
 struct TableResolutions {
   int raymap = 512, lsm = 256, ilsm = 256;
 };
@@ -54,6 +81,7 @@ struct Scene {
   FolarSettings folar;
   std::optional<Background> background;
   TableResolutions tables;
+  std::optional<StereoParams> stereo;
 };
 
 // Reads and validates a scene file; throws SceneError ("FILE: /json/path: problem; allowed ...").
