@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <stdexcept>
 #include <filesystem>
 #include <stdexcept>
 
@@ -18,6 +19,18 @@ namespace folar {
 ImageF::ImageF(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channelNames(std::move(names)) {
   channels.assign(channelNames.size(), std::vector<float>(static_cast<size_t>(w) * h, 0.0f));
+}
+
+ImageF sideBySide(const ImageF& left, const ImageF& right) {
+  if (left.height != right.height || left.channelNames != right.channelNames)
+    throw std::invalid_argument("sideBySide: the images differ in height or channels");
+  ImageF out(left.width + right.width, left.height, left.channelNames);
+  for (size_t c = 0; c < out.channels.size(); ++c)
+    for (int y = 0; y < out.height; ++y) {
+      for (int x = 0; x < left.width; ++x) out.at(int(c), x, y) = left.at(int(c), x, y);
+      for (int x = 0; x < right.width; ++x) out.at(int(c), left.width + x, y) = right.at(int(c), x, y);
+    }
+  return out;
 }
 
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {

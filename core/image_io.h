@@ -26,6 +26,10 @@ struct ImageF {
   float at(int c, int x, int y) const { return channels[c][static_cast<size_t>(y) * width + x]; }
 };
 
+// Two images of the same height and channels next to each other: left in columns [0, W_left),
+// right after it (a stereo pair). Throws std::invalid_argument when they do not match.
+ImageF sideBySide(const ImageF& left, const ImageF& right);
+
 // Writes a single-part scanline OpenEXR file, FLOAT channels, ZIP compression (lossless).
 // Extra string attributes go into the header. Throws std::runtime_error naming the file.
 void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes = {});

@@ -75,4 +75,38 @@ std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, c
   return rgb;
 }
 
+std::vector<unsigned char> anaglyphRgb(const std::vector<unsigned char>& rgb, int width, int height) {
+  if (width % 2 != 0 || rgb.size() != size_t(3) * width * height)
+    throw std::invalid_argument("anaglyphRgb: expected an even-width side-by-side RGB image");
+  const int half = width / 2;
+  std::vector<unsigned char> out(size_t(3) * half * height);
+  auto luma = [&](int x, int y) {
+    const unsigned char* p = &rgb[3 * (size_t(y) * width + x)];
+    return to8((0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]) / 255.0);
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < half; ++x) {
+      unsigned char* o = &out[3 * (size_t(y) * half + x)];
+      o[0] = luma(x, y);
+      o[1] = o[2] = luma(half + x, y);
+    }
+  return out;
+}
+
+std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned char>>& tiles, int tileWidth, int tileHeight,
+                                      int columns, int gap, int& width, int& height) {
+  const int count = static_cast<int>(tiles.size());
+  const int rows = (count + columns - 1) / columns;
+  width = columns * tileWidth + (columns - 1) * gap;
+  height = rows * tileHeight + (rows - 1) * gap;
+  std::vector<unsigned char> out(size_t(3) * width * height, 40);
+  for (int t = 0; t < count; ++t) {
+    if (tiles[t].size() != size_t(3) * tileWidth * tileHeight) throw std::invalid_argument("montageRgb: a tile has the wrong size");
+    const int ox = (t % columns) * (tileWidth + gap), oy = (t / columns) * (tileHeight + gap);
+    for (int y = 0; y < tileHeight; ++y)
+      std::copy_n(&tiles[t][3 * size_t(y) * tileWidth], 3 * tileWidth, &out[3 * (size_t(oy + y) * width + ox)]);
+  }
+  return out;
+}
+
 }  // namespace folar

@@ -16,6 +16,7 @@
 #include "image_compare.h"
 #include "image_preview.h"
 #include "pipeline.h"
+#include "methods.h"
 #include "raymarch.h"
 #include "study.h"
 #include "scene.h"
@@ -163,6 +164,8 @@ int runPrecompute(const PrecomputeOptions& o) {
 struct RenderOptions {
   std::string scene;
   std::string out, png;
+  std::string eyesOut, anaglyph;  // stereo scenes only
+  bool mono = false;              // render the head's mono view of a stereo scene
   std::string tablesDir = folar::defaultCacheDir();
   std::string coloring;  // empty: the scene's
   std::string method = "folar";
@@ -170,10 +173,23 @@ struct RenderOptions {
   int threads = 0;
 };
 
+// Columns [x0, x0 + w) of an RGB buffer of the given width.
+std::vector<unsigned char> cropColumns(const std::vector<unsigned char>& rgb, int width, int height, int x0, int w) {
+  std::vector<unsigned char> out(size_t(3) * w * height);
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&rgb[3 * (size_t(y) * width + x0)], 3 * w, &out[3 * size_t(y) * w]);
+  return out;
+}
+
 int runRender(const RenderOptions& o) {
   folar::Scene scene = folar::loadScene(o.scene);
+  const bool stereo = scene.stereo.has_value() && !o.mono;
+  if (!stereo && (!o.eyesOut.empty() || !o.anaglyph.empty()))
+    throw std::invalid_argument(std::string(o.mono ? "--mono" : o.scene + " has no \"stereo\" section") +
+                                ": --eyes-out and --anaglyph need a stereo render (docs/scene-format.md)");
   if (o.coloring == "raw") scene.coloring = folar::ColoringMode::Raw;
   if (o.coloring == "realistic") scene.coloring = folar::ColoringMode::Realistic;
+  const folar::Method method = folar::parseMethod(o.method);
   const int threads = o.threads == 0 ? folar::defaultThreadCount() : o.threads;
   folar::TableRequest request;
   request.raymap.fog = scene.fog;
@@ -188,34 +204,55 @@ int runRender(const RenderOptions& o) {
   const folar::LsmSampler lsm(set.lsm, scene.sigma);
   const folar::IlsmSampler ilsm(set.ilsm, scene.sigma);
   int64_t work = 0;
-  const char* workName = "fragments";
-  const auto start = std::chrono::steady_clock::now();
-  folar::ImageF image;
-  if (o.method == "raymarch") {
-    folar::RaymarchSettings settings;
-    settings.step = o.step;
-    folar::RaymarchStats stats;
-    image = folar::renderRaymarch(scene, lsm, settings, threads, &stats);
-    work = stats.samples;
-    workName = "density samples";
+  const char* workName = method == folar::Method::Raymarch ? "density samples" : "fragments";
+  std::vector<folar::View> views;
+  if (stereo) {
+    const auto eyes = folar::stereoViews(scene);
+    views = {eyes[0], eyes[1]};
   } else {
-    folar::RenderStats stats;
-    image = folar::renderFolar(scene, {&raymap, &lsm, &ilsm}, threads, &stats);
-    work = stats.fragments;
+    views = {folar::monoView(scene)};
   }
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<folar::ImageF> images = folar::renderViews(scene, views, method, {&raymap, &lsm, &ilsm}, o.step, threads, &work);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const folar::ImageF image = stereo ? folar::sideBySide(images[0], images[1]) : images[0];
   const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
+  const std::string channels = realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1";
+  auto attributes = [&](const std::string& layout) {
+    return folar::Attributes{{"folar.kind", "render"}, {"folar.method", o.method}, {"folar.scene", o.scene},
+                             {"folar.channels", channels}, {"folar.layout", layout}};
+  };
+  const int eyeW = images[0].width, eyeH = images[0].height;
+  const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
   ensureParentFolder(o.out);
-  folar::writeExr(o.out, image, {{"folar.kind", "render"}, {"folar.method", o.method}, {"folar.scene", o.scene},
-                                 {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"}});
+  folar::writeExr(o.out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));
+  std::vector<std::string> written = {o.out};
+  // One preview of the pair, so both eyes share one normalisation.
+  const std::vector<unsigned char> preview = folar::previewRgb(image, realistic);
   if (!o.png.empty()) {
     ensureParentFolder(o.png);
-    folar::writePng(o.png, image.width, image.height, 3, folar::previewRgb(image, realistic));
+    folar::writePng(o.png, image.width, image.height, 3, preview);
+    written.push_back(o.png);
   }
-  std::printf("rendered %s with %s: %dx%d, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n",
-              o.scene.c_str(), o.method.c_str(), image.width, image.height, static_cast<long long>(work), workName,
+  if (stereo && !o.eyesOut.empty()) {
+    ensureParentFolder(o.eyesOut + "-left.exr");
+    for (int e = 0; e < 2; ++e) {
+      const std::string name = o.eyesOut + (e == 0 ? "-left" : "-right");
+      folar::writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye"));
+      folar::writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
+      written.push_back(name + ".exr");
+      written.push_back(name + ".png");
+    }
+  }
+  if (stereo && !o.anaglyph.empty()) {
+    ensureParentFolder(o.anaglyph);
+    folar::writePng(o.anaglyph, eyeW, eyeH, 3, folar::anaglyphRgb(preview, image.width, eyeH));
+    written.push_back(o.anaglyph);
+  }
+  std::printf("rendered %s with %s: %s%s, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n", o.scene.c_str(),
+              o.method.c_str(), stereo ? "two eyes of " : "", eyeSize.c_str(), static_cast<long long>(work), workName,
               threads, seconds * 1e3, realistic ? "realistic" : "raw");
-  std::printf("  wrote %s%s%s\n", o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
+  for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
   return 0;
 }
 
@@ -347,15 +384,18 @@ int main(int argc, char** argv) {
   preCmd->add_flag("--quiet", pre.quiet, "No progress lines on stderr");
 
   RenderOptions render;
-  CLI::App* renderCmd = app.add_subcommand("render", "Render a scene file with FOLAR (OpenEXR, optional PNG preview)");
+  CLI::App* renderCmd = app.add_subcommand("render", "Render a scene file (FOLAR, ray-march or classic particle fog; mono or stereo; OpenEXR, optional PNG)");
   renderCmd->add_option("SCENE", render.scene, "Scene file (JSON, docs/scene-format.md)")->required();
   renderCmd->add_option("--out", render.out, "OpenEXR output path")->required();
   renderCmd->add_option("--png", render.png, "PNG preview path");
   renderCmd->add_option("--threads", render.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 256))->capture_default_str();
   renderCmd->add_option("--coloring", render.coloring, "Override the scene's coloring")->check(CLI::IsMember({"raw", "realistic"}));
   renderCmd->add_option("--tables-dir", render.tablesDir, "Lookup-table cache folder")->capture_default_str();
-  renderCmd->add_option("--method", render.method, "Rendering method")
-      ->check(CLI::IsMember({"folar", "raymarch"}))
+  renderCmd->add_option("--eyes-out", render.eyesOut, "Stereo scenes: also write PREFIX-left/-right .exr and .png");
+  renderCmd->add_option("--anaglyph", render.anaglyph, "Stereo scenes: also write a red-cyan anaglyph PNG");
+  renderCmd->add_flag("--mono", render.mono, "Render a stereo scene's head (camera) view only");
+  renderCmd->add_option("--method", render.method, "Rendering method (particle: classic billboard particle fog)")
+      ->check(CLI::IsMember({"folar", "raymarch", "particle"}))
       ->capture_default_str();
   renderCmd->add_option("--step", render.step, "Ray-march step (world units)")->check(finiteIn(1e-4, 1))->capture_default_str();
 

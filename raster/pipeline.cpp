@@ -73,17 +73,18 @@ Vec3f eyePosition(const CameraBasis& head, double ipd, int side) {
 std::array<View, 2> stereoViews(const Scene& scene) {
   if (!scene.stereo) throw std::invalid_argument(scene.path + ": the scene has no stereo section");
   const StereoParams& st = *scene.stereo;
+  const int width = st.width > 0 ? st.width : scene.width, height = st.height > 0 ? st.height : scene.height;
   std::array<View, 2> views;
   for (int e = 0; e < 2; ++e) {
     CameraBasis eye = scene.camera;
     eye.position = eyePosition(scene.camera, st.ipd, e == 0 ? -1 : 1);
     if (st.fovLeft) {
-      views[e].projection = makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, st.width, st.height);
+      views[e].projection = makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height);
     } else {
       Scene perEye = scene;
       perEye.camera = eye;
-      perEye.width = st.width;
-      perEye.height = st.height;
+      perEye.width = width;
+      perEye.height = height;
       views[e].projection = makeProjection(perEye);
     }
     views[e].facing = st.facing == BillboardFacing::Eye ? eye : scene.camera;

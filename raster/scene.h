@@ -55,7 +55,7 @@ enum class BillboardFacing { Center, Eye };
 struct StereoParams {
   double ipd = 0.064;
   std::optional<EyeFov> fovLeft, fovRight;  // both or neither
-  int width = 0, height = 0;                // per-eye resolution
+  int width = 0, height = 0;                // per-eye resolution; 0: the camera's
   BillboardFacing facing = BillboardFacing::Center;
 };
 

@@ -2,6 +2,7 @@
 // naming the flag and the allowed range, and leave no output file behind.
 #include <gtest/gtest.h>
 
+#include "image_io.h"
 #include "test_util.h"
 #include <unistd.h>
 
@@ -147,6 +148,61 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "scene,pair,channel,sse,pixels");
+  fs::remove_all(dir);
+}
+
+// A small stereo scene (Group 1's view) written for the CLI tests.
+std::string writeStereoScene(const fs::path& dir, const std::string& stereo) {
+  const std::string path = (dir / "stereo.json").string();
+  std::ofstream(path) << R"({"camera": {"position": [0, 1.472, 0.910], "direction": [0, -0.851, -0.526],
+    "up": [0, -0.526, -0.851], "width": 20, "height": 16}, "fog": {"sigma": 1.0},
+    "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [{"center": [0, 0, 0], "size": 2.0}],
+    "tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12})" +
+                             (stereo.empty() ? "" : ", \"stereo\": " + stereo) + "}";
+  return path;
+}
+
+TEST(Cli, StereoRenderWritesSideBySideEyesAndAnaglyphForEveryMethod) {
+  const fs::path dir = freshDir("stereo");
+  const std::string scene = writeStereoScene(dir, R"({"ipd": 0.064})");
+  for (const char* method : {"folar", "raymarch", "particle"}) {
+    const std::string m = method;
+    const CommandResult r = run("render " + scene + " --method " + m + " --out " + (dir / (m + ".exr")).string() + " --png " +
+                                (dir / (m + ".png")).string() + " --eyes-out " + (dir / m).string() + " --anaglyph " +
+                                (dir / (m + "-anaglyph.png")).string() + " --tables-dir " + (dir / "tables").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("two eyes of 20x16"), std::string::npos) << r.output;
+    const folar::ImageF pair = folar::readExr((dir / (m + ".exr")).string());
+    const folar::ImageF left = folar::readExr((dir / (m + "-left.exr")).string());
+    const folar::ImageF right = folar::readExr((dir / (m + "-right.exr")).string());
+    ASSERT_EQ(pair.width, 40);
+    ASSERT_EQ(left.width, 20);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 20; ++x) {
+        ASSERT_EQ(pair.at(1, x, y), left.at(1, x, y));
+        ASSERT_EQ(pair.at(1, 20 + x, y), right.at(1, x, y));
+      }
+    for (const char* f : {".png", "-left.png", "-right.png", "-anaglyph.png"}) EXPECT_TRUE(fs::exists(dir / (m + f))) << m << f;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Cli, StereoOutputsWithoutAStereoSceneAreRefusedAndWriteNothing) {
+  const fs::path dir = freshDir("stereo_refused");
+  const std::string scene = writeStereoScene(dir, "");
+  for (const std::string& flag : {" --anaglyph " + (dir / "a.png").string(), " --eyes-out " + (dir / "eyes").string()}) {
+    const CommandResult r = run("render " + scene + " --out " + (dir / "out.exr").string() + flag + " --tables-dir " +
+                                (dir / "tables").string());
+    EXPECT_NE(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("no \"stereo\" section"), std::string::npos) << r.output;
+  }
+  const CommandResult m = run("render " + scene + " --method particles --out " + (dir / "out.exr").string());
+  EXPECT_NE(m.exitCode, 0);
+  EXPECT_NE(m.output.find("particle"), std::string::npos) << m.output;
+  EXPECT_FALSE(fs::exists(dir / "out.exr"));
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  EXPECT_FALSE(fs::exists(dir / "eyes-left.exr"));
+  EXPECT_FALSE(fs::exists(dir / "tables"));
   fs::remove_all(dir);
 }
 

@@ -50,6 +50,43 @@ TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
   EXPECT_NEAR(t.camera.forward.y, -1.472 / std::sqrt(1.472 * 1.472 + 0.910 * 0.910), 1e-6);
 }
 
+// kGood with a stereo section.
+Scene withStereo(const std::string& stereo) {
+  std::string text = kGood;
+  text.replace(text.find("\"coloring\": \"raw\""), 17, "\"coloring\": \"raw\", \"stereo\": " + stereo);
+  return parseScene(text, "stereo.json");
+}
+
+TEST(Scene, StereoSectionDefaultsMirroringPresetAndSquarePixels) {
+  EXPECT_FALSE(parseScene(kGood, "mono.json").stereo.has_value());
+  const Scene d = withStereo("{}");
+  ASSERT_TRUE(d.stereo.has_value());
+  EXPECT_EQ(d.stereo->ipd, 0.064);
+  EXPECT_FALSE(d.stereo->fovLeft.has_value());
+  EXPECT_EQ(d.stereo->width, 32);  // the camera's
+  EXPECT_EQ(d.stereo->height, 32);
+  EXPECT_EQ(d.stereo->facing, BillboardFacing::Center);
+  // One set of angles is the left eye's; the right eye mirrors it. The width follows the
+  // frustum's aspect for square pixels: 64 * (tan 45 + tan 40) / (tan 45 + tan 45) = 58.85.
+  const Scene m = withStereo(R"({"ipd": 0.07, "fov_deg": {"left": 45, "right": 40, "up": 45, "down": 45}, "height": 64,
+                                 "billboard_facing": "eye"})");
+  EXPECT_EQ(m.stereo->fovLeft->left, 45);
+  EXPECT_EQ(m.stereo->fovLeft->right, 40);
+  EXPECT_EQ(m.stereo->fovRight->left, 40);
+  EXPECT_EQ(m.stereo->fovRight->right, 45);
+  EXPECT_EQ(m.stereo->width, 59);
+  EXPECT_EQ(m.stereo->height, 64);
+  EXPECT_EQ(m.stereo->facing, BillboardFacing::Eye);
+  const Scene h = withStereo(R"({"fov_deg": "headset", "width": 100})");
+  EXPECT_EQ(h.stereo->fovLeft->left, kHeadsetFovLeftEye.left);
+  EXPECT_EQ(h.stereo->fovRight->left, kHeadsetFovLeftEye.right);
+  EXPECT_EQ(h.stereo->width, 100);
+  const Scene e = withStereo(R"({"fov_deg": {"left_eye": {"left": 50, "right": 40, "up": 40, "down": 40},
+                                            "right_eye": {"left": 30, "right": 30, "up": 20, "down": 60}}})");
+  EXPECT_EQ(e.stereo->fovRight->down, 60);
+  EXPECT_EQ(e.stereo->fovLeft->left, 50);
+}
+
 struct BadScene {
   const char* name;
   const char* find;     // text of kGood to replace
@@ -107,7 +144,31 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"BadFolarSetting", "\"coloring\": \"raw\"", "\"folar\": {\"midpoint\": \"centre\"}", "/folar/midpoint",
                  "\"exact\""},
         BadScene{"MissingRequiredKey", "\"sigma\": 1.0, ", "", "/fog/sigma", "required"},
-        BadScene{"NotJson", "\"coloring\": \"raw\"", "\"coloring\": raw", "bad.json", "not valid JSON"}),
+        BadScene{"NotJson", "\"coloring\": \"raw\"", "\"coloring\": raw", "bad.json", "not valid JSON"},
+        BadScene{"StereoNegativeIpd", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd\": -0.064}",
+                 "/stereo/ipd", "[0, 10]"},
+        BadScene{"StereoFovNotAFrustum", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": -30, \"right\": 20, \"up\": 45, \"down\": 45}}",
+                 "/stereo/fov_deg", "left + right >= 1"},
+        BadScene{"StereoFovUpDownNotAFrustum", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left_eye\": {\"left\": 45, \"right\": 40, \"up\": 45, "
+                 "\"down\": 45}, \"right_eye\": {\"left\": 40, \"right\": 45, \"up\": -20, \"down\": 10}}}",
+                 "/stereo/fov_deg/right_eye", "up + down >= 1"},
+        BadScene{"StereoFovAngleOutOfRange", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 95, \"down\": 45}}",
+                 "/stereo/fov_deg/up", "[-89, 89]"},
+        BadScene{"StereoFovMissingAngle", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 45}}",
+                 "/stereo/fov_deg/down", "required"},
+        BadScene{"StereoNonFinite", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd\": 1e999}", "'1e999'",
+                 "must be a finite double"},
+        BadScene{"StereoBadFacing", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"billboard_facing\": \"camera\"}", "/stereo/billboard_facing",
+                 "\"center\", \"eye\""},
+        BadScene{"StereoUnknownKey", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd_mm\": 64}",
+                 "/stereo/ipd_mm", "allowed keys"},
+        BadScene{"StereoBadPreset", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": \"wide\"}",
+                 "/stereo/fov_deg", "\"headset\""}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
 }  // namespace
