@@ -1,5 +1,5 @@
 # folar_baseline: the thesis's ray-casting baseline (SPEC section 5).
-add_library(folar_baseline raymarch.cpp methods.cpp study.cpp)
+add_library(folar_baseline raymarch.cpp methods.cpp head_motion.cpp study.cpp)
 target_link_libraries(folar_baseline PUBLIC folar_precompute)
 target_include_directories(folar_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(folar_baseline PUBLIC folar_raster)

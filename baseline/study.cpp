@@ -12,12 +12,14 @@
 #include <set>
 #include <sstream>
 
+#include "head_motion.h"
 #include "icosahedron.h"
 #include "image_compare.h"
 #include "image_preview.h"
 #include "lut_sampling.h"
 #include "pipeline.h"
 #include "raymarch.h"
+#include "study_util.h"
 #include "tables.h"
 
 namespace folar {
@@ -26,24 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string fmt(double v, const char* format = "%.4f") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-// Writes a text file atomically.
-void writeText(const std::string& path, const std::string& text) {
-  writeAtomically(path, [&](const std::string& temp) {
-    std::ofstream out(temp);
-    out << text;
-    if (!out) throw std::runtime_error(path + ": cannot write");
-  });
-}
+using study::drawChart;
+using study::fmt;
+using study::writeText;
+double seconds(std::chrono::steady_clock::time_point start) { return study::secondsSince(start); }
 
 struct Samplers {
   const RaymapSampler* raymap;
@@ -242,14 +230,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   const std::string speedCsvPath = (fs::path(o.out) / "speed_accuracy.csv").string();
   writeText(speedCsvPath, speedCsv.str());
   const std::string chartPath = (fs::path(o.out) / "speed_accuracy.png").string();
-  // Runs the chart script; returns an empty note on success, else what went wrong.
-  auto drawChart = [&](const char* kind, const std::string& csvPath, const std::string& pngPath) -> std::string {
-    if (o.plotScript.empty()) return "The chart was not drawn (no plot script given).";
-    const std::string cmd = "/usr/bin/python3 '" + o.plotScript + "' " + kind + " '" + csvPath + "' '" + pngPath + "' 2>&1";
-    if (std::system(cmd.c_str()) != 0) return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
-    return {};
-  };
-  const std::string chartNote = drawChart("speed", speedCsvPath, chartPath);
+  const std::string chartNote = drawChart(o.plotScript, "speed", speedCsvPath, chartPath);
 
   // Failure map: FOLAR against the ray-march (step 0.01) over view directions around the
   // particle (Fibonacci sphere, camera 1.73 from the centre), Group 1's particle, laser and
@@ -297,7 +278,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
            << (r.lDefined ? fmt(r.sseL) : "undefined") << "," << (r.lThesisDefined ? fmt(r.sseLThesis) : "undefined") << "\n";
   const std::string mapCsvPath = (fs::path(o.out) / "failure_map.csv").string();
   writeText(mapCsvPath, mapCsv.str());
-  const std::string mapNote = map.empty() ? "No directions were mapped." : drawChart("failure", mapCsvPath, (fs::path(o.out) / "failure_map.png").string());
+  const std::string mapNote = map.empty() ? "No directions were mapped." : drawChart(o.plotScript, "failure", mapCsvPath, (fs::path(o.out) / "failure_map.png").string());
   // The worst directions (default settings) with their images, and a summary by angle bands.
   std::vector<const MapRow*> ranked;
   for (const MapRow& r : map)
@@ -338,6 +319,24 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
           << " | " << median(t) << " |\n";
   }
 
+  // Head motion: roll and stereo, groups 1-3 at sigma 1.
+  std::string headMotion;
+  {
+    std::vector<std::pair<std::string, Scene>> stereoScenes;
+    for (const auto& entry : scenes)
+      if (entry.first == "group1-sigma1" || entry.first == "group2-sigma1" || entry.first == "group3-sigma1")
+        stereoScenes.push_back(entry);
+    if (mapBase && stereoScenes.size() == 3) {
+      HeadMotionOptions h;
+      h.out = o.out;
+      h.plotScript = o.plotScript;
+      h.threads = o.threads;
+      headMotion = runHeadMotion(h, *mapBase, stereoScenes, {&raymap, &samplers.lsm.at(1.0), &samplers.ilsm.at(1.0)}, log);
+    } else {
+      headMotion = "## Head motion\n\nNot run: groups 1-3 at sigma 1 are missing from " + o.scenesDir + ".\n";
+    }
+  }
+
   std::ostringstream report;
   report << "# FOLAR against the ray-march: the thesis's study\n\n"
          << "Made by `folar reproduce` in " << fmt(seconds(start), "%.0f") << " s with " << o.threads
@@ -366,8 +365,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
          << "around Group 1's particle (camera 1.73 from the centre, " << o.mapSize << "^2, sigma 1): SSE of FOLAR "
          << "against the step-0.01 ray-march of the same view. Numbers: `failure_map.csv`.\n\n"
          << (mapNote.empty() ? "![failure map](failure_map.png)\n" : mapNote + "\n") << "\n" << bands.str()
-         << "\nThe worst directions (default settings):\n\n" << worst.str()
-         << "\n## Not in this report yet\n\nThe head-motion experiment (stereo issue) is still to come.\n";
+         << "\nThe worst directions (default settings):\n\n" << worst.str() << "\n" << headMotion;
   writeText((fs::path(o.out) / "report.md").string(), report.str());
   writeText((fs::path(o.out) / "sse.csv").string(), sseCsv.str());
   writeText((fs::path(o.out) / "timing.csv").string(), timingCsv.str());

@@ -120,12 +120,16 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
                               " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8 --plot-script " +
                               FOLAR_PLOT_SCRIPT);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* f : {"report.md", "sse.csv", "timing.csv", "speed_accuracy.csv", "failure_map.csv"})
+  for (const char* f : {"report.md", "sse.csv", "timing.csv", "speed_accuracy.csv", "failure_map.csv", "head_roll.csv",
+                        "stereo.csv", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
+                        "images/stereo-group3-sigma1-anaglyph.png"})
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
   // The chart needs Debian's python3-matplotlib (.ci/setup installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
     EXPECT_TRUE(fs::exists(dir / "report" / "speed_accuracy.png")) << r.output;
     EXPECT_TRUE(fs::exists(dir / "report" / "failure_map.png")) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "report" / "head_roll.png")) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "report" / "stereo.png")) << r.output;
   }
   int scenes = 0;
   for (const auto& e : fs::directory_iterator(FOLAR_SCENES_DIR)) {
@@ -140,6 +144,16 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(report.find("| group1-sigma1 | FOLAR vs converged |"), std::string::npos);
   EXPECT_NE(report.find("| FOLAR | A |"), std::string::npos);
+  // The head-motion section: 7 roll poses (0 to 90 in 15) and four stereo variants per scene.
+  EXPECT_NE(report.find("### Head roll"), std::string::npos);
+  EXPECT_NE(report.find("| 90 | "), std::string::npos);
+  EXPECT_NE(report.find("| group3-sigma1 | particle (eye-facing) |"), std::string::npos);
+  {
+    std::ifstream roll(dir / "report" / "head_roll.csv");
+    int lines = 0;
+    for (std::string line; std::getline(roll, line);) ++lines;
+    EXPECT_EQ(lines, 1 + 7 * 2 * 3);  // header + rolls x methods x channels
+  }
   for (size_t at = report.find("](images/"); at != std::string::npos; at = report.find("](images/", at + 1)) {
     const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
     EXPECT_TRUE(fs::exists(dir / "report" / link)) << link;

@@ -1,0 +1,45 @@
+// Helpers shared by the parts of `folar reproduce` (study.cpp, head_motion.cpp): number
+// formatting, atomic text files and the chart script.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "image_io.h"
+
+namespace folar::study {
+
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+inline std::string fmt(double v, const char* format = "%.4f") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// Writes a text file atomically.
+inline void writeText(const std::string& path, const std::string& text) {
+  writeAtomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  });
+}
+
+// Runs `python3 plotScript kind csv png`; returns an empty note on success, else what went wrong
+// (for the report).
+inline std::string drawChart(const std::string& plotScript, const char* kind, const std::string& csvPath,
+                             const std::string& pngPath) {
+  if (plotScript.empty()) return "The chart was not drawn (no plot script given).";
+  const std::string cmd = "/usr/bin/python3 '" + plotScript + "' " + kind + " '" + csvPath + "' '" + pngPath + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0) return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
+  return {};
+}
+
+}  // namespace folar::study
