@@ -1,6 +1,8 @@
 // FOLAR fragment stages and whole frames. Items are fragments: items_per_second is fragments/s,
 // time_per_item the time of one fragment (SI prefix: 120n = 120 ns).
 //   build/benchmarks/folar_raster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Stereo against two mono frames:
+//   build/benchmarks/folar_raster_bench --benchmark_filter='Stereo|TwoMono' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The tables are the thesis defaults, built into (or reused from) build/lut-cache.
 #include <benchmark/benchmark.h>
 
@@ -12,6 +14,7 @@
 #include "coloring.h"
 #include "folar_shader.h"
 #include "lut_sampling.h"
+#include "methods.h"
 #include "parallel.h"
 #include "pipeline.h"
 #include "raymarch.h"
@@ -187,6 +190,78 @@ BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneA, "bench-a.json")
     ->Args({128, 1})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneB, "bench-b.json")
     ->Args({64, 2})->Args({128, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Stereo: the two eyes (ipd 0.064, the camera's frustum and resolution per eye) rendered as one
+// job (the tiles or rows of both eyes shared among the workers) against the same two eyes as two
+// separate frames. Args: per-eye size, threads, method (0 FOLAR, 1 ray-march).
+struct StereoCase {
+  Scene scene;
+  std::array<View, 2> eyes;
+  Method method;
+  int threads;
+};
+StereoCase stereoCase(const benchmark::State& state, const char* scenePath) {
+  world();  // load the tables before any timing
+  StereoCase c;
+  c.scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  c.scene.width = c.scene.height = static_cast<int>(state.range(0));
+  c.scene.stereo = StereoParams{};
+  c.eyes = stereoViews(c.scene);
+  c.threads = static_cast<int>(state.range(1));
+  c.method = state.range(2) == 0 ? Method::Folar : Method::Raymarch;
+  return c;
+}
+int64_t renderStereoJob(const StereoCase& c) {
+  const World& w = world();
+  int64_t work = 0;
+  benchmark::DoNotOptimize(renderViews(c.scene, {c.eyes[0], c.eyes[1]}, c.method, {&w.raymap, &w.lsm, &w.ilsm}, 0.01, c.threads, &work));
+  return work;
+}
+int64_t renderTwoMonoFrames(const StereoCase& c) {
+  const World& w = world();
+  int64_t work = 0, total = 0;
+  for (const View& eye : c.eyes) {
+    benchmark::DoNotOptimize(renderViews(c.scene, {eye}, c.method, {&w.raymap, &w.lsm, &w.ilsm}, 0.01, c.threads, &work));
+    total += work;
+  }
+  return total;
+}
+void BM_StereoFrame(benchmark::State& state, const char* scenePath) {
+  const StereoCase c = stereoCase(state, scenePath);
+  int64_t work = 0;
+  for (auto _ : state) work = renderStereoJob(c);
+  state.SetItemsProcessed(state.iterations() * work);
+}
+void BM_TwoMonoFrames(benchmark::State& state, const char* scenePath) {
+  const StereoCase c = stereoCase(state, scenePath);
+  int64_t work = 0;
+  for (auto _ : state) work = renderTwoMonoFrames(c);
+  state.SetItemsProcessed(state.iterations() * work);
+}
+// Both in every iteration, alternating, so drift of this VM affects both alike.
+void BM_StereoOverTwoMono(benchmark::State& state, const char* scenePath) {
+  const StereoCase c = stereoCase(state, scenePath);
+  double stereo = 0, mono = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    renderStereoJob(c);
+    auto t1 = std::chrono::steady_clock::now();
+    renderTwoMonoFrames(c);
+    auto t2 = std::chrono::steady_clock::now();
+    stereo += std::chrono::duration<double>(t1 - t0).count();
+    mono += std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.counters["stereo_ms"] = 1e3 * stereo / state.iterations();
+  state.counters["two_mono_ms"] = 1e3 * mono / state.iterations();
+  state.counters["stereo_over_two_mono"] = stereo / mono;
+}
+#define FOLAR_STEREO_BENCH(FN)                                                                                     \
+  BENCHMARK_CAPTURE(FN, SceneA, "bench-a.json")                                                                    \
+      ->Args({512, 1, 0})->Args({512, 2, 0})->Args({128, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();     \
+  BENCHMARK_CAPTURE(FN, SceneB, "bench-b.json")->Args({512, 2, 0})->Args({64, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+FOLAR_STEREO_BENCH(BM_StereoFrame)
+FOLAR_STEREO_BENCH(BM_TwoMonoFrames)
+FOLAR_STEREO_BENCH(BM_StereoOverTwoMono)
 
 }  // namespace
 }  // namespace folar

@@ -293,6 +293,40 @@ TEST(Billboards, CentreModeFacesTheHeadAndEyeModeFacesEachEye) {
   }
 }
 
+// A finding for VR porters: the thesis's billboard (side 2R, through the centre, facing the eye)
+// spans atan(R / d) from the centre direction, the sphere's silhouette asin(R / d). From
+// Group 1's distance d = 1.73 R that is 30.0 against 35.3 degrees, hidden by a 60-degree mono
+// view but not by a headset's wide per-eye frustum: there FOLAR (and the classic cards) draw
+// nothing where the ray-march sees fog.
+TEST(Billboards, AQuadOfSide2RCutsTheSilhouetteOfANearSphere) {
+  Scene s = groupScene(48);
+  StereoParams st;
+  st.fovLeft = kHeadsetFovLeftEye;
+  st.fovRight = mirrored(kHeadsetFovLeftEye);
+  st.width = st.height = 48;
+  s.stereo = st;
+  const auto march = renderStereo(s, Method::Raymarch, samplers().frame(), 0.01, 2);
+  const auto folar = renderStereo(s, Method::Folar, samplers().frame(), 0.01, 2);
+  double total = 0, missed = 0;
+  int missedPixels = 0;
+  for (size_t i = 0; i < march[0].channels[0].size(); ++i) {
+    const float tau = march[0].channels[0][i];
+    total += tau;
+    if (folar[0].channels[0][i] == 0 && tau > 0) missed += tau, ++missedPixels;
+  }
+  EXPECT_GT(missedPixels, 20);
+  EXPECT_GT(missed / total, 0.01);
+  // The mono 60-degree view of the same head sees no such pixel: its edges are inside the quad.
+  Scene mono = groupScene(48);
+  const ImageF m = render(mono, {monoView(mono)}, Method::Raymarch).front();
+  const ImageF f = render(mono, {monoView(mono)}, Method::Folar).front();
+  int monoMissed = 0;
+  for (size_t i = 0; i < m.channels[0].size(); ++i) monoMissed += f.channels[0][i] == 0 && m.channels[0][i] > 0;
+  EXPECT_EQ(monoMissed, 0);
+  std::printf("headset frustum: FOLAR misses %d pixels holding %.1f%% of the ray-march's optical depth\n", missedPixels,
+              100 * missed / total);
+}
+
 // The R (tau) channel of img rotated as a 90-degree head roll turns the screen: out(px, py) =
 // img(W - 1 - py, px) (square images, symmetric frustum).
 std::vector<float> rolledBack(const ImageF& img) {
