@@ -1,5 +1,6 @@
 #include "head_motion.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,6 +23,7 @@ using study::fmt;
 // Per-channel comparison against the reference: (normalised SSE or "undefined", RMSE) for R, G, B.
 struct ChannelScores {
   std::string sse[3];
+  double value[3];  // the SSE, NaN where undefined
   double rmse[3];
 };
 ChannelScores score(const ImageF& reference, const ImageF& image) {
@@ -29,6 +31,7 @@ ChannelScores score(const ImageF& reference, const ImageF& image) {
   ChannelScores s;
   for (int k = 0; k < 3; ++k) {
     s.sse[k] = c.channels[k].sse.defined ? fmt(c.channels[k].sse.value) : "undefined";
+    s.value[k] = c.channels[k].sse.defined ? c.channels[k].sse.value : NAN;
     s.rmse[k] = c.channels[k].rmse;
   }
   return s;
@@ -73,6 +76,7 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
   rollTable << "| roll (deg) | FOLAR SSE tau | FOLAR SSE L | particle SSE tau | particle SSE L | FOLAR RMSE L | particle RMSE L |\n"
             << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::vector<unsigned char>> strip[3];  // rows: ray-march, FOLAR, particle
+  std::vector<double> folarTau, classicTau, folarL, classicL;  // SSE per roll
   int rolls = 0;
   for (double roll = 0; roll <= o.rollMaxDeg + 1e-9; roll += o.rollStepDeg, ++rolls) {
     Scene s = rollScene;
@@ -82,6 +86,8 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
     const ImageF folar = render(s, view, Method::Folar).front();
     const ImageF classic = render(s, view, Method::Particle).front();
     const ChannelScores f = score(march, folar), p = score(march, classic);
+    folarTau.push_back(f.value[0]), classicTau.push_back(p.value[0]);
+    folarL.push_back(f.value[1]), classicL.push_back(p.value[1]);
     for (int k = 0; k < 3; ++k) {
       const char* ch = k == 0 ? "tau" : k == 1 ? "L" : "lnL";
       rollCsv << "FOLAR," << fmt(roll, "%g") << "," << ch << "," << f.sse[k] << "," << fmt(f.rmse[k], "%.6g") << "\n";
@@ -109,6 +115,7 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
                               {"particle", Method::Particle, BillboardFacing::Center},
                               {"particle (eye-facing)", Method::Particle, BillboardFacing::Eye}};
   std::ostringstream stereoCsv, stereoTable, stereoImages;
+  std::map<std::string, std::vector<double>> diffTau;  // binocular-difference SSE tau per variant
   stereoCsv << "scene,method,eye,channel,sse,rmse\n";
   stereoTable << "| scene | method | left SSE tau | left SSE L | right SSE tau | right SSE L | (left - right) SSE tau | "
                  "(left - right) SSE L |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -139,6 +146,7 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
         stereoCsv << name << "," << v.label << ",right," << ch << "," << r.sse[k] << "," << fmt(r.rmse[k], "%.6g") << "\n";
         stereoCsv << name << "," << v.label << ",left-right," << ch << "," << dSse[k] << "," << fmt(d.channels[k].rmse, "%.6g") << "\n";
       }
+      if (d.channels[0].sse.defined) diffTau[v.label].push_back(d.channels[0].sse.value);
       stereoTable << "| " << name << " | " << v.label << " | " << l.sse[0] << " | " << l.sse[1] << " | " << r.sse[0] << " | "
                   << r.sse[1] << " | " << dSse[0] << " | " << dSse[1] << " |\n";
       if (v.facing == BillboardFacing::Center) {
@@ -158,6 +166,46 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
   study::writeText(stereoCsvPath, stereoCsv.str());
   const std::string stereoChart = study::drawChart(o.plotScript, "stereo", stereoCsvPath, (fs::path(o.out) / "stereo.png").string());
 
+  // What the numbers show, stated from the numbers of this run.
+  auto range = [](const std::vector<double>& v) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (double x : v)
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+    return std::pair<double, double>{lo, hi};
+  };
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? NAN : sum / v.size();
+  };
+  std::ostringstream findings;
+  const auto [ft0, ft1] = range(folarTau);
+  const auto [cl0, cl1] = range(classicL);
+  const auto [fl0, fl1] = range(folarL);
+  findings << "What the numbers show (computed from this run):\n\n"
+           << "- Head roll, tau: FOLAR's SSE stays within [" << fmt(ft0) << ", " << fmt(ft1) << "] over every roll; "
+           << "the classic fog's goes from " << fmt(classicTau.front()) << " at 0 degrees to " << fmt(classicTau.back())
+           << " at " << fmt(o.rollMaxDeg, "%g") << " degrees ("
+           << (classicTau.back() > classicTau.front() ? "it grows: its noise stays on the screen while the world turns"
+                                                      : "it does not grow here")
+           << "). The growth is modest because tau is dominated by the particle's radial profile, which a roll does not "
+           << "change; the noise is what moves.\n"
+           << "- Binocular difference (left - right), tau: mean SSE " << fmt(mean(diffTau["FOLAR"])) << " for FOLAR against "
+           << fmt(mean(diffTau["particle"])) << " for the classic fog over groups 1-3: "
+           << (mean(diffTau["FOLAR"]) < mean(diffTau["particle"]) ? "FOLAR's eyes differ the way two views of a volume do, "
+                                                                     "the cards' by one shift per card"
+                                                                   : "no advantage for FOLAR at this size")
+           << ".\n"
+           << "- The classic fog has no beam: its SSE(L) is in [" << fmt(cl0) << ", " << fmt(cl1) << "] over the rolls "
+           << "(2 = uncorrelated); a card lit where it stands shows a glow cut at the laser's origin, not a line.\n"
+           << "- Surprising: FOLAR's SSE(L) varies with the roll, in [" << fmt(fl0) << ", " << fmt(fl1) << "], although its "
+           << "tau does not. L peaks steeply at the beam core, so its normalised SSE is dominated by the few pixels whose "
+           << "rays pass nearest the beam, and which pixels those are changes as the roll turns the pixel grid (the same "
+           << "makes one eye score differently from the other; docs/accuracy.md measures it against a converged march).\n"
+           << "- Not visible in these 60-degree views: the thesis's 2R billboard cuts the silhouette of a sphere seen from "
+           << "near (atan(R/d) against asin(R/d)); a headset's wide per-eye frustum shows it (docs/accuracy.md, "
+           << "`examples/scenes/stereo-group1.json`).\n\n";
+
   std::ostringstream md;
   md << "## Head motion: what FOLAR is for\n\n"
      << "Classic particle fog (`--method particle`, docs/spec-resolutions.md) textures each billboard with the fog's "
@@ -173,7 +221,7 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
      << "eye, billboards facing the head's centre unless marked eye-facing). \"(left - right)\" compares the "
      << "binocular difference image (left eye minus right eye) with the ray-march's: the depth cue a viewer fuses.\n\n"
      << (stereoChart.empty() ? "![stereo errors](stereo.png)\n" : stereoChart + "\n") << "\n"
-     << stereoTable.str() << "\n" << stereoImages.str() << "\n";
+     << stereoTable.str() << "\n" << stereoImages.str() << "\n" << findings.str();
   return md.str();
 }
 
