@@ -14,6 +14,7 @@
 
 #include "head_motion.h"
 #include "icosahedron.h"
+#include "methods.h"
 #include "image_compare.h"
 #include "image_preview.h"
 #include "lut_sampling.h"
@@ -40,11 +41,8 @@ struct Samplers {
 };
 
 ImageF renderWith(const Scene& scene, const Samplers& s, const std::string& method, double step, int threads) {
-  if (method == "folar")
-    return renderFolar(scene, {s.raymap, &s.lsm.at(scene.sigma), &s.ilsm.at(scene.sigma)}, threads);
-  RaymarchSettings settings;
-  settings.step = step;
-  return renderRaymarch(scene, s.lsm.at(scene.sigma), settings, threads);
+  const FrameTables tables{s.raymap, &s.lsm.at(scene.sigma), &s.ilsm.at(scene.sigma)};
+  return renderViews(scene, {monoView(scene)}, parseMethod(method), tables, step, threads).front();
 }
 
 // The thesis's figures (SPEC section 6) for the report, frame times in ms.
