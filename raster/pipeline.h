@@ -1,7 +1,10 @@
 // The software rasterizer: billboard particles through a GPU-like pipeline into a float RGBA
 // framebuffer, shaded by the FOLAR fragment stage.
 //
-// Stages (each a function of explicit inputs): billboard quad facing the eye -> vertex stage
+// A frame renders one or more views (the mono camera, or a head's two eyes): each view has its
+// eye and projection and the point its billboards face (the eye itself, or the head's centre).
+//
+// Stages (each a function of explicit inputs): billboard quad facing the view's point -> vertex stage
 // (clip position and the thesis's v2f varyings) -> near-plane clipping in clip space ->
 // perspective divide and viewport -> fixed-point triangle setup (8 sub-pixel bits, pixel centres
 // at +0.5, a consistent tie rule so shared edges are covered once) -> perspective-correct

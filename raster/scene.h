@@ -33,8 +33,9 @@ struct Background {
 enum class ColoringMode { Raw, Realistic };
 
 // A field of view as four angles in degrees, each the extent from the view axis towards its side
-// (OpenXR's XrFovf with angleLeft = -left and angleDown = -down). A frustum needs left + right > 0
-// and up + down > 0; an angle may be negative (a frustum entirely to one side of the axis).
+// (OpenXR's XrFovf with angleLeft = -left and angleDown = -down). A scene file requires each in
+// [-89, 89] with left + right >= 1 and up + down >= 1; an angle may be negative (a frustum
+// entirely to one side of the axis).
 struct EyeFov {
   double left, right, up, down;
 };
