@@ -129,7 +129,8 @@ std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<Vi
 
 ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
                       RaymarchStats* stats) {
-  return renderRaymarchViews(scene, {monoView(scene)}, lsm, settings, threads, stats).front();
+  std::vector<ImageF> images = renderRaymarchViews(scene, {monoView(scene)}, lsm, settings, threads, stats);
+  return std::move(images.front());
 }
 
 }  // namespace folar

@@ -42,7 +42,8 @@ struct Samplers {
 
 ImageF renderWith(const Scene& scene, const Samplers& s, const std::string& method, double step, int threads) {
   const FrameTables tables{s.raymap, &s.lsm.at(scene.sigma), &s.ilsm.at(scene.sigma)};
-  return renderViews(scene, {monoView(scene)}, parseMethod(method), tables, step, threads).front();
+  std::vector<ImageF> images = renderViews(scene, {monoView(scene)}, parseMethod(method), tables, step, threads);
+  return std::move(images.front());
 }
 
 // The thesis's figures (SPEC section 6) for the report, frame times in ms.

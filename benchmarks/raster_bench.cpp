@@ -191,6 +191,21 @@ BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneA, "bench-a.json")
 BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneB, "bench-b.json")
     ->Args({64, 2})->Args({128, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The classic particle fog on the same scenes and sizes (items: fragments), for the cost of a
+// FOLAR fragment against the card it replaces.
+void BM_ParticleFrame(benchmark::State& state, const char* scenePath) {
+  const World& w = world();
+  Scene scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  scene.width = scene.height = static_cast<int>(state.range(0));
+  RenderStats stats;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(renderParticleViews(scene, {monoView(scene)}, w.lsm, static_cast<int>(state.range(1)), &stats));
+  state.SetItemsProcessed(state.iterations() * stats.fragments);
+}
+BENCHMARK_CAPTURE(BM_ParticleFrame, SceneA, "bench-a.json")
+    ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ParticleFrame, SceneB, "bench-b.json")->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Stereo: the two eyes (ipd 0.064, the camera's frustum and resolution per eye) rendered as one
 // job (the tiles or rows of both eyes shared among the workers) against the same two eyes as two
 // separate frames. Args: per-eye size, threads, method (0 FOLAR, 1 ray-march).

@@ -410,7 +410,8 @@ std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>
 }
 
 ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats) {
-  return renderFolarViews(scene, {monoView(scene)}, tables, threads, stats).front();
+  std::vector<ImageF> images = renderFolarViews(scene, {monoView(scene)}, tables, threads, stats);
+  return std::move(images.front());  // a move: copying a frame costs as much as a tenth of rendering it
 }
 
 std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
