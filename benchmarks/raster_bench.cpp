@@ -206,6 +206,31 @@ BENCHMARK_CAPTURE(BM_ParticleFrame, SceneA, "bench-a.json")
     ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ParticleFrame, SceneB, "bench-b.json")->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// FOLAR and the classic fog alternating in every iteration (same fragments), so this VM's drift
+// affects both alike: the ratio is FOLAR's cost per fragment over the card's.
+void BM_FolarOverParticle(benchmark::State& state, const char* scenePath) {
+  const World& w = world();
+  Scene scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  scene.width = scene.height = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  double folar = 0, particle = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(renderFolar(scene, {&w.raymap, &w.lsm, &w.ilsm}, threads));
+    auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(renderParticleViews(scene, {monoView(scene)}, w.lsm, threads));
+    auto t2 = std::chrono::steady_clock::now();
+    folar += std::chrono::duration<double>(t1 - t0).count();
+    particle += std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.counters["folar_ms"] = 1e3 * folar / state.iterations();
+  state.counters["particle_ms"] = 1e3 * particle / state.iterations();
+  state.counters["folar_over_particle"] = folar / particle;
+}
+BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneA, "bench-a.json")
+    ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneB, "bench-b.json")->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Stereo: the two eyes (ipd 0.064, the camera's frustum and resolution per eye) rendered as one
 // job (the tiles or rows of both eyes shared among the workers) against the same two eyes as two
 // separate frames. Args: per-eye size, threads, method (0 FOLAR, 1 ray-march).
