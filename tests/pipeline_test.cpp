@@ -236,8 +236,7 @@ TEST(Render, BackgroundHidesFragmentsBehindItAndEndsTheRays) {
 // Golden images (64 x 64, raw): tests/golden/<name>.exr, made by this test with
 // FOLAR_UPDATE_GOLDEN=1 (tables: raymap 64, LSM 64, ILSM 64; see tests/golden/README.md).
 // A mismatch names the channels and pixels that moved.
-void checkGolden(const std::string& name, const Scene& s) {
-  const ImageF img = render(s, 2);
+void checkGoldenImage(const std::string& name, const ImageF& img) {
   const std::string path = std::string(FOLAR_GOLDEN_DIR) + "/" + name + ".exr";
   if (std::getenv("FOLAR_UPDATE_GOLDEN")) {
     writeExr(path, img, {{"folar.golden", "tests/pipeline_test.cpp " + name}});
@@ -259,6 +258,8 @@ void checkGolden(const std::string& name, const Scene& s) {
   }
 }
 
+void checkGolden(const std::string& name, const Scene& s) { checkGoldenImage(name, render(s, 2)); }
+
 Scene thesisScene(const Vec3d& view, const Vec3d& up) {
   Scene s = baseScene(64);
   const Vec3d d = normalize(view);
@@ -267,6 +268,24 @@ Scene thesisScene(const Vec3d& view, const Vec3d& up) {
 }
 
 TEST(Golden, Group1) { checkGolden("group1-sigma1-64", thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851})); }
+// Stereo for ports of the VR path: Group 1 through the headset preset's asymmetric frusta (left
+// eye's angles, right eye mirrored), ipd 0.064, billboards facing each eye; the two eyes side by
+// side (left | right), 64 x 64 each.
+TEST(Golden, Group1StereoHeadsetEyeFacing) {
+  Scene s = thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851});
+  StereoParams st;
+  st.fovLeft = kHeadsetFovLeftEye;
+  st.fovRight = mirrored(kHeadsetFovLeftEye);
+  st.width = st.height = 64;
+  st.facing = BillboardFacing::Eye;
+  s.stereo = st;
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, s.sigma);
+  const IlsmSampler ilsm(frame().ilsm, s.sigma);
+  const auto eyes = stereoViews(s);
+  const std::vector<ImageF> img = renderFolarViews(s, {eyes[0], eyes[1]}, {&raymap, &lsm, &ilsm}, 2);
+  checkGoldenImage("group1-sigma1-stereo-headset-64", sideBySide(img[0], img[1]));
+}
 TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
 TEST(Golden, Group3) { checkGolden("group3-sigma1-64", thesisScene({0, 0, -1}, {0, 1, 0})); }
 
