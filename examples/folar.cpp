@@ -213,16 +213,17 @@ int runRender(const RenderOptions& o) {
     views = {folar::monoView(scene)};
   }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<folar::ImageF> images = folar::renderViews(scene, views, method, {&raymap, &lsm, &ilsm}, o.step, threads, &work);
+  std::vector<folar::ImageF> images = folar::renderViews(scene, views, method, {&raymap, &lsm, &ilsm}, o.step, threads, &work);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const folar::ImageF image = stereo ? folar::sideBySide(images[0], images[1]) : images[0];
+  // The pair side by side, or the one mono image moved (not copied) out.
+  const folar::ImageF image = stereo ? folar::sideBySide(images[0], images[1]) : std::move(images[0]);
   const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
   const std::string channels = realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1";
   auto attributes = [&](const std::string& layout) {
     return folar::Attributes{{"folar.kind", "render"}, {"folar.method", o.method}, {"folar.scene", o.scene},
                              {"folar.channels", channels}, {"folar.layout", layout}};
   };
-  const int eyeW = images[0].width, eyeH = images[0].height;
+  const int eyeW = stereo ? images[0].width : image.width, eyeH = image.height;
   const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
   ensureParentFolder(o.out);
   folar::writeExr(o.out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));

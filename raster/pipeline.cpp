@@ -22,15 +22,17 @@ using Int128 = __int128;
 
 }  // namespace
 
-Projection makeProjection(const Scene& scene) {
+Projection makeProjection(const CameraBasis& camera, double fovYDeg, int width, int height) {
   Projection p;
-  p.camera = scene.camera;
-  p.focal = 1.0 / std::tan(scene.fovYDeg * 3.14159265358979323846 / 360.0);
-  p.aspect = double(scene.width) / double(scene.height);
-  p.width = scene.width;
-  p.height = scene.height;
+  p.camera = camera;
+  p.focal = 1.0 / std::tan(fovYDeg * 3.14159265358979323846 / 360.0);
+  p.aspect = double(width) / double(height);
+  p.width = width;
+  p.height = height;
   return p;
 }
+
+Projection makeProjection(const Scene& scene) { return makeProjection(scene.camera, scene.fovYDeg, scene.width, scene.height); }
 
 Projection makeFovProjection(const CameraBasis& camera, const EyeFov& fov, int width, int height) {
   const double deg = 3.14159265358979323846 / 180.0;
@@ -78,15 +80,8 @@ std::array<View, 2> stereoViews(const Scene& scene) {
   for (int e = 0; e < 2; ++e) {
     CameraBasis eye = scene.camera;
     eye.position = eyePosition(scene.camera, st.ipd, e == 0 ? -1 : 1);
-    if (st.fovLeft) {
-      views[e].projection = makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height);
-    } else {
-      Scene perEye = scene;
-      perEye.camera = eye;
-      perEye.width = width;
-      perEye.height = height;
-      views[e].projection = makeProjection(perEye);
-    }
+    views[e].projection = st.fovLeft ? makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height)
+                                     : makeProjection(eye, scene.fovYDeg, width, height);
     views[e].facing = st.facing == BillboardFacing::Eye ? eye : scene.camera;
   }
   return views;

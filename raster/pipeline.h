@@ -74,6 +74,9 @@ std::array<View, 2> stereoViews(const Scene& scene);
 // Distance along the unit ray (eye, dir) to the opaque background plane; +inf without one, or
 // when the plane is behind the eye or parallel to the ray.
 double backgroundDistance(const std::optional<Background>& background, const Vec3d& eye, const Vec3d& dir);
+// The symmetric projection of a camera (vertical field of view in degrees, square pixels); the
+// scene's own camera through the scene's.
+Projection makeProjection(const CameraBasis& camera, double fovYDeg, int width, int height);
 Projection makeProjection(const Scene& scene);
 
 // The quad of a particle facing a point: corners C +- R right +- R up, counter-clockwise as seen
