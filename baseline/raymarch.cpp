@@ -7,13 +7,11 @@
 #include "coloring.h"
 #include "density.h"
 #include "parallel.h"
-#include "pipeline.h"
+#include "view.h"
 
 namespace folar {
 
 namespace {
-
-Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
 struct SampleRange {
   int64_t first, last;
@@ -25,7 +23,7 @@ std::vector<SampleRange> occupiedSamples(const Scene& scene, const Vec3d& eye, c
                                          int64_t lastSample) {
   std::vector<SampleRange> ranges;
   for (const Particle& p : scene.particles) {
-    const Vec3d c = toD(p.center) - eye;
+    const Vec3d c = Vec3d(p.center) - eye;
     const double radius = 0.5 * p.size;
     const double b = dot(c, dir), c2 = dot(c, c) - b * b;
     const double r2 = radius * radius * (1 + 1e-6);
@@ -98,7 +96,7 @@ std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<Vi
       while (firstRow[vi] > row) --vi;
       const Projection& proj = views[vi].projection;
       ImageF& image = images[vi];
-      const Vec3d eye = toD(proj.camera.position);
+      const Vec3d eye = Vec3d(proj.camera.position);
       const int y = static_cast<int>(row - firstRow[vi]);
       for (int px = 0; px < proj.width; ++px) {
         const Vec3d dir = proj.pixelDirection(px, y);

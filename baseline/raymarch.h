@@ -11,8 +11,8 @@
 
 #include "image_io.h"
 #include "lut_sampling.h"
-#include "pipeline.h"
 #include "scene.h"
+#include "view.h"
 
 namespace folar {
 
@@ -40,7 +40,7 @@ struct RaymarchStats {
 ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
                       RaymarchStats* stats = nullptr);
 
-// Renders several views (raster/pipeline.h; each marches from its own eye through its own
+// Renders several views (core/view.h; each marches from its own eye through its own
 // pixels) in one job: the rows of all views are shared among the workers. One image per view.
 std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
                                         const RaymarchSettings& settings, int threads, RaymarchStats* stats = nullptr);

@@ -14,7 +14,6 @@
 #include "coloring.h"
 #include "folar_shader.h"
 #include "lut_sampling.h"
-#include "methods.h"
 #include "parallel.h"
 #include "pipeline.h"
 #include "raymarch.h"
@@ -237,9 +236,21 @@ BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneB, "bench-b.json")->Args({512, 2})-
 struct StereoCase {
   Scene scene;
   std::array<View, 2> eyes;
-  Method method;
+  bool raymarch;  // else FOLAR
   int threads;
 };
+// The views rendered in one job by the case's method; returns the fragments or density samples.
+int64_t renderJob(const StereoCase& c, const std::vector<View>& views) {
+  const World& w = world();
+  if (c.raymarch) {
+    RaymarchStats stats;
+    benchmark::DoNotOptimize(renderRaymarchViews(c.scene, views, w.lsm, RaymarchSettings{}, c.threads, &stats));
+    return stats.samples;
+  }
+  RenderStats stats;
+  benchmark::DoNotOptimize(renderFolarViews(c.scene, views, {&w.raymap, &w.lsm, &w.ilsm}, c.threads, &stats));
+  return stats.fragments;
+}
 StereoCase stereoCase(const benchmark::State& state, const char* scenePath) {
   world();  // load the tables before any timing
   StereoCase c;
@@ -248,24 +259,11 @@ StereoCase stereoCase(const benchmark::State& state, const char* scenePath) {
   c.scene.stereo = StereoParams{};
   c.eyes = stereoViews(c.scene);
   c.threads = static_cast<int>(state.range(1));
-  c.method = state.range(2) == 0 ? Method::Folar : Method::Raymarch;
+  c.raymarch = state.range(2) != 0;
   return c;
 }
-int64_t renderStereoJob(const StereoCase& c) {
-  const World& w = world();
-  int64_t work = 0;
-  benchmark::DoNotOptimize(renderViews(c.scene, {c.eyes[0], c.eyes[1]}, c.method, {&w.raymap, &w.lsm, &w.ilsm}, 0.01, c.threads, &work));
-  return work;
-}
-int64_t renderTwoMonoFrames(const StereoCase& c) {
-  const World& w = world();
-  int64_t work = 0, total = 0;
-  for (const View& eye : c.eyes) {
-    benchmark::DoNotOptimize(renderViews(c.scene, {eye}, c.method, {&w.raymap, &w.lsm, &w.ilsm}, 0.01, c.threads, &work));
-    total += work;
-  }
-  return total;
-}
+int64_t renderStereoJob(const StereoCase& c) { return renderJob(c, {c.eyes[0], c.eyes[1]}); }
+int64_t renderTwoMonoFrames(const StereoCase& c) { return renderJob(c, {c.eyes[0]}) + renderJob(c, {c.eyes[1]}); }
 void BM_StereoFrame(benchmark::State& state, const char* scenePath) {
   const StereoCase c = stereoCase(state, scenePath);
   int64_t work = 0;

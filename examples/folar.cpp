@@ -415,7 +415,7 @@ int main(int argc, char** argv) {
   study.out = "build/out/reproduce";
   study.scenesDir = "examples/scenes";
   study.tablesDir = folar::defaultCacheDir();
-  study.plotScript = "examples/plot_study.py";
+  study.plotScript = "examples/reproduce/plot_study.py";
   int studyThreads = 0;
   CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
   reproduceCmd->add_option("--out", study.out, "Report folder")->capture_default_str();

@@ -1,6 +1,7 @@
-# folar_raster: scene files, the software rasterizer and the FOLAR fragment stage.
+# folar_raster: the software rasterizer (billboards through vertex stage, setup, binning,
+# rasterization, the fragment stage and blending), the FOLAR fragment stage and the classic
+# particle fog shader.
 add_library(folar_raster
-  pipeline.cpp
-  scene.cpp)
+  pipeline.cpp)
 target_include_directories(folar_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(folar_raster PUBLIC folar_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(folar_raster PUBLIC folar_core)

@@ -10,21 +10,15 @@
 #pragma once
 
 #include "cg.h"
+#include "coloring.h"
 #include "density.h"
 #include "elementary.h"
 #include "frames.h"
 #include "icosahedron.h"
 #include "lut_sampling.h"
+#include "scene.h"
 
 namespace folar {
-
-enum class MidpointMode { Fragment, Exact };      // SPEC 4 step 5: M = fragment, or M = C + v
-enum class AttenuationMode { Scaled, Thesis };    // SPEC 4 step 10: exp(-sigma s lmax) or exp(-sigma lmax)
-
-struct FolarSettings {
-  MidpointMode midpoint = MidpointMode::Fragment;
-  AttenuationMode attenuation = AttenuationMode::Scaled;
-};
 
 // What a frame's FOLAR fragments share.
 struct FolarScene {
@@ -170,13 +164,8 @@ template <class F> F laserAttenuation(const FolarScene& scene, const RayRange<F>
   return expLane(-sigma * (ray.q + range.tMax * ray.s));
 }
 
-// A fragment's raw result: world optical thickness tau = sigma R tau_n and the laser radiance.
-template <class F> struct FolarRaw {
-  F tau, L;
-};
-
 template <class F>
-FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+RawFragment<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
                           const Vec3T<F>& centre, F radius, F backgroundDistance) {
   const RayOffset<F> ray = rayOffset(eye, fragment, centre);
   const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);

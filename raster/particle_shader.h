@@ -16,8 +16,8 @@
 // except through the quad's orientation: that is the flatness FOLAR exists to remove.
 #pragma once
 
+#include "coloring.h"
 #include "density.h"
-#include "folar_shader.h"
 #include "frames.h"
 #include "lut_sampling.h"
 
@@ -33,7 +33,7 @@ struct ParticleScene {
 // One fragment (or a batch of lanes) of the classic shader: world position on the card, the
 // particle's centre and radius, and the card's unit axes.
 template <class F>
-FolarRaw<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& fragment, const Vec3T<F>& centre, F radius,
+RawFragment<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& fragment, const Vec3T<F>& centre, F radius,
                              const Vec3T<F>& right, const Vec3T<F>& up) {
   const Vec3T<F> rel = fragment - centre;
   const F u = dot(rel, right) / radius, v = dot(rel, up) / radius;

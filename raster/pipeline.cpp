@@ -7,13 +7,12 @@
 #include <stdexcept>
 
 #include "parallel.h"
+#include "folar_shader.h"
 #include "particle_shader.h"
 
 namespace folar {
 
 namespace {
-
-Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
 // Guard band: clip x and y to |x|, |y| <= kGuard w, so that fixed-point coordinates stay small.
 constexpr double kGuard = 1024.0;
@@ -22,87 +21,14 @@ using Int128 = __int128;
 
 }  // namespace
 
-Projection makeProjection(const CameraBasis& camera, double fovYDeg, int width, int height) {
-  Projection p;
-  p.camera = camera;
-  p.focal = 1.0 / std::tan(fovYDeg * 3.14159265358979323846 / 360.0);
-  p.aspect = double(width) / double(height);
-  p.width = width;
-  p.height = height;
-  return p;
-}
-
-Projection makeProjection(const Scene& scene) { return makeProjection(scene.camera, scene.fovYDeg, scene.width, scene.height); }
-
-Projection makeFovProjection(const CameraBasis& camera, const EyeFov& fov, int width, int height) {
-  const double deg = 3.14159265358979323846 / 180.0;
-  const double tl = std::tan(fov.left * deg), tr = std::tan(fov.right * deg);
-  const double tu = std::tan(fov.up * deg), td = std::tan(fov.down * deg);
-  Projection p;
-  p.camera = camera;
-  p.focal = 2.0 / (tu + td);
-  p.aspect = (tl + tr) / (tu + td);
-  p.shiftX = (tr - tl) / (tu + td);
-  p.shiftY = (tu - td) / (tu + td);
-  p.width = width;
-  p.height = height;
-  return p;
-}
-
-ClipVertex Projection::toClip(const Vec3d& world) const {
-  const Vec3d rel = world - toD(camera.position);
-  const double xv = dot(rel, toD(camera.right)), yv = dot(rel, toD(camera.up)), depth = dot(rel, toD(camera.forward));
-  // Without a shift the plain form, so a symmetric frustum keeps the mono bits (no -0 + 0).
-  const double x = shiftX == 0 ? xv * focal : xv * focal - shiftX * depth;
-  const double y = shiftY == 0 ? yv * focal : yv * focal - shiftY * depth;
-  return {x / aspect, y, depth, world};
-}
-
-Vec3d Projection::pixelDirection(int px, int py) const {
-  const double nx = (px + 0.5) / width * 2 - 1, ny = 1 - (py + 0.5) / height * 2;
-  // The inverse of toClip: xv / depth = (nx aspect + shiftX) / focal, yv / depth = (ny + shiftY) / focal.
-  return normalize(toD(camera.forward) + toD(camera.right) * ((nx * aspect + shiftX) / focal) +
-                   toD(camera.up) * ((ny + shiftY) / focal));
-}
-
-View monoView(const Scene& scene) { return {makeProjection(scene), scene.camera}; }
-
-Vec3f eyePosition(const CameraBasis& head, double ipd, int side) {
-  const Vec3d p = toD(head.position) + toD(head.right) * (side * 0.5 * ipd);
-  return {float(p.x), float(p.y), float(p.z)};
-}
-
-std::array<View, 2> stereoViews(const Scene& scene) {
-  if (!scene.stereo) throw std::invalid_argument(scene.path + ": the scene has no stereo section");
-  const StereoParams& st = *scene.stereo;
-  const int width = st.width > 0 ? st.width : scene.width, height = st.height > 0 ? st.height : scene.height;
-  std::array<View, 2> views;
-  for (int e = 0; e < 2; ++e) {
-    CameraBasis eye = scene.camera;
-    eye.position = eyePosition(scene.camera, st.ipd, e == 0 ? -1 : 1);
-    views[e].projection = st.fovLeft ? makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height)
-                                     : makeProjection(eye, scene.fovYDeg, width, height);
-    views[e].facing = st.facing == BillboardFacing::Eye ? eye : scene.camera;
-  }
-  return views;
-}
-
-double backgroundDistance(const std::optional<Background>& bg, const Vec3d& eye, const Vec3d& dir) {
-  if (!bg) return INFINITY;
-  const double denom = dot(dir, bg->normal);
-  if (denom == 0) return INFINITY;
-  const double t = dot(bg->point - eye, bg->normal) / denom;
-  return t > 0 ? t : INFINITY;
-}
-
 Billboard billboardQuad(const Particle& particle, const CameraBasis& facing) {
-  const Vec3d c = toD(particle.center);
+  const Vec3d c = Vec3d(particle.center);
   const double radius = 0.5 * particle.size;
-  Vec3d n = toD(facing.position) - c;
+  Vec3d n = Vec3d(facing.position) - c;
   const double len = length(n);
-  n = len > 0 ? n / len : -toD(facing.forward);
-  Vec3d right = cross(toD(facing.up), n);
-  if (length(right) < 1e-9) right = toD(facing.right);  // eye straight above or below the centre
+  n = len > 0 ? n / len : -Vec3d(facing.forward);
+  Vec3d right = cross(Vec3d(facing.up), n);
+  if (length(right) < 1e-9) right = Vec3d(facing.right);  // eye straight above or below the centre
   right = normalize(right);
   const Vec3d up = cross(n, right);
   return {{c - right * radius - up * radius, c + right * radius - up * radius, c + right * radius + up * radius,
@@ -250,23 +176,21 @@ struct Batch {
   float x[kFragmentBatch], y[kFragmentBatch], z[kFragmentBatch], bg[kFragmentBatch];
 };
 
-Vec3f toF(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
-
 // One view's particles, back to front as seen from the point the billboards face (stable for
 // equal distances; engines sort once for the centre eye in stereo), through the vertex stage,
 // clipping and setup.
 std::vector<PreparedParticle> prepareParticles(const Scene& scene, const View& view) {
-  const Vec3d from = toD(view.facing.position);
+  const Vec3d from = Vec3d(view.facing.position);
   std::vector<size_t> order(scene.particles.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return length(toD(scene.particles[a].center) - from) > length(toD(scene.particles[b].center) - from);
+    return length(Vec3d(scene.particles[a].center) - from) > length(Vec3d(scene.particles[b].center) - from);
   });
   std::vector<PreparedParticle> prepared;
   for (size_t index : order) {
     const Particle& p = scene.particles[index];
     const Billboard quad = billboardQuad(p, view.facing);
-    prepared.push_back({p.center, 0.5f * p.size, toF(quad.right), toF(quad.up),
+    prepared.push_back({p.center, 0.5f * p.size, Vec3f(quad.right), Vec3f(quad.up),
                         quadTriangles(quad.corners, view.projection, scene.nearPlane)});
   }
   return prepared;
@@ -306,7 +230,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
       const Projection& proj = vj.view->projection;
       ImageF& image = images[vi];
       const int width = proj.width, height = proj.height;
-      const Vec3d eye = toD(proj.camera.position);
+      const Vec3d eye = Vec3d(proj.camera.position);
       const int64_t tile = job - vj.firstTile;
       const int x0 = int(tile % vj.tilesX) * kTileSize, y0 = int(tile / vj.tilesX) * kTileSize;
       const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
@@ -332,7 +256,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
             const int src = k < batch.count ? k : batch.count - 1;  // pad with the last fragment
             bx[k] = batch.x[src], by[k] = batch.y[src], bz[k] = batch.z[src], bb[k] = batch.bg[src];
           }
-          const FolarRaw<FL> raw =
+          const RawFragment<FL> raw =
               shade(vi, particle, Vec3T<FL>{FL::load(bx), FL::load(by), FL::load(bz)}, FL::load(bb));
           const Rgba<FL> color = realistic ? realisticColor(scene.realistic, raw.tau, raw.L) : Rgba<FL>{};
           for (int k = 0; k < batch.count; ++k) {

@@ -19,7 +19,7 @@ folar_test(image_io OpenEXR::OpenEXR)
 folar_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
                                             FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_study.py")
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/reproduce/plot_study.py")
 add_dependencies(cli_test folar)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
@@ -40,10 +40,10 @@ target_link_libraries(folar_shader_test PRIVATE folar_raster)
 folar_precompute_test(pipeline)
 target_link_libraries(pipeline_test PRIVATE folar_raster)
 target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-folar_test(scene folar_raster)
+folar_test(scene)
 target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
                                               FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/plot_study.py")
+                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/reproduce/plot_study.py")
 add_dependencies(scene_test folar)
 folar_precompute_test(baseline)
 target_link_libraries(baseline_test PRIVATE folar_baseline)
@@ -51,6 +51,6 @@ folar_test(image_compare)
 target_compile_definitions(image_compare_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
 add_dependencies(image_compare_test folar)
 folar_precompute_test(stereo)
-target_link_libraries(stereo_test PRIVATE folar_baseline)
+target_link_libraries(stereo_test PRIVATE folar_raster folar_baseline)
 folar_precompute_test(particle_shader)
 target_link_libraries(particle_shader_test PRIVATE folar_raster)

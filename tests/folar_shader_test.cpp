@@ -326,9 +326,9 @@ TEST(FolarFragment, FiniteForParallelRaysAndAnEyeInsideTheSpheroidAndLanesMatch)
       ex[k] = eye.x, ey[k] = eye.y, ez[k] = eye.z, fx[k] = frag.x, fy[k] = frag.y, fz[k] = frag.z;
     }
     const Vec3T<FL> eyeL{FL::load(ex), FL::load(ey), FL::load(ez)}, fragL{FL::load(fx), FL::load(fy), FL::load(fz)};
-    const FolarRaw<FL> lanes = folarFragment(scene, eyeL, fragL, Vec3T<FL>(Vec3f{0, 0, 0}), FL(1.0f), FL(INFINITY));
+    const RawFragment<FL> lanes = folarFragment(scene, eyeL, fragL, Vec3T<FL>(Vec3f{0, 0, 0}), FL(1.0f), FL(INFINITY));
     for (int k = 0; k < W; ++k) {
-      const FolarRaw<float> one =
+      const RawFragment<float> one =
           folarFragment(scene, Vec3f{ex[k], ey[k], ez[k]}, Vec3f{fx[k], fy[k], fz[k]}, Vec3f{0, 0, 0}, 1.0f, INFINITY);
       ASSERT_TRUE(std::isfinite(one.tau) && std::isfinite(one.L)) << batch << " " << k;
       ASSERT_GE(one.tau, 0.0f);

@@ -44,7 +44,7 @@ TEST(ParticleShader, OpticalDepthIsSigmaTimesTheSliceDensityTimesTheSpheresChord
     const float u = rng.uniform(-1.2f, 1.2f);
     const float v = rng.uniform(-1.2f, 1.2f);
     const Vec3f frag = c + kRight * (u * radius) + kUp * (v * radius);
-    const FolarRaw<float> got = particleFragment(s, frag, c, radius, kRight, kUp);
+    const RawFragment<float> got = particleFragment(s, frag, c, radius, kRight, kUp);
     // Expected, in double from the same (u, v) the shader sees.
     const double su = double(dot(frag - c, kRight) / radius), sv = double(dot(frag - c, kUp) / radius);
     const double r2 = su * su + sv * sv;
@@ -63,15 +63,15 @@ TEST(ParticleShader, OpticalDepthIsSigmaTimesTheSliceDensityTimesTheSpheresChord
     ASSERT_NEAR(got.L, L, 1e-5 * L + lit * 4.8e-7) << u << " " << v;
   }
   // At the card's centre the chord is the diameter: tau = sigma * Density(0) * 2R.
-  const FolarRaw<float> centre = particleFragment(s, c, c, radius, kRight, kUp);
+  const RawFragment<float> centre = particleFragment(s, c, c, radius, kRight, kUp);
   EXPECT_FLOAT_EQ(centre.tau, density(s.fog, Vec3f{0, 0, 0}) * 2 * radius);
 }
 
 TEST(ParticleShader, NoLightBehindTheLasersOrigin) {
   const ParticleScene& s = setup().scene;
   const Vec3f c{-0.31f, -0.252f, 0.0f};
-  const FolarRaw<float> front = particleFragment(s, Vec3f{-0.3f, -0.25f, 0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
-  const FolarRaw<float> behind = particleFragment(s, Vec3f{-0.3f, -0.25f, -0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
+  const RawFragment<float> front = particleFragment(s, Vec3f{-0.3f, -0.25f, 0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
+  const RawFragment<float> behind = particleFragment(s, Vec3f{-0.3f, -0.25f, -0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
   EXPECT_GT(front.L, 0);
   EXPECT_GT(behind.tau, 0);
   EXPECT_EQ(behind.L, 0);
@@ -87,8 +87,8 @@ TEST(ParticleShader, ThePatternDependsOnlyOnTheQuadCoordinates) {
   for (int i = 0; i < 200; ++i) {
     const float u = rng.uniform(-0.9f, 0.9f);
     const float v = rng.uniform(-0.9f, 0.9f);
-    const FolarRaw<float> a = particleFragment(s, c0 + kRight * u + kUp * v, c0, 1.0f, kRight, kUp);
-    const FolarRaw<float> b = particleFragment(s, c1 + right1 * u + up1 * v, c1, 1.0f, right1, up1);
+    const RawFragment<float> a = particleFragment(s, c0 + kRight * u + kUp * v, c0, 1.0f, kRight, kUp);
+    const RawFragment<float> b = particleFragment(s, c1 + right1 * u + up1 * v, c1, 1.0f, right1, up1);
     ASSERT_NEAR(a.tau, b.tau, 1e-5f * (1 + a.tau));
   }
 }
@@ -104,10 +104,10 @@ TEST(ParticleShader, LanesGiveTheScalarBits) {
     x[k] = p.x, y[k] = p.y, z[k] = p.z;
   }
   const Vec3f right = normalize(Vec3f{1, 0.2f, 0}), up = normalize(cross(Vec3f{0, 0, 1}, right));
-  const FolarRaw<FL> lanes = particleFragment(s, Vec3T<FL>{FL::load(x), FL::load(y), FL::load(z)}, Vec3T<FL>(c), FL(0.9f),
+  const RawFragment<FL> lanes = particleFragment(s, Vec3T<FL>{FL::load(x), FL::load(y), FL::load(z)}, Vec3T<FL>(c), FL(0.9f),
                                               Vec3T<FL>(right), Vec3T<FL>(up));
   for (int k = 0; k < 8; ++k) {
-    const FolarRaw<float> one = particleFragment(s, Vec3f{x[k], y[k], z[k]}, c, 0.9f, right, up);
+    const RawFragment<float> one = particleFragment(s, Vec3f{x[k], y[k], z[k]}, c, 0.9f, right, up);
     EXPECT_EQ(test::bitsOf(one.tau), test::bitsOf(lanes.tau[k])) << k;
     EXPECT_EQ(test::bitsOf(one.L), test::bitsOf(lanes.L[k])) << k;
   }

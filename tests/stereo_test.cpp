@@ -12,12 +12,17 @@
 
 #include "image_compare.h"
 #include "image_preview.h"
-#include "methods.h"
+#include "test_render.h"
 #include "test_tables.h"
 #include "test_util.h"
 
 namespace folar {
 namespace {
+
+using test::Method;
+using test::methodName;
+using test::renderStereo;
+using test::renderViews;
 
 glm::dvec3 g(const Vec3d& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }

@@ -1,4 +1,4 @@
-// Step 11 of the FOLAR fragment stage: coloring (thesis 3.4.4, SPEC 4 step 11).
+// Coloring: step 11 of the FOLAR fragment stage (thesis 3.4.4), shared by every method.
 //
 // Raw: (tau, L, ln L, 1); several particles add R and G (blend One One) and B = ln(G) is taken
 // at resolve (-inf where G = 0, the only non-finite value an image may hold). Realistic (eqs.
@@ -10,6 +10,12 @@
 #include "vec3.h"
 
 namespace folar {
+
+// A fragment's raw result, the input of both colorings: the world optical thickness tau along its
+// ray and the laser radiance L it scatters toward the eye.
+template <class F> struct RawFragment {
+  F tau, L;
+};
 
 template <class F> struct Rgba {
   F r, g, b, a;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -130,10 +131,7 @@ StereoParams parseStereo(const Reader& r, const json& j, const Scene& s) {
     st.width = r.integer(j["width"], "/stereo/width", 1, 8192);
   } else if (st.fovLeft) {
     // Square pixels: the width follows the left eye's frustum aspect.
-    const double deg = 3.14159265358979323846 / 180;
-    const EyeFov& f = *st.fovLeft;
-    const double aspect = (std::tan(f.left * deg) + std::tan(f.right * deg)) / (std::tan(f.up * deg) + std::tan(f.down * deg));
-    const double w = std::max(1.0, std::round(st.height * aspect));
+    const double w = std::max(1.0, std::round(st.height * fovTangents(*st.fovLeft).aspect()));
     if (w > 8192)
       r.fail("/stereo/height", "the square-pixel width " + formatNumber(w) +
                                    " of this field of view exceeds 8192; give /stereo/width (allowed [1, 8192]) or a smaller height");
@@ -149,6 +147,12 @@ StereoParams parseStereo(const Reader& r, const json& j, const Scene& s) {
 }
 
 }  // namespace
+
+FovTangents fovTangents(const EyeFov& fov) {
+  constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+  return {std::tan(fov.left * kRadiansPerDegree), std::tan(fov.right * kRadiansPerDegree),
+          std::tan(fov.up * kRadiansPerDegree), std::tan(fov.down * kRadiansPerDegree)};
+}
 
 Scene parseScene(const std::string& text, const std::string& path) {
   json root;

@@ -9,14 +9,13 @@
 
 #include "coloring.h"
 #include "density.h"
-#include "folar_shader.h"
+#include "errors.h"
 #include "frames.h"
 
 namespace folar {
 
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A scene file that cannot be rendered: the message names the file, the JSON path and what is allowed.
+using SceneError = InputError;
 
 struct Particle {
   Vec3f center;
@@ -40,6 +39,13 @@ struct EyeFov {
   double left, right, up, down;
 };
 
+// The tangents of a four-angle frustum's sides and its width / height ratio (square pixels).
+struct FovTangents {
+  double left, right, up, down;
+  double aspect() const { return (left + right) / (up + down); }
+};
+FovTangents fovTangents(const EyeFov& fov);
+
 // A mirrored copy for the other eye: left and right swapped.
 inline EyeFov mirrored(const EyeFov& f) { return {f.right, f.left, f.up, f.down}; }
 
@@ -58,6 +64,17 @@ struct StereoParams {
   std::optional<EyeFov> fovLeft, fovRight;  // both or neither
   int width = 0, height = 0;                // per-eye resolution; 0: the camera's
   BillboardFacing facing = BillboardFacing::Center;
+};
+
+// The FOLAR fragment stage's two SPEC choices (docs/method.md): the chord midpoint M of step 5
+// (the fragment, as the thesis; or the exact midpoint C + v) and the attenuation of step 10 (the
+// bounded scaled form exp(-sigma s lmax); or the thesis's exp(-sigma lmax)).
+enum class MidpointMode { Fragment, Exact };
+enum class AttenuationMode { Scaled, Thesis };
+
+struct FolarSettings {
+  MidpointMode midpoint = MidpointMode::Fragment;
+  AttenuationMode attenuation = AttenuationMode::Scaled;
 };
 
 struct TableResolutions {
