@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "errors.h"
 #include "lanes.h"
 #include "parallel.h"
 
@@ -11,7 +12,7 @@ SlicePlane parseSlicePlane(const std::string& name) {
   if (name == "xy") return SlicePlane::XY;
   if (name == "xz") return SlicePlane::XZ;
   if (name == "yz") return SlicePlane::YZ;
-  throw std::invalid_argument("slice plane '" + name + "' is not one of xy, xz, yz");
+  throw InputError("slice plane '" + name + "' is not one of xy, xz, yz");
 }
 
 const char* slicePlaneName(SlicePlane plane) {
@@ -24,7 +25,7 @@ const char* slicePlaneName(SlicePlane plane) {
 }
 
 ImageF densitySlice(const FogParams& fog, SlicePlane plane, int resolution, int threads) {
-  if (resolution < 1) throw std::invalid_argument("slice resolution must be at least 1");
+  if (resolution < 1) throw InputError("slice resolution must be at least 1");
   constexpr int W = 8;
   using FL = FloatLanes<W>;
   const int n = resolution;

@@ -7,6 +7,8 @@
 // tests/elementary_test.cpp and listed in docs/determinism.md. Float lane types only.
 #pragma once
 
+#include <numbers>
+
 #include "lanes.h"
 
 namespace folar {
@@ -88,8 +90,8 @@ template <class F> inline F atanLane(F x) {
   const auto mid = ax > F(0.4142135623730950);
   F t = select(mid, (ax - F(1)) / (ax + F(1)), ax);
   t = select(far, F(-1) / ax, t);
-  F base = select(mid, F(0.78539816339744830962), F(0));
-  base = select(far, F(1.57079632679489661923), base);
+  F base = select(mid, F(std::numbers::pi / 4), F(0));
+  base = select(far, F(std::numbers::pi / 2), base);
   const F z = t * t;
   constexpr double kAtanPoly[] = {8.05374449538e-2, -1.38776856032e-1, 1.99777106478e-1,
                                   -3.33329491539e-1};
@@ -100,9 +102,9 @@ template <class F> inline F atanLane(F x) {
 // atan2(y, x) with Cg's argument order (y first): the angle of the point (x, y), in [-pi, pi].
 // Signed zeros and infinities follow C99 Annex F; NaN in either argument gives NaN.
 template <class F> inline F atan2Lane(F y, F x) {
-  const F pi(3.14159265358979323846);
-  const F halfPi(1.57079632679489661923);
-  const F quarterPi(0.78539816339744830962);
+  const F pi(std::numbers::pi);
+  const F halfPi(std::numbers::pi / 2);
+  const F quarterPi(std::numbers::pi / 4);
   const F inf(INFINITY);
   const F ax = absLane(x), ay = absLane(y);
   // Main case: the angle of (|x|, |y|) in [0, pi/2], from the smaller over the larger ratio.

@@ -1,5 +1,7 @@
 #include "frames.h"
 
+#include "errors.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -24,23 +26,23 @@ bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) &&
 
 // Validate a direction-like vector and return it normalised.
 Vec3d unitOrThrow(const Vec3d& v, const char* what) {
-  if (!finite(v)) throw std::invalid_argument(std::string(what) + " " + describe(v) + " is not finite");
+  if (!finite(v)) throw InputError(std::string(what) + " " + describe(v) + " is not finite");
   const double len = length(v);
-  if (!(len > 0.0)) throw std::invalid_argument(std::string(what) + " is the zero vector");
+  if (!(len > 0.0)) throw InputError(std::string(what) + " is the zero vector");
   return v / len;
 }
 
 }  // namespace
 
 CameraBasis makeCameraBasis(const Vec3d& position, const Vec3d& direction, const Vec3d& upHint) {
-  if (!finite(position)) throw std::invalid_argument("camera position " + describe(position) + " is not finite");
+  if (!finite(position)) throw InputError("camera position " + describe(position) + " is not finite");
   const Vec3d forward = unitOrThrow(direction, "camera direction");
   const Vec3d hint = unitOrThrow(upHint, "camera up hint");
   // Gram-Schmidt: remove the hint's component along forward.
   const Vec3d upRaw = hint - forward * dot(hint, forward);
   const double sinAngle = length(upRaw);
   if (!(sinAngle > 1e-6))
-    throw std::invalid_argument("camera up hint " + describe(upHint) + " is parallel to the view direction " +
+    throw InputError("camera up hint " + describe(upHint) + " is parallel to the view direction " +
                                 describe(direction) + "; it must make an angle with it");
   const Vec3d up = upRaw / sinAngle;
   const Vec3d right = cross(forward, up);
@@ -48,7 +50,7 @@ CameraBasis makeCameraBasis(const Vec3d& position, const Vec3d& direction, const
 }
 
 LaserFrame makeLaserFrame(const Vec3d& origin, const Vec3d& direction) {
-  if (!finite(origin)) throw std::invalid_argument("laser origin " + describe(origin) + " is not finite");
+  if (!finite(origin)) throw InputError("laser origin " + describe(origin) + " is not finite");
   const Vec3d n = unitOrThrow(direction, "laser direction");
   // Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin: "Building an Orthonormal Basis,
   // Revisited" (JCGT 6(1), 2017), listing 3. For n = +z it gives ex = +x, ey = +y.

@@ -1,5 +1,7 @@
 #include "image_compare.h"
 
+#include "errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -57,26 +59,16 @@ double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const
   return blocks ? total / blocks : 1.0;
 }
 
-namespace {
-
-int channelIndex(const ImageF& img, const std::string& name) {
-  for (size_t c = 0; c < img.channelNames.size(); ++c)
-    if (img.channelNames[c] == name) return static_cast<int>(c);
-  return -1;
-}
-
-}  // namespace
-
 Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, double threshold) {
   if (a.width != b.width || a.height != b.height)
-    throw std::invalid_argument("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+    throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                                 " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
   Comparison result;
   const size_t n = size_t(a.width) * a.height;
-  const int ga = channelIndex(a, "G"), gb = channelIndex(b, "G");
+  const int ga = a.channelIndex("G"), gb = b.channelIndex("G");
   for (const std::string& name : channels) {
-    const int ca = channelIndex(a, name), cb = channelIndex(b, name);
-    if (ca < 0 || cb < 0) throw std::invalid_argument("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") + " image");
+    const int ca = a.channelIndex(name), cb = b.channelIndex(name);
+    if (ca < 0 || cb < 0) throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") + " image");
     const std::vector<float>&va = a.channels[ca], &vb = b.channels[cb];
     // ln L (channel B next to an L channel G): -inf allowed where L = 0; compared where both L > 0.
     const bool lnL = name == "B" && ga >= 0 && gb >= 0;

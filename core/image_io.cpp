@@ -1,5 +1,7 @@
 #include "image_io.h"
 
+#include "errors.h"
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -21,9 +23,21 @@ ImageF::ImageF(int w, int h, std::vector<std::string> names)
   channels.assign(channelNames.size(), std::vector<float>(static_cast<size_t>(w) * h, 0.0f));
 }
 
+int ImageF::channelIndex(const std::string& name) const {
+  for (size_t c = 0; c < channelNames.size(); ++c)
+    if (channelNames[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
+const std::vector<float>& ImageF::channel(const std::string& name) const {
+  const int c = channelIndex(name);
+  if (c < 0) throw InputError("channel '" + name + "' is missing");
+  return channels[c];
+}
+
 ImageF sideBySide(const ImageF& left, const ImageF& right) {
   if (left.height != right.height || left.channelNames != right.channelNames)
-    throw std::invalid_argument("sideBySide: the images differ in height or channels");
+    throw InputError("sideBySide: the images differ in height or channels");
   ImageF out(left.width + right.width, left.height, left.channelNames);
   for (size_t c = 0; c < out.channels.size(); ++c)
     for (int y = 0; y < out.height; ++y) {

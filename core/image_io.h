@@ -22,6 +22,10 @@ struct ImageF {
 
   ImageF() = default;
   ImageF(int w, int h, std::vector<std::string> names);
+  // Index of the channel called name, or -1.
+  int channelIndex(const std::string& name) const;
+  // The channel called name; throws std::invalid_argument ("channel 'NAME' is missing") without one.
+  const std::vector<float>& channel(const std::string& name) const;
   float& at(int c, int x, int y) { return channels[c][static_cast<size_t>(y) * width + x]; }
   float at(int c, int x, int y) const { return channels[c][static_cast<size_t>(y) * width + x]; }
 };

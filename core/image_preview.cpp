@@ -1,5 +1,7 @@
 #include "image_preview.h"
 
+#include "errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,17 +12,11 @@ namespace {
 
 unsigned char to8(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
-const std::vector<float>& channelNamed(const ImageF& img, const std::string& name) {
-  for (size_t c = 0; c < img.channelNames.size(); ++c)
-    if (img.channelNames[c] == name) return img.channels[c];
-  throw std::invalid_argument("channel '" + name + "' is missing");
-}
-
 }  // namespace
 
 std::vector<unsigned char> previewRgb(const ImageF& img, bool realistic) {
   const size_t n = size_t(img.width) * img.height;
-  const std::vector<float>&r = channelNamed(img, "R"), &g = channelNamed(img, "G"), &b = channelNamed(img, "B");
+  const std::vector<float>&r = img.channel("R"), &g = img.channel("G"), &b = img.channel("B");
   std::vector<unsigned char> rgb(3 * n);
   if (realistic) {
     for (size_t i = 0; i < n; ++i) {
@@ -52,7 +48,7 @@ std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, c
   std::vector<uint8_t> unbounded(n, 0);
   float peak = 0;
   for (size_t c = 0; c < channels.size(); ++c) {
-    const std::vector<float>&va = channelNamed(a, channels[c]), &vb = channelNamed(b, channels[c]);
+    const std::vector<float>&va = a.channel(channels[c]), &vb = b.channel(channels[c]);
     for (size_t i = 0; i < n; ++i) {
       const bool finite = std::isfinite(va[i]) && std::isfinite(vb[i]);
       const float d = finite ? std::fabs(va[i] - vb[i]) : (va[i] == vb[i] ? 0.0f : INFINITY);
@@ -77,7 +73,7 @@ std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, c
 
 std::vector<unsigned char> anaglyphRgb(const std::vector<unsigned char>& rgb, int width, int height) {
   if (width % 2 != 0 || rgb.size() != size_t(3) * width * height)
-    throw std::invalid_argument("anaglyphRgb: expected an even-width side-by-side RGB image");
+    throw InputError("anaglyphRgb: expected an even-width side-by-side RGB image");
   const int half = width / 2;
   std::vector<unsigned char> out(size_t(3) * half * height);
   auto luma = [&](int x, int y) {
@@ -101,7 +97,7 @@ std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned cha
   height = rows * tileHeight + (rows - 1) * gap;
   std::vector<unsigned char> out(size_t(3) * width * height, 40);
   for (int t = 0; t < count; ++t) {
-    if (tiles[t].size() != size_t(3) * tileWidth * tileHeight) throw std::invalid_argument("montageRgb: a tile has the wrong size");
+    if (tiles[t].size() != size_t(3) * tileWidth * tileHeight) throw InputError("montageRgb: a tile has the wrong size");
     const int ox = (t % columns) * (tileWidth + gap), oy = (t / columns) * (tileHeight + gap);
     for (int y = 0; y < tileHeight; ++y)
       std::copy_n(&tiles[t][3 * size_t(y) * tileWidth], 3 * tileWidth, &out[3 * (size_t(oy + y) * width + ox)]);

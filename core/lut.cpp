@@ -1,5 +1,8 @@
 #include "lut.h"
 
+#include "errors.h"
+#include "input_limits.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -102,6 +105,11 @@ Attributes describe(const IlsmParams& p) {
 
 // Density samples
 
+void checkDensity(double sigma, const std::string& what) {
+  if (!(std::isfinite(sigma) && limits::kSigma.contains(sigma)))
+    throw InputError(what + " " + formatDouble(sigma) + " is outside the tables' range " + limits::kSigma.text());
+}
+
 SigmaSamples sigmaSamplesFor(const std::vector<double>& sigmas, int resolution) {
   SigmaSamples s;
   s.requested = sigmas;
@@ -110,8 +118,7 @@ SigmaSamples sigmaSamplesFor(const std::vector<double>& sigmas, int resolution) 
     return s;
   }
   for (double sigma : sigmas) {
-    if (!std::isfinite(sigma) || sigma < lut::kSigmaMin || sigma > lut::kSigmaMax)
-      throw std::invalid_argument("fog density sigma " + formatDouble(sigma) + " is outside the tables' range [0.01, 100]");
+    checkDensity(sigma, "fog density sigma");
     const lut::Bracket b = lut::bracket(resolution, lut::coordOfSigma(sigma));
     s.indices.push_back(b.lo);
     s.indices.push_back(b.hi);
@@ -132,48 +139,11 @@ int slotIn(const SigmaSamples& s, int sigmaIndex, const std::string& what) {
                            joinInts(s.indices) + "); rebuild it for this density (folar precompute --sigma ...)");
 }
 
-void checkSigma(double sigma, const std::string& what) {
-  if (!std::isfinite(sigma) || sigma < lut::kSigmaMin || sigma > lut::kSigmaMax)
-    throw std::runtime_error(what + ": lookup at sigma " + formatDouble(sigma) + " outside [0.01, 100]");
-}
-
 }  // namespace
 
 int LsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "lsm" : source); }
 int IlsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "ilsm" : source); }
 
-double LsmTable::lookup(double s, double x) const {
-  checkSigma(s, source.empty() ? "lsm" : source);
-  const int n = resolution();
-  const double tv = std::clamp(lut::coordOfSigma(s), 0.0, 1.0);
-  const lut::Bracket b = lut::bracket(n, tv);
-  const double tu = lut::coordOfX(x);
-  const double lo = lut::interpolate(&total[static_cast<size_t>(slotOf(b.lo)) * n], n, tu);
-  const double hi = lut::interpolate(&total[static_cast<size_t>(slotOf(b.hi)) * n], n, tu);
-  const double f = tv * (n - 1) - b.lo;
-  return (1.0 - f) * lo + f * hi;
-}
-
-double IlsmTable::lookup(double s, double x, double lambda) const {
-  const std::string what = source.empty() ? "ilsm" : source;
-  checkSigma(s, what);
-  if (lambda < 0) return -lookup(s, x, -lambda);
-  const int n = resolution();
-  const double x0 = lut::axisX(0.0);
-  // Below the first sample: linear in lambda through 0, matching the first sample at X(0).
-  const double tw = lambda < x0 ? 0.0 : lut::coordOfX(lambda);
-  const double tv = std::clamp(lut::coordOfSigma(s), 0.0, 1.0), tu = lut::coordOfX(x);
-  const lut::Bracket bv = lut::bracket(n, tv), bw = lut::bracket(n, tw);
-  const double fv = tv * (n - 1) - bv.lo, fw = (tw >= 1.0 ? 1.0 : tw) * (n - 1) - bw.lo;
-  auto column = [&](int sigmaIndex, int w) {
-    const size_t base = (static_cast<size_t>(slotOf(sigmaIndex)) * n + w) * n;
-    return lut::interpolate(&lnL[base], n, tu);
-  };
-  auto atW = [&](int sigmaIndex) { return (1.0 - fw) * column(sigmaIndex, bw.lo) + fw * column(sigmaIndex, bw.hi); };
-  const double lnValue = (1.0 - fv) * atW(bv.lo) + fv * atW(bv.hi);
-  const double value = std::exp(lnValue);
-  return lambda < x0 ? value * (lambda / x0) : value;
-}
 
 // Files
 
@@ -201,9 +171,9 @@ void validateAttributes(const std::string& path, const Attributes& file, const A
 }
 
 const std::vector<float>& channel(const std::string& path, const ImageF& img, const std::string& name) {
-  for (size_t c = 0; c < img.channelNames.size(); ++c)
-    if (img.channelNames[c] == name) return img.channels[c];
-  throw std::runtime_error(path + ": channel '" + name + "' is missing");
+  const int c = img.channelIndex(name);
+  if (c < 0) throw std::runtime_error(path + ": channel '" + name + "' is missing");
+  return img.channels[c];
 }
 
 void checkFinite(const std::string& path, const std::string& name, const std::vector<float>& values, int width) {

@@ -51,8 +51,11 @@ struct SigmaSamples {
   std::vector<double> requested;  // densities asked for; empty = the whole axis
   std::vector<int> indices;       // sample indices held, ascending
 };
+// Throws InputError ("WHAT SIGMA is outside the tables' range [0.01, 100]") for a density outside
+// the density axis (limits::kSigma) or not finite.
+void checkDensity(double sigma, const std::string& what);
 // Samples that lookups at these densities read (each with its interpolation neighbour).
-// Throws std::invalid_argument for a density outside [0.01, 100] or not finite.
+// Throws InputError for a density outside [0.01, 100] or not finite.
 SigmaSamples sigmaSamplesFor(const std::vector<double>& sigmas, int resolution);
 
 // Tables Definition
@@ -80,8 +83,6 @@ struct LsmTable {
   int resolution() const { return params.resolution; }
   // Slot of a density sample, or throws naming the densities the table was built for.
   int slotOf(int sigmaIndex) const;
-  // L_sigma(x), bilinear in (u, v) (SPEC 3.2). Throws outside the densities built.
-  double lookup(double sigma, double x) const;
 };
 
 struct IlsmTable {
@@ -93,9 +94,6 @@ struct IlsmTable {
 
   int resolution() const { return params.resolution; }
   int slotOf(int sigmaIndex) const;
-  // L_{sigma,x}(lambda): trilinear in ln L, then exp; linear below X(0) and odd for lambda < 0
-  // (SPEC 3.3). Throws outside the densities built.
-  double lookup(double sigma, double x, double lambda) const;
 };
 
 // OpenEXR files (docs/lut-format.md). save* write atomically; load* validate the file against the

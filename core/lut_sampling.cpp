@@ -26,8 +26,7 @@ struct DensityBracket {
   float weight;
 };
 DensityBracket densityBracket(double sigma, int n) {
-  if (!(sigma >= lut::kSigmaMin && sigma <= lut::kSigmaMax))
-    throw std::invalid_argument("fog density sigma " + formatDouble(sigma) + " is outside [0.01, 100]");
+  checkDensity(sigma, "fog density sigma");
   const double t = lut::coordOfSigma(sigma);
   const lut::Bracket b = lut::bracket(n, t);
   return {b.lo, b.hi, static_cast<float>(std::clamp(t, 0.0, 1.0) * (n - 1) - b.lo)};

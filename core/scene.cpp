@@ -1,5 +1,7 @@
 #include "scene.h"
 
+#include "input_limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -49,6 +51,14 @@ class Reader {
     return v;
   }
 
+  double number(const json& j, const std::string& where, limits::Range<double> range) const {
+    return number(j, where, range.lo, range.hi);
+  }
+
+  int integer(const json& j, const std::string& where, limits::Range<int> range) const {
+    return integer(j, where, range.lo, range.hi);
+  }
+
   int integer(const json& j, const std::string& where, int lo, int hi) const {
     if (!j.is_number_integer())
       fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -87,28 +97,28 @@ class Reader {
 
 Vec3f toFloat(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-constexpr double kCoordLimit = 1e6;
+constexpr double kCoordLimit = limits::kCoordinate;
 
 EyeFov parseFov(const Reader& r, const json& j, const std::string& where) {
   r.object(j, where, {"left", "right", "up", "down"});
   EyeFov f;
-  f.left = r.number(r.required(j, "left", where), where + "/left", -89, 89);
-  f.right = r.number(r.required(j, "right", where), where + "/right", -89, 89);
-  f.up = r.number(r.required(j, "up", where), where + "/up", -89, 89);
-  f.down = r.number(r.required(j, "down", where), where + "/down", -89, 89);
+  f.left = r.number(r.required(j, "left", where), where + "/left", limits::kFovAngleDeg);
+  f.right = r.number(r.required(j, "right", where), where + "/right", limits::kFovAngleDeg);
+  f.up = r.number(r.required(j, "up", where), where + "/up", limits::kFovAngleDeg);
+  f.down = r.number(r.required(j, "down", where), where + "/down", limits::kFovAngleDeg);
   if (!(f.left + f.right >= 1))
     r.fail(where, "left + right = " + formatNumber(f.left + f.right) +
-                      " degrees does not form a frustum; allowed: left + right >= 1 (each angle in [-89, 89])");
+                      " degrees does not form a frustum; allowed: left + right >= 1 (each angle in " + limits::kFovAngleDeg.text() + ")");
   if (!(f.up + f.down >= 1))
     r.fail(where, "up + down = " + formatNumber(f.up + f.down) +
-                      " degrees does not form a frustum; allowed: up + down >= 1 (each angle in [-89, 89])");
+                      " degrees does not form a frustum; allowed: up + down >= 1 (each angle in " + limits::kFovAngleDeg.text() + ")");
   return f;
 }
 
 StereoParams parseStereo(const Reader& r, const json& j, const Scene& s) {
   r.object(j, "/stereo", {"ipd", "fov_deg", "width", "height", "billboard_facing"});
   StereoParams st;
-  if (j.contains("ipd")) st.ipd = r.number(j["ipd"], "/stereo/ipd", 0, 10);
+  if (j.contains("ipd")) st.ipd = r.number(j["ipd"], "/stereo/ipd", limits::kIpd);
   if (j.contains("fov_deg")) {
     const json& f = j["fov_deg"];
     if (f.is_string()) {
@@ -126,15 +136,16 @@ StereoParams parseStereo(const Reader& r, const json& j, const Scene& s) {
       st.fovRight = mirrored(*st.fovLeft);
     }
   }
-  st.height = j.contains("height") ? r.integer(j["height"], "/stereo/height", 1, 8192) : s.height;
+  st.height = j.contains("height") ? r.integer(j["height"], "/stereo/height", limits::kImageSize) : s.height;
   if (j.contains("width")) {
-    st.width = r.integer(j["width"], "/stereo/width", 1, 8192);
+    st.width = r.integer(j["width"], "/stereo/width", limits::kImageSize);
   } else if (st.fovLeft) {
     // Square pixels: the width follows the left eye's frustum aspect.
     const double w = std::max(1.0, std::round(st.height * fovTangents(*st.fovLeft).aspect()));
-    if (w > 8192)
+    if (w > limits::kImageSize.hi)
       r.fail("/stereo/height", "the square-pixel width " + formatNumber(w) +
-                                   " of this field of view exceeds 8192; give /stereo/width (allowed [1, 8192]) or a smaller height");
+                                   " of this field of view exceeds " + std::to_string(limits::kImageSize.hi) +
+                                   "; give /stereo/width (allowed " + limits::kImageSize.text() + ") or a smaller height");
     st.width = static_cast<int>(w);
   } else {
     st.width = s.width;
@@ -188,19 +199,19 @@ Scene parseScene(const std::string& text, const std::string& path) {
   } catch (const std::invalid_argument& e) {
     r.fail("/camera/up", e.what());
   }
-  if (cam.contains("fov_y_deg")) s.fovYDeg = r.number(cam["fov_y_deg"], "/camera/fov_y_deg", 1, 179);
-  if (cam.contains("width")) s.width = r.integer(cam["width"], "/camera/width", 1, 8192);
-  if (cam.contains("height")) s.height = r.integer(cam["height"], "/camera/height", 1, 8192);
-  if (cam.contains("near")) s.nearPlane = r.number(cam["near"], "/camera/near", 1e-6, 1e3);
+  if (cam.contains("fov_y_deg")) s.fovYDeg = r.number(cam["fov_y_deg"], "/camera/fov_y_deg", limits::kFovYDeg);
+  if (cam.contains("width")) s.width = r.integer(cam["width"], "/camera/width", limits::kImageSize);
+  if (cam.contains("height")) s.height = r.integer(cam["height"], "/camera/height", limits::kImageSize);
+  if (cam.contains("near")) s.nearPlane = r.number(cam["near"], "/camera/near", limits::kNearPlane);
 
   // fog
   const json& fog = r.object(r.required(root, "fog", ""), "/fog",
                              {"sigma", "alpha", "s0", "v0", "intensity", "color", "opacity"});
-  s.sigma = r.number(r.required(fog, "sigma", "/fog"), "/fog/sigma", 0.01, 100);
-  if (fog.contains("alpha")) s.fog.alpha = float(r.number(fog["alpha"], "/fog/alpha", 0, 100));
-  if (fog.contains("s0")) s.fog.s0 = float(r.number(fog["s0"], "/fog/s0", 1e-6, 1e4));
-  if (fog.contains("v0")) s.fog.v0 = toFloat(r.vec3(fog["v0"], "/fog/v0", -1e4, 1e4, false));
-  if (fog.contains("intensity")) s.fog.intensity = float(r.number(fog["intensity"], "/fog/intensity", 0, 1e6));
+  s.sigma = r.number(r.required(fog, "sigma", "/fog"), "/fog/sigma", limits::kSigma);
+  if (fog.contains("alpha")) s.fog.alpha = float(r.number(fog["alpha"], "/fog/alpha", limits::kNoiseAlpha));
+  if (fog.contains("s0")) s.fog.s0 = float(r.number(fog["s0"], "/fog/s0", limits::kNoiseScale));
+  if (fog.contains("v0")) s.fog.v0 = toFloat(r.vec3(fog["v0"], "/fog/v0", limits::kNoiseOffset.lo, limits::kNoiseOffset.hi, false));
+  if (fog.contains("intensity")) s.fog.intensity = float(r.number(fog["intensity"], "/fog/intensity", limits::kIntensity));
   if (fog.contains("color")) s.realistic.fogColor = toFloat(r.vec3(fog["color"], "/fog/color", 0, 1, false));
   if (fog.contains("opacity")) s.realistic.fogOpacity = float(r.number(fog["opacity"], "/fog/opacity", 0, 1));
 
@@ -213,14 +224,14 @@ Scene parseScene(const std::string& text, const std::string& path) {
 
   // particles
   const json& particles = r.required(root, "particles", "");
-  if (!particles.is_array() || particles.empty() || particles.size() > 100000)
-    r.fail("/particles", "expected an array of 1 to 100000 particles");
+  if (!particles.is_array() || particles.empty() || particles.size() > size_t(limits::kParticleCount.hi))
+    r.fail("/particles", "expected an array of " + std::to_string(limits::kParticleCount.lo) + " to " + std::to_string(limits::kParticleCount.hi) + " particles");
   for (size_t i = 0; i < particles.size(); ++i) {
     const std::string where = "/particles/" + std::to_string(i);
     const json& p = r.object(particles[i], where, {"center", "size"});
     Particle q;
     q.center = toFloat(r.vec3(r.required(p, "center", where), where + "/center", -kCoordLimit, kCoordLimit, false));
-    if (p.contains("size")) q.size = float(r.number(p["size"], where + "/size", 1e-4, 1e4));
+    if (p.contains("size")) q.size = float(r.number(p["size"], where + "/size", limits::kParticleSize));
     s.particles.push_back(q);
   }
 
@@ -248,9 +259,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
   }
   if (root.contains("tables")) {
     const json& t = r.object(root["tables"], "/tables", {"raymap_res", "lsm_res", "ilsm_res"});
-    if (t.contains("raymap_res")) s.tables.raymap = r.integer(t["raymap_res"], "/tables/raymap_res", 4, 4096);
-    if (t.contains("lsm_res")) s.tables.lsm = r.integer(t["lsm_res"], "/tables/lsm_res", 4, 2048);
-    if (t.contains("ilsm_res")) s.tables.ilsm = r.integer(t["ilsm_res"], "/tables/ilsm_res", 4, 512);
+    if (t.contains("raymap_res")) s.tables.raymap = r.integer(t["raymap_res"], "/tables/raymap_res", limits::kRaymapResolution);
+    if (t.contains("lsm_res")) s.tables.lsm = r.integer(t["lsm_res"], "/tables/lsm_res", limits::kLsmResolution);
+    if (t.contains("ilsm_res")) s.tables.ilsm = r.integer(t["ilsm_res"], "/tables/ilsm_res", limits::kIlsmResolution);
   }
   if (root.contains("stereo")) s.stereo = parseStereo(r, root["stereo"], s);
   return s;

@@ -1,5 +1,7 @@
 #include "view.h"
 
+#include "errors.h"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -57,7 +59,7 @@ Vec3f eyePosition(const CameraBasis& head, double ipd, int side) {
 }
 
 std::array<View, 2> stereoViews(const Scene& scene) {
-  if (!scene.stereo) throw std::invalid_argument(scene.path + ": the scene has no stereo section");
+  if (!scene.stereo) throw InputError(scene.path + ": the scene has no stereo section");
   const StereoParams& st = *scene.stereo;
   const int width = st.width > 0 ? st.width : scene.width, height = st.height > 0 ? st.height : scene.height;
   std::array<View, 2> views;

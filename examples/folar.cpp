@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "errors.h"
 #include "density_image.h"
 #include "image_compare.h"
 #include "image_preview.h"
@@ -185,7 +186,7 @@ int runRender(const RenderOptions& o) {
   folar::Scene scene = folar::loadScene(o.scene);
   const bool stereo = scene.stereo.has_value() && !o.mono;
   if (!stereo && (!o.eyesOut.empty() || !o.anaglyph.empty()))
-    throw std::invalid_argument(std::string(o.mono ? "--mono" : o.scene + " has no \"stereo\" section") +
+    throw folar::InputError(std::string(o.mono ? "--mono" : o.scene + " has no \"stereo\" section") +
                                 ": --eyes-out and --anaglyph need a stereo render (docs/scene-format.md)");
   if (o.coloring == "raw") scene.coloring = folar::ColoringMode::Raw;
   if (o.coloring == "realistic") scene.coloring = folar::ColoringMode::Realistic;

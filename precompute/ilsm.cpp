@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "errors.h"
+#include "input_limits.h"
 #include "parallel.h"
 
 namespace folar {
@@ -11,8 +13,9 @@ namespace folar {
 namespace {
 
 void checkIlsmParams(const IlsmParams& p) {
-  if (p.resolution < 2 || p.resolution > 1024) throw std::invalid_argument("ilsm resolution must be in [2, 1024]");
-  if (p.subSteps < 1 || p.subSteps > 1000) throw std::invalid_argument("ilsm subSteps must be in [1, 1000]");
+  if (!limits::kIlsmResolution.contains(p.resolution))
+    throw InputError("ilsm resolution must be in " + limits::kIlsmResolution.text());
+  if (p.subSteps < 1 || p.subSteps > 1000) throw InputError("ilsm subSteps must be in [1, 1000]");
   checkLsmParams(p.lsm);
 }
 

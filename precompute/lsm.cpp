@@ -1,23 +1,27 @@
 #include "lsm.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "errors.h"
+#include "input_limits.h"
 #include "parallel.h"
 
 namespace folar {
 
 namespace {
-constexpr double kFourPi = 4.0 * 3.14159265358979323846;
+constexpr double kFourPi = 4.0 * std::numbers::pi;
 }
 
 void checkLsmParams(const LsmParams& p) {
-  if (p.resolution < 2 || p.resolution > 4096) throw std::invalid_argument("lsm resolution must be in [2, 4096]");
-  if (p.iterations < 0 || p.iterations > 99) throw std::invalid_argument("lsm iterations H must be in [0, 99]");
-  if (!(p.rho >= 0.0 && p.rho <= 1.0)) throw std::invalid_argument("lsm rho must be in [0, 1]");
-  if (p.cells < 0 || p.cells > 200) throw std::invalid_argument("lsm cells Nc must be in [0, 200]");
-  if (p.layers < 0 || p.layers > 50) throw std::invalid_argument("lsm layers M must be in [0, 50]");
+  if (!limits::kLsmResolution.contains(p.resolution))
+    throw InputError("lsm resolution must be in " + limits::kLsmResolution.text());
+  if (p.iterations < 0 || p.iterations > 99) throw InputError("lsm iterations H must be in [0, 99]");
+  if (!(p.rho >= 0.0 && p.rho <= 1.0)) throw InputError("lsm rho must be in [0, 1]");
+  if (p.cells < 0 || p.cells > 200) throw InputError("lsm cells Nc must be in [0, 200]");
+  if (p.layers < 0 || p.layers > 50) throw InputError("lsm layers M must be in [0, 50]");
 }
 
 double lsmDirect(double x, double sigma, double l, int layers) {

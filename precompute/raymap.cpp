@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "errors.h"
 #include "icosahedron.h"
+#include "input_limits.h"
 #include "lanes.h"
 #include "parallel.h"
 
@@ -45,8 +47,9 @@ int antipodalGroup(int k) {
 
 RaymapTable buildRaymap(const RaymapParams& params, const BuildOptions& options, bool mirror) {
   const int n = params.resolution;
-  if (n < 1 || n > 8192) throw std::invalid_argument("raymap resolution must be in [1, 8192]");
-  if (!(params.step >= 0.004f && params.step <= 2.0f)) throw std::invalid_argument("raymap step must be in [0.004, 2]");
+  if (!limits::kRaymapResolution.contains(n))
+    throw InputError("raymap resolution must be in " + limits::kRaymapResolution.text());
+  if (!(params.step >= 0.004f && params.step <= 2.0f)) throw InputError("raymap step must be in [0.004, 2]");
   RaymapTable table{params, std::vector<std::vector<float>>(2 * kGroupCount, std::vector<float>(size_t(n) * n))};
   std::vector<int> groups;
   for (int k = 0; k < kGroupCount; ++k)

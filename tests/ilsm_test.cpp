@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_lookup.h"
+
 #include <cfloat>
 #include <cmath>
 #include <functional>
@@ -99,13 +101,13 @@ TEST(Ilsm, LookupIsLinearBelowTheFirstSampleOddAndRefusesUnbuiltDensities) {
   const IlsmParams p = smallParams(16);
   const IlsmTable t = buildIlsm(p, sigmaSamplesFor({2.0}, p.resolution), {1, nullptr});
   const double x0 = lut::axisX(0.0), x = 0.05;
-  const double atX0 = t.lookup(2.0, x, x0);
-  EXPECT_NEAR(t.lookup(2.0, x, 0.5 * x0), 0.5 * atX0, 1e-12 * atX0);
-  EXPECT_EQ(t.lookup(2.0, x, 0.0), 0.0);
-  EXPECT_NEAR(t.lookup(2.0, x, x0 * (1 + 1e-9)), atX0, 1e-6 * atX0);  // continuous at X(0)
-  EXPECT_EQ(t.lookup(2.0, x, -0.3), -t.lookup(2.0, x, 0.3));
-  EXPECT_GT(t.lookup(2.0, x, 0.3), t.lookup(2.0, x, 0.1));
-  EXPECT_THROW(t.lookup(0.2, x, 0.3), std::runtime_error);
+  const double atX0 = test::lookup(t, 2.0, x, x0);
+  EXPECT_NEAR(test::lookup(t, 2.0, x, 0.5 * x0), 0.5 * atX0, 1e-12 * atX0);
+  EXPECT_EQ(test::lookup(t, 2.0, x, 0.0), 0.0);
+  EXPECT_NEAR(test::lookup(t, 2.0, x, x0 * (1 + 1e-9)), atX0, 1e-6 * atX0);  // continuous at X(0)
+  EXPECT_EQ(test::lookup(t, 2.0, x, -0.3), -test::lookup(t, 2.0, x, 0.3));
+  EXPECT_GT(test::lookup(t, 2.0, x, 0.3), test::lookup(t, 2.0, x, 0.1));
+  EXPECT_THROW(test::lookup(t, 0.2, x, 0.3), std::runtime_error);
 }
 
 TEST(Ilsm, PartialAndThreadedBuildsHoldTheSameSlices) {

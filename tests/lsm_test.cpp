@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_lookup.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -160,15 +162,15 @@ TEST(Lsm, LookupInterpolatesBuiltRowsAndRefusesOthers) {
   const double x = lut::axisX(lut::sampleT(s, p.resolution));
   const int vi = t.sigma.indices[0];
   const double sigma = lut::axisSigma(lut::sampleT(vi, p.resolution));
-  EXPECT_NEAR(t.lookup(sigma, x), t.total[s], 1e-6 * t.total[s]);
-  EXPECT_GT(t.lookup(1.0, 0.01), 0.0);
+  EXPECT_NEAR(test::lookup(t, sigma, x), t.total[s], 1e-6 * t.total[s]);
+  EXPECT_GT(test::lookup(t, 1.0, 0.01), 0.0);
   try {
-    t.lookup(5.0, 0.01);
+    test::lookup(t, 5.0, 0.01);
     FAIL() << "lookup outside the built densities must be refused";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("built for sigma 1"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(t.lookup(1000.0, 0.01), std::runtime_error);
+  EXPECT_THROW(test::lookup(t, 1000.0, 0.01), std::runtime_error);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_lookup.h"
+
 #include <cmath>
 
 #include "icosahedron.h"
@@ -69,7 +71,7 @@ TEST(LsmSampler, MatchesTheDoubleLookupAndTheLanes) {
       ASSERT_EQ(test::bitsOf(lanes[k]), test::bitsOf(got));
       // Against the double lookup at x within the float error of u = (log x + 10)/20: the
       // values between x (1 - 1e-6) and x (1 + 1e-6), widened by float rounding.
-      const double a = t.lookup(sigma, xs[k] * (1 - 1e-6)), b = t.lookup(sigma, xs[k] * (1 + 1e-6));
+      const double a = test::lookup(t, sigma, xs[k] * (1 - 1e-6)), b = test::lookup(t, sigma, xs[k] * (1 + 1e-6));
       ASSERT_GE(got, std::min(a, b) * (1 - 2e-5) - 1e-37) << xs[k];
       ASSERT_LE(got, std::max(a, b) * (1 + 2e-5) + 1e-37) << xs[k];
     }
@@ -96,7 +98,7 @@ TEST(IlsmSampler, MatchesTheDoubleLookupAndTheLanes) {
     for (int k = 0; k < W; ++k) {
       const float got = s.integrated(xs[k], mus[k]);
       ASSERT_EQ(test::bitsOf(lanes[k]), test::bitsOf(got));
-      const double ref = t.lookup(sigma, xs[k], mus[k]);
+      const double ref = test::lookup(t, sigma, xs[k], mus[k]);
       // ln L is interpolated, so float errors in the coordinates are relative errors in L.
       ASSERT_NEAR(got, ref, 2e-4 * std::fabs(ref) + 1e-35) << xs[k] << " " << mus[k];
     }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_lookup.h"
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -65,7 +67,7 @@ TEST(LutFiles, RoundTripEveryBit) {
   ASSERT_EQ(0, std::memcmp(i.lnL.data(), i2.lnL.data(), i.lnL.size() * 4));
   EXPECT_EQ(l2.sigma.indices, some.indices);
   EXPECT_EQ(l2.sigma.requested, some.requested);
-  EXPECT_DOUBLE_EQ(l2.lookup(1.0, 0.1), l.lookup(1.0, 0.1));
+  EXPECT_DOUBLE_EQ(test::lookup(l2, 1.0, 0.1), test::lookup(l, 1.0, 0.1));
   // The header says what shaped the table.
   Attributes attrs;
   readExr((dir / "lsm.exr").string(), &attrs);

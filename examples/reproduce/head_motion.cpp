@@ -1,6 +1,7 @@
 #include "head_motion.h"
 
 #include <algorithm>
+#include <numbers>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -54,7 +55,7 @@ struct Variant {
 }  // namespace
 
 CameraBasis rolledHead(const CameraBasis& head, double degrees) {
-  const double a = degrees * 3.14159265358979323846 / 180.0;
+  const double a = degrees * std::numbers::pi / 180.0;
   const Vec3d up{head.up.x, head.up.y, head.up.z}, right{head.right.x, head.right.y, head.right.z};
   return makeCameraBasis({head.position.x, head.position.y, head.position.z}, {head.forward.x, head.forward.y, head.forward.z},
                          up * std::cos(a) + right * std::sin(a));

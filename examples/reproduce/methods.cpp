@@ -1,5 +1,7 @@
 #include "methods.h"
 
+#include "errors.h"
+
 #include <stdexcept>
 
 namespace folar {
@@ -8,7 +10,7 @@ Method parseMethod(const std::string& name) {
   if (name == "folar") return Method::Folar;
   if (name == "raymarch") return Method::Raymarch;
   if (name == "particle") return Method::Particle;
-  throw std::invalid_argument("unknown method \"" + name + "\"; allowed: folar, raymarch, particle");
+  throw InputError("unknown method \"" + name + "\"; allowed: folar, raymarch, particle");
 }
 
 const char* methodName(Method method) {

@@ -1,6 +1,7 @@
 #include "study.h"
 
 #include <algorithm>
+#include <numbers>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -244,7 +245,7 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   for (const auto& entry : scenes)
     if (entry.first == "group1-sigma1") mapBase = &entry.second;
   if (mapBase && o.mapDirections > 0) {
-    const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
     const Vec3d laserDir{mapBase->laser.ez.x, mapBase->laser.ez.y, mapBase->laser.ez.z};
     for (int k = 0; k < o.mapDirections; ++k) {
       const double y = 1.0 - 2.0 * (k + 0.5) / o.mapDirections, rad = std::sqrt(std::max(0.0, 1 - y * y));
@@ -262,8 +263,8 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
       const Comparison ct = compareImages(march, folarThesis, {"G"}, 1e30);
       double angleGroup = 180;
       for (const Vec3f& n : icosahedronVertices())
-        angleGroup = std::min(angleGroup, std::acos(std::clamp(dot(dir, Vec3d{n.x, n.y, n.z}), -1.0, 1.0)) * 180 / 3.14159265358979323846);
-      const double angleLaser = std::acos(std::clamp(std::fabs(dot(dir, laserDir)), 0.0, 1.0)) * 180 / 3.14159265358979323846;
+        angleGroup = std::min(angleGroup, std::acos(std::clamp(dot(dir, Vec3d{n.x, n.y, n.z}), -1.0, 1.0)) * 180 / std::numbers::pi);
+      const double angleLaser = std::acos(std::clamp(std::fabs(dot(dir, laserDir)), 0.0, 1.0)) * 180 / std::numbers::pi;
       map.push_back({dir, angleGroup, angleLaser, c.channels[0].sse.value, c.channels[1].sse.value, ct.channels[0].sse.value,
                      c.channels[0].sse.defined, c.channels[1].sse.defined, ct.channels[0].sse.defined});
     }
