@@ -14,6 +14,12 @@
 
 namespace folar {
 
+// The table coordinate of a distance (or ray offset) x: u = (ln x - ln X(0)) / 20, the inverse of
+// lut::axisX in float (ln 0 = -inf gives u = -inf, which every lookup clamps to sample 0).
+template <class F> inline F coordOfX(F x) {
+  return (logLane(x) - F(static_cast<float>(lut::kXLogMin))) / F(static_cast<float>(lut::kXLogSpan));
+}
+
 // Ray-mapped textures, bilinear with clamp to edge at continuous (a, b) of SPEC 3.1.
 class RaymapSampler {
  public:
@@ -60,7 +66,7 @@ class LsmSampler {
  public:
   LsmSampler(const LsmTable& table, double sigma);
   template <class F> F radiance(F x) const {
-    const F u = (logLane(x) + F(10.0f)) / F(20.0f);  // log(0) = -inf gives u = -inf: sample 0
+    const F u = coordOfX(x);  // log(0) = -inf gives u = -inf: sample 0
     return cg::lerp(row(lo_.data(), u), row(hi_.data(), u), F(fv_));
   }
 
@@ -77,8 +83,7 @@ class IlsmSampler {
  public:
   IlsmSampler(const IlsmTable& table, double sigma);
   template <class F> F integrated(F x, F mu) const { return integratedAt(coordOfX(x), mu); }
-  // The x coordinate u = (ln x + 10)/20, for callers that read several mu at one x.
-  template <class F> static F coordOfX(F x) { return (logLane(x) + F(10.0f)) / F(20.0f); }
+  // The same at x's coordinate ux = coordOfX(x), for callers that read several mu at one x.
   template <class F> F integratedAt(F ux, F mu) const;
 
  private:
@@ -123,7 +128,7 @@ template <class F> F IlsmSampler::integratedAt(F ux, F mu) const {
   const F ux0 = select(ux != ux, F(0), ux);  // x = NaN never reaches here; keep the fetch in range
   // lambda < X(0): L(X(0)) * lambda / X(0); w = 0 is the X(0) sample.
   const auto below = am < x0;
-  const F uw = select(below, F(0), (logLane(am) + F(10.0f)) / F(20.0f));
+  const F uw = select(below, F(0), coordOfX(am));
   const F lnL = cg::lerp(lnSlice(lo_.data(), ux0, uw), lnSlice(hi_.data(), ux0, uw), F(fv_));
   const F value = expLane(lnL);
   const F magnitude = select(below, value * (am / x0), value);

@@ -147,7 +147,7 @@ F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const La
   const F sigma(scene.sigma);
   const auto tiny = ray.s < F(kParallelSine);
   const F s = select(tiny, F(1), ray.s);
-  const F ux = IlsmSampler::coordOfX(x);
+  const F ux = coordOfX(x);
   const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
   const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
   const F general = (hi - lo) / s;
