@@ -1,6 +1,8 @@
 // The rasterizer: coverage, perspective-correct varyings, clipping, determinism, golden images.
 #include "pipeline.h"
 
+#include "binning.h"
+
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
@@ -8,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "ilsm.h"
 #include "lsm.h"
@@ -113,6 +116,76 @@ TEST(Coverage, TwoTrianglesShadeEveryCoveredPixelExactlyOnce) {
               static_cast<long long>(insideChecked), static_cast<long long>(diagonalPixels));
   EXPECT_GT(insideChecked, 20000);
   EXPECT_GT(diagonalPixels, 50);
+}
+
+// The rasterizer steps each edge plane from the bounding box's corner; the decision at every pixel
+// equals evaluating the edge function there directly (both exact integers), including the
+// triangles that near-plane and guard-band clipping produce.
+TEST(Setup, SteppedEdgePlanesEqualTheEdgeFunctionAtEveryPixel) {
+  test::Random rng(12);
+  int64_t pixels = 0, covered = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Scene s = baseScene(80);
+    const Vec3f dir = rng.direction();
+    const float distance = trial < 20 ? 0.2f : 3.0f;  // near the eye: clipped quads
+    s.camera = makeCameraBasis(Vec3d(dir) * -double(distance), Vec3d(dir), {0.3, 1, 0.2});
+    const Particle p{rng.vec3(-0.5f, 0.5f), rng.uniform(0.3f, 2.5f)};
+    for (const SetupTriangle& t : rasterParticle(s, p).triangles) {
+      Int128 row[3] = {t.edgeOrigin[0], t.edgeOrigin[1], t.edgeOrigin[2]};
+      for (int py = t.minY; py <= t.maxY; ++py) {
+        Int128 e[3] = {row[0], row[1], row[2]};
+        for (int px = t.minX; px <= t.maxX; ++px) {
+          const Coverage c = coverage(t, px, py);
+          for (int i = 0; i < 3; ++i) ASSERT_EQ(static_cast<int64_t>(e[i]), c.e[i]) << px << "," << py << " edge " << i;
+          ASSERT_EQ(covers(t, e), c.covered);
+          ++pixels, covered += c.covered;
+          for (int i = 0; i < 3; ++i) e[i] += t.edgeStepX[i];
+        }
+        for (int i = 0; i < 3; ++i) row[i] += t.edgeStepY[i];
+      }
+    }
+  }
+  EXPECT_GT(pixels, 50000);
+  EXPECT_GT(covered, 10000);
+}
+
+// Binning: a tile's list holds every triangle that covers one of its pixels, in submission order
+// (ascending), and nothing whose bounding box misses the tile.
+TEST(Binning, EachTileListsEveryTriangleThatCoversItsPixelsInSubmissionOrder) {
+  test::Random rng(13);
+  Scene s = baseScene(200);  // 4 x 4 tiles, the last row and column partial
+  s.camera = makeCameraBasis({0, 0, 4}, {0, 0, -1}, {0, 1, 0});
+  for (int i = 0; i < 60; ++i) s.particles.push_back(Particle{rng.vec3(-1.5f, 1.5f), rng.uniform(0.05f, 1.2f)});
+  const ViewGeometry geometry = setupView(s, monoView(s));
+  const TileGrid grid(s.width, s.height);
+  const TileBins bins = binTriangles(geometry.triangles, grid);
+  ASSERT_EQ(grid.count(), 16);
+  int64_t checked = 0;
+  for (int64_t tile = 0; tile < grid.count(); ++tile) {
+    const TileRect r = grid.rect(tile);
+    for (size_t i = 0; i < geometry.triangles.size(); ++i) {
+      const SetupTriangle& t = geometry.triangles[i];
+      bool coversTile = false;
+      for (int py = r.y0; py <= r.y1 && !coversTile; ++py)
+        for (int px = r.x0; px <= r.x1 && !coversTile; ++px) coversTile = coverage(t, px, py).covered;
+      const bool boxMeets = t.minX <= r.x1 && t.maxX >= r.x0 && t.minY <= r.y1 && t.maxY >= r.y0;
+      const std::vector<int32_t> list(bins.indices.begin() + bins.offsets[tile], bins.indices.begin() + bins.offsets[tile + 1]);
+      const bool listed = std::find(list.begin(), list.end(), int32_t(i)) != list.end();
+      if (coversTile) {
+        EXPECT_TRUE(listed) << "triangle " << i << " covers tile " << tile << " but is not in its bin";
+      }
+      if (!boxMeets) {
+        EXPECT_FALSE(listed) << "triangle " << i << " misses tile " << tile << " but is in its bin";
+      }
+      checked += coversTile;
+    }
+    EXPECT_TRUE(std::is_sorted(bins.indices.begin() + bins.offsets[tile], bins.indices.begin() + bins.offsets[tile + 1]));
+  }
+  EXPECT_GT(checked, 100);
+  // Particles are back to front from the eye.
+  for (size_t i = 1; i < geometry.particles.size(); ++i)
+    EXPECT_GE(length(Vec3d(geometry.particles[i - 1].center) - Vec3d(s.camera.position)),
+              length(Vec3d(geometry.particles[i].center) - Vec3d(s.camera.position)));
 }
 
 // Perspective-correct interpolation of the world position (an attribute affine in world space)
@@ -286,6 +359,39 @@ TEST(Golden, Group1StereoHeadsetEyeFacing) {
   const std::vector<ImageF> img = renderFolarViews(s, {eyes[0], eyes[1]}, {&raymap, &lsm, &ilsm}, 2);
   checkGoldenImage("group1-sigma1-stereo-headset-64", sideBySide(img[0], img[1]));
 }
+// The fast path off (llvmpipe's check): every fragment through the scalar float shader, one at a
+// time, gives the vector path's bits for the golden scenes, both colorings and both shaders.
+TEST(Render, BatchWidthOneGivesTheBatchWidthEightBitsOnTheGoldenScenes) {
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, 1.0);
+  const IlsmSampler ilsm(frame().ilsm, 1.0);
+  const FrameTables tables{&raymap, &lsm, &ilsm};
+  const std::pair<Vec3d, Vec3d> groups[] = {{{0, -0.851, -0.526}, {0, -0.526, -0.851}},
+                                            {{0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}},
+                                            {{0, 0, -1}, {0, 1, 0}}};
+  int compared = 0;
+  for (const auto& [view, up] : groups)
+    for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
+      Scene s = thesisScene(view, up);
+      s.coloring = mode;
+      s.particles.push_back(Particle{{0.3f, 0.1f, -0.2f}, 1.2f});  // overlapping fragments blend in order
+      for (bool classic : {false, true}) {
+        auto renderWidth = [&](int width) {
+          const RasterSettings settings{width};
+          return classic ? renderParticleViews(s, {monoView(s)}, lsm, 2, nullptr, settings).front()
+                         : renderFolar(s, tables, 2, nullptr, settings);
+        };
+        const ImageF scalar = renderWidth(1), lanes = renderWidth(kFragmentBatch);
+        for (size_t c = 0; c < 4; ++c)
+          ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(), scalar.channels[c].size() * 4))
+              << "channel " << c << (classic ? " classic" : " FOLAR");
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 12);
+  EXPECT_THROW(renderFolar(thesisScene({0, 0, -1}, {0, 1, 0}), tables, 1, nullptr, RasterSettings{3}), InputError);
+}
+
 TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
 TEST(Golden, Group3) { checkGolden("group3-sigma1-64", thesisScene({0, 0, -1}, {0, 1, 0})); }
 
