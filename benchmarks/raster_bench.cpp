@@ -7,6 +7,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -300,6 +302,68 @@ void BM_StereoOverTwoMono(benchmark::State& state, const char* scenePath) {
 FOLAR_STEREO_BENCH(BM_StereoFrame)
 FOLAR_STEREO_BENCH(BM_TwoMonoFrames)
 FOLAR_STEREO_BENCH(BM_StereoOverTwoMono)
+
+}  // namespace
+}  // namespace folar
+
+
+namespace folar {
+namespace {
+
+// Particle count against cost per fragment: N particles spread over scene B's view (random
+// centres at depth 1.5-4 inside the frustum, sizes chosen so the frame holds about as many
+// fragments as scene B's 10 per pixel), against scene B itself, alternating in every iteration.
+// Binning makes a tile look only at the triangles that can touch it, so the ratio should stay
+// near 1 as N grows; args: particles, size, threads.
+Scene spreadScene(const Scene& base, int count, int size) {
+  Scene s = base;
+  s.width = s.height = size;
+  s.particles.clear();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1), depthOf(1.5, 4.0);
+  const double halfTan = std::tan(s.fovYDeg * std::numbers::pi / 360.0);
+  // Side in pixels so that count * side^2 = 10 * size^2.
+  const double sidePixels = size * std::sqrt(10.0 / count);
+  const Vec3d eye(s.camera.position), forward(s.camera.forward), right(s.camera.right), up(s.camera.up);
+  for (int i = 0; i < count; ++i) {
+    const double depth = depthOf(rng);
+    const double extent = depth * halfTan;  // half the view's width at this depth
+    const double worldSide = sidePixels / size * 2 * extent;
+    const Vec3d c = eye + forward * depth + right * (u(rng) * extent) + up * (u(rng) * extent);
+    s.particles.push_back(Particle{Vec3f(c), float(worldSide)});
+  }
+  return s;
+}
+
+void BM_ParticleCountOverSceneB(benchmark::State& state) {
+  const World& w = world();
+  const int count = static_cast<int>(state.range(0)), size = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
+  Scene sceneB = loadScene(std::string(FOLAR_SCENES_DIR) + "/bench-b.json");
+  sceneB.width = sceneB.height = size;
+  const Scene spread = spreadScene(sceneB, count, size);
+  double spreadSeconds = 0, bSeconds = 0;
+  RenderStats spreadStats, bStats;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(renderFolar(spread, {&w.raymap, &w.lsm, &w.ilsm}, threads, &spreadStats));
+    auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(renderFolar(sceneB, {&w.raymap, &w.lsm, &w.ilsm}, threads, &bStats));
+    auto t2 = std::chrono::steady_clock::now();
+    spreadSeconds += std::chrono::duration<double>(t1 - t0).count();
+    bSeconds += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = double(state.iterations());
+  const double spreadNs = 1e9 * spreadSeconds / n / double(spreadStats.fragments);
+  const double bNs = 1e9 * bSeconds / n / double(bStats.fragments);
+  state.counters["fragments"] = double(spreadStats.fragments);
+  state.counters["ns_per_fragment"] = spreadNs;
+  state.counters["sceneB_ns_per_fragment"] = bNs;
+  state.counters["over_sceneB"] = spreadNs / bNs;
+}
+BENCHMARK(BM_ParticleCountOverSceneB)
+    ->Args({10, 512, 2})->Args({100, 512, 2})->Args({1000, 512, 2})->Args({10000, 512, 2})->Args({100000, 512, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace folar

@@ -11,6 +11,8 @@ namespace folar {
 
 // Number of threads to use when the user asks for 0 ("all cores").
 int defaultThreadCount();
+// The thread count a user asked for: 0 means defaultThreadCount().
+inline int resolveThreads(int requested) { return requested == 0 ? defaultThreadCount() : requested; }
 
 void parallelFor(int64_t count, int64_t chunk, int threads,
                  const std::function<void(int64_t begin, int64_t end)>& body);

@@ -24,6 +24,18 @@ std::string cacheKey(const Attributes& identity) {
   return buf;
 }
 
+TableRequest tableRequestFor(const Scene& scene, int threads) {
+  TableRequest request;
+  request.raymap.fog = scene.fog;
+  request.raymap.resolution = scene.tables.raymap;
+  request.lsm.resolution = scene.tables.lsm;
+  request.ilsm.resolution = scene.tables.ilsm;
+  request.sigmas = {scene.sigma};
+  request.threads = threads;
+  request.quiet = true;
+  return request;
+}
+
 std::string defaultCacheDir() { return "build/lut-cache"; }
 
 namespace {

@@ -12,6 +12,7 @@
 
 #include "build_options.h"
 #include "lut.h"
+#include "scene.h"
 
 namespace folar {
 
@@ -31,6 +32,9 @@ struct TableSet {
   std::string raymapPath, lsmPath, ilsmPath;
   bool raymapReused = false, lsmReused = false, ilsmReused = false;
 };
+
+// The tables a scene needs: its fog's ray-mapped textures, its table resolutions, its density.
+TableRequest tableRequestFor(const Scene& scene, int threads);
 
 std::string cacheKey(const Attributes& identity);
 std::string defaultCacheDir();  // build/lut-cache

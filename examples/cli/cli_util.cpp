@@ -1,0 +1,58 @@
+#include "cli_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace folar::cli {
+
+CLI::Validator finiteIn(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  const std::string text = range.str();
+  return CLI::Validator(
+      [lo, hi, text](std::string& s) -> std::string {
+        double v = 0;
+        try {
+          size_t used = 0;
+          v = std::stod(s, &used);
+          if (used != s.size()) return "'" + s + "' is not a number; allowed range " + text;
+        } catch (...) {
+          return "'" + s + "' is not a number; allowed range " + text;
+        }
+        if (!std::isfinite(v) || v < lo || v > hi) return "value " + s + " is outside the allowed range " + text;
+        return {};
+      },
+      "NUMBER in " + text);
+}
+
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
+  return cmd.add_option("--threads", threads, "Worker threads (0 = all cores)")
+      ->check(rangeOf(limits::kThreads))
+      ->capture_default_str();
+}
+
+void ensureParentFolder(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+void printChannelSummary(const ImageF& img) {
+  for (size_t c = 0; c < img.channels.size(); ++c) {
+    double lo = INFINITY, hi = -INFINITY, sum = 0;
+    size_t finite = 0, nonFinite = 0;
+    for (float v : img.channels[c]) {
+      if (!std::isfinite(v)) {
+        ++nonFinite;
+        continue;
+      }
+      lo = std::min(lo, double(v)), hi = std::max(hi, double(v)), sum += v, ++finite;
+    }
+    std::printf("  %-8s min %-13.6g max %-13.6g mean %-13.6g non-finite %zu\n", img.channelNames[c].c_str(), lo, hi,
+                finite ? sum / finite : NAN, nonFinite);
+  }
+}
+
+}  // namespace folar::cli

@@ -1,0 +1,78 @@
+// The folar subcommands: each holds its options, registers them on the app (add) and runs (run).
+// main.cpp dispatches to the one the user named; nothing here computes what the libraries do.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "scene.h"
+#include "study.h"
+#include "tables.h"
+
+namespace folar::cli {
+
+struct DensitySliceCommand {
+  std::string out = "build/out/density-slice.exr";
+  std::string png = "build/out/density-slice.png";
+  int resolution = 512;
+  std::string plane = "xy";
+  double alpha = 1.0, s0 = 1.0, intensity = 1.0;
+  std::vector<double> v0{0.0, 0.0, 0.0};
+  int threads = 0;
+  bool noPng = false;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
+struct PrecomputeCommand {
+  std::string out = defaultCacheDir();
+  int raymapRes = 512, lsmRes = 256, ilsmRes = 256;
+  std::vector<double> sigmas;
+  double alpha = 1.0, s0 = 1.0;
+  int threads = 0;
+  bool quiet = false;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
+struct RenderCommand {
+  std::string scene;
+  std::string out, png;
+  std::string eyesOut, anaglyph;  // stereo scenes only
+  bool mono = false;              // render the head's mono view of a stereo scene
+  std::string tablesDir = defaultCacheDir();
+  std::string coloring;  // empty: the scene's
+  std::string method = "folar";
+  double step = 0.01;
+  int threads = 0;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
+// Exit codes: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error.
+struct CompareCommand {
+  std::string a, b;
+  std::string channels;  // comma-separated; empty = all of A's
+  double fail = 1e-6, failPercent = 0, hardFail = INFINITY;
+  std::string diff, heatmap;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
+struct ReproduceCommand {
+  StudyOptions study;
+  int threads = 0;
+  ReproduceCommand();
+  CLI::App* add(CLI::App& app);
+  int run();
+};
+
+struct LutInfoCommand {
+  std::string path;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
+}  // namespace folar::cli

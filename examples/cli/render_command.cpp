@@ -1,0 +1,116 @@
+// folar render: a scene file with FOLAR, the ray-march or the classic particle fog, mono or stereo.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "errors.h"
+#include "image_preview.h"
+#include "lut_sampling.h"
+#include "methods.h"
+#include "parallel.h"
+#include "view.h"
+
+namespace folar::cli {
+
+namespace {
+
+// Columns [x0, x0 + w) of an RGB buffer of the given width.
+std::vector<unsigned char> cropColumns(const std::vector<unsigned char>& rgb, int width, int height, int x0, int w) {
+  std::vector<unsigned char> out(size_t(3) * w * height);
+  for (int y = 0; y < height; ++y) std::copy_n(&rgb[3 * (size_t(y) * width + x0)], 3 * w, &out[3 * size_t(y) * w]);
+  return out;
+}
+
+}  // namespace
+
+CLI::App* RenderCommand::add(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a scene file (FOLAR, ray-march or classic particle fog; mono or stereo; OpenEXR, optional PNG)");
+  cmd->add_option("SCENE", scene, "Scene file (JSON, docs/scene-format.md)")->required();
+  cmd->add_option("--out", out, "OpenEXR output path")->required();
+  cmd->add_option("--png", png, "PNG preview path");
+  addThreadsOption(*cmd, threads);
+  cmd->add_option("--coloring", coloring, "Override the scene's coloring")->check(CLI::IsMember({"raw", "realistic"}));
+  cmd->add_option("--tables-dir", tablesDir, "Lookup-table cache folder")->capture_default_str();
+  cmd->add_option("--eyes-out", eyesOut, "Stereo scenes: also write PREFIX-left/-right .exr and .png");
+  cmd->add_option("--anaglyph", anaglyph, "Stereo scenes: also write a red-cyan anaglyph PNG");
+  cmd->add_flag("--mono", mono, "Render a stereo scene's head (camera) view only");
+  cmd->add_option("--method", method, "Rendering method (particle: classic billboard particle fog)")
+      ->check(CLI::IsMember({"folar", "raymarch", "particle"}))
+      ->capture_default_str();
+  cmd->add_option("--step", step, "Ray-march step (world units)")->check(finiteIn(limits::kMarchStep))->capture_default_str();
+  return cmd;
+}
+
+int RenderCommand::run() const {
+  Scene s = loadScene(scene);
+  const bool stereo = s.stereo.has_value() && !mono;
+  if (!stereo && (!eyesOut.empty() || !anaglyph.empty()))
+    throw InputError(std::string(mono ? "--mono" : scene + " has no \"stereo\" section") +
+                     ": --eyes-out and --anaglyph need a stereo render (docs/scene-format.md)");
+  if (coloring == "raw") s.coloring = ColoringMode::Raw;
+  if (coloring == "realistic") s.coloring = ColoringMode::Realistic;
+  const Method m = parseMethod(method);
+  const int workers = resolveThreads(threads);
+  const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), std::cout);
+  const RaymapSampler raymap(set.raymap);
+  const LsmSampler lsm(set.lsm, s.sigma);
+  const IlsmSampler ilsm(set.ilsm, s.sigma);
+  int64_t work = 0;
+  const char* workName = m == Method::Raymarch ? "density samples" : "fragments";
+  std::vector<View> views;
+  if (stereo) {
+    const auto eyes = stereoViews(s);
+    views = {eyes[0], eyes[1]};
+  } else {
+    views = {monoView(s)};
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ImageF> images = renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The pair side by side, or the one mono image moved (not copied) out.
+  const ImageF image = stereo ? sideBySide(images[0], images[1]) : std::move(images[0]);
+  const bool realistic = s.coloring == ColoringMode::Realistic;
+  const std::string channels = realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1";
+  auto attributes = [&](const std::string& layout) {
+    return Attributes{{"folar.kind", "render"}, {"folar.method", method}, {"folar.scene", scene},
+                      {"folar.channels", channels}, {"folar.layout", layout}};
+  };
+  const int eyeW = stereo ? images[0].width : image.width, eyeH = image.height;
+  const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
+  ensureParentFolder(out);
+  writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));
+  std::vector<std::string> written = {out};
+  // One preview of the pair, so both eyes share one normalisation.
+  const std::vector<unsigned char> preview = previewRgb(image, realistic);
+  if (!png.empty()) {
+    ensureParentFolder(png);
+    writePng(png, image.width, image.height, 3, preview);
+    written.push_back(png);
+  }
+  if (stereo && !eyesOut.empty()) {
+    ensureParentFolder(eyesOut + "-left.exr");
+    for (int e = 0; e < 2; ++e) {
+      const std::string name = eyesOut + (e == 0 ? "-left" : "-right");
+      writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye"));
+      writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
+      written.push_back(name + ".exr");
+      written.push_back(name + ".png");
+    }
+  }
+  if (stereo && !anaglyph.empty()) {
+    ensureParentFolder(anaglyph);
+    writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
+    written.push_back(anaglyph);
+  }
+  std::printf("rendered %s with %s: %s%s, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n", scene.c_str(),
+              method.c_str(), stereo ? "two eyes of " : "", eyeSize.c_str(), static_cast<long long>(work), workName,
+              workers, seconds * 1e3, realistic ? "realistic" : "raw");
+  for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace folar::cli

@@ -1,0 +1,48 @@
+// folar reproduce: the thesis's study into a report (examples/reproduce/).
+#include <iostream>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "parallel.h"
+
+namespace folar::cli {
+
+ReproduceCommand::ReproduceCommand() {
+  study.out = "build/out/reproduce";
+  study.scenesDir = "examples/scenes";
+  study.tablesDir = defaultCacheDir();
+  study.plotScript = "examples/reproduce/plot_study.py";
+}
+
+CLI::App* ReproduceCommand::add(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
+  cmd->add_option("--out", study.out, "Report folder")->capture_default_str();
+  cmd->add_option("--scenes", study.scenesDir, "Folder of the thesis's scene files")->capture_default_str();
+  cmd->add_option("--plot-script", study.plotScript, "Chart script (python3 + matplotlib)")->capture_default_str();
+  cmd->add_option("--tables-dir", study.tablesDir, "Lookup-table cache folder")->capture_default_str();
+  cmd->add_option("--size", study.size, "Render width and height")->check(CLI::Range(8, 4096))->capture_default_str();
+  cmd->add_option("--budget", study.budgetSeconds, "Seconds for the timing sweeps")->check(finiteIn(0, 36000))->capture_default_str();
+  cmd->add_option("--converged-step", study.convergedStep, "Step of the converged ray-march")
+      ->check(finiteIn(1e-4, 0.01))
+      ->capture_default_str();
+  cmd->add_option("--map-directions", study.mapDirections, "Failure map: view directions")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--map-size", study.mapSize, "Failure map: image size")->check(CLI::Range(4, 1024))->capture_default_str();
+  cmd->add_flag("--full", study.full, "The thesis's sizes (512^2 renders, sweeps to 3000^2)");
+  cmd->add_option("--raymap-res", study.tables.raymap, "Ray-mapped texture resolution")
+      ->check(rangeOf(limits::kRaymapResolution))
+      ->capture_default_str();
+  cmd->add_option("--lsm-res", study.tables.lsm, "LSM resolution")->check(rangeOf(limits::kLsmResolution))->capture_default_str();
+  cmd->add_option("--ilsm-res", study.tables.ilsm, "ILSM resolution")->check(rangeOf(limits::kIlsmResolution))->capture_default_str();
+  addThreadsOption(*cmd, threads);
+  return cmd;
+}
+
+int ReproduceCommand::run() {
+  study.threads = resolveThreads(threads);
+  runStudy(study, std::cout);
+  return 0;
+}
+
+}  // namespace folar::cli
