@@ -1,25 +1,21 @@
-#include "head_motion.h"
-
+// Report section: the head-motion experiment (the reason FOLAR exists). Group 1 with the head
+// rolled about its view axis, and groups 1-3 seen by two eyes; FOLAR and the classic particle fog
+// each against the ray-march of the same pose and eye, plus the binocular difference.
 #include <algorithm>
-#include <numbers>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <map>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 
 #include "image_compare.h"
 #include "image_preview.h"
-#include "methods.h"
+#include "study_context.h"
 #include "study_util.h"
 
-namespace folar {
+namespace folar::study {
 
 namespace {
-
-namespace fs = std::filesystem;
-using study::fmt;
 
 // Per-channel comparison against the reference: (normalised SSE or "undefined", RMSE) for R, G, B.
 struct ChannelScores {
@@ -52,8 +48,7 @@ struct Variant {
   BillboardFacing facing;
 };
 
-}  // namespace
-
+// The head rolled by `degrees` about its view axis, to the right (up turns towards right).
 CameraBasis rolledHead(const CameraBasis& head, double degrees) {
   const double a = degrees * std::numbers::pi / 180.0;
   const Vec3d up{head.up.x, head.up.y, head.up.z}, right{head.right.x, head.right.y, head.right.z};
@@ -61,34 +56,41 @@ CameraBasis rolledHead(const CameraBasis& head, double degrees) {
                          up * std::cos(a) + right * std::sin(a));
 }
 
-std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
-                          const std::vector<std::pair<std::string, Scene>>& stereoScenes, const FrameTables& tables,
-                          std::ostream& log) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path images = fs::path(o.out) / "images";
-  fs::create_directories(images);
-  auto render = [&](const Scene& s, const std::vector<View>& views, Method m) {
-    return renderViews(s, views, m, tables, o.step, o.threads);
-  };
+// Per-roll and per-eye scores the findings are computed from.
+struct HeadMotionScores {
+  std::vector<double> folarTau, classicTau, folarL, classicL;  // SSE per roll
+  std::map<std::string, std::vector<double>> diffTau;          // binocular-difference SSE tau per variant
+};
 
-  // Head roll: Group 1 from the same place, the head turned about its view axis.
+}  // namespace
+
+namespace {
+
+constexpr double kMarchStep = 0.01;  // the ray-march the poses are compared with
+
+std::vector<ImageF> renderEyes(const StudyContext& c, const Scene& s, const std::vector<View>& views, Method m) {
+  return renderViews(s, views, m, c.samplers.at(s.sigma), kMarchStep, c.options.threads);
+}
+
+// Head roll: Group 1 from the same place, the head turned about its view axis.
+std::string headRoll(StudyContext& c, const Scene& rollScene, HeadMotionScores& scores, Section& section) {
+  const StudyOptions& o = c.options;
   std::ostringstream rollCsv, rollTable;
   rollCsv << "method,roll_deg,channel,sse,rmse\n";
   rollTable << "| roll (deg) | FOLAR SSE tau | FOLAR SSE L | particle SSE tau | particle SSE L | FOLAR RMSE L | particle RMSE L |\n"
             << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::vector<unsigned char>> strip[3];  // rows: ray-march, FOLAR, particle
-  std::vector<double> folarTau, classicTau, folarL, classicL;  // SSE per roll
   int rolls = 0;
   for (double roll = 0; roll <= o.rollMaxDeg + 1e-9; roll += o.rollStepDeg, ++rolls) {
     Scene s = rollScene;
     s.camera = rolledHead(rollScene.camera, roll);
     const std::vector<View> view = {monoView(s)};
-    const ImageF march = render(s, view, Method::Raymarch).front();
-    const ImageF folar = render(s, view, Method::Folar).front();
-    const ImageF classic = render(s, view, Method::Particle).front();
+    const ImageF march = renderEyes(c, s, view, Method::Raymarch).front();
+    const ImageF folar = renderEyes(c, s, view, Method::Folar).front();
+    const ImageF classic = renderEyes(c, s, view, Method::Particle).front();
     const ChannelScores f = score(march, folar), p = score(march, classic);
-    folarTau.push_back(f.value[0]), classicTau.push_back(p.value[0]);
-    folarL.push_back(f.value[1]), classicL.push_back(p.value[1]);
+    scores.folarTau.push_back(f.value[0]), scores.classicTau.push_back(p.value[0]);
+    scores.folarL.push_back(f.value[1]), scores.classicL.push_back(p.value[1]);
     for (int k = 0; k < 3; ++k) {
       const char* ch = k == 0 ? "tau" : k == 1 ? "L" : "lnL";
       rollCsv << "FOLAR," << fmt(roll, "%g") << "," << ch << "," << f.sse[k] << "," << fmt(f.rmse[k], "%.6g") << "\n";
@@ -104,19 +106,28 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
   for (auto& row : strip) tiles.insert(tiles.end(), row.begin(), row.end());
   int stripW = 0, stripH = 0;
   const std::vector<unsigned char> stripRgb = montageRgb(tiles, rollScene.width, rollScene.height, rolls, 2, stripW, stripH);
-  writePng((images / "head-roll-strip.png").string(), stripW, stripH, 3, stripRgb);
-  const std::string rollCsvPath = (fs::path(o.out) / "head_roll.csv").string();
-  study::writeText(rollCsvPath, rollCsv.str());
-  const std::string rollChart = study::drawChart(o.plotScript, "roll", rollCsvPath, (fs::path(o.out) / "head_roll.png").string());
-  log << "head roll: " << rolls << " poses (" << fmt(study::secondsSince(start), "%.1f") << " s)\n";
+  writePng(c.imagePath("head-roll-strip.png"), stripW, stripH, 3, stripRgb);
+  section.csv.push_back({"head_roll.csv", rollCsv.str()});
+  section.charts.push_back({"roll", "head_roll.csv", "head_roll.png"});
+  c.log << "head roll: " << rolls << " poses (" << fmt(c.elapsed(), "%.1f") << " s)\n";
+  std::ostringstream md;
+  md << "### Head roll\n\nGroup 1's view, the head rolled to the right about its view axis in steps of "
+     << fmt(o.rollStepDeg, "%g") << " degrees; billboards keep facing the eye with the head's up, as engines build them.\n\n"
+     << "![error against roll](head_roll.png)\n\n"
+     << rollTable.str() << "\nRows: ray-march, FOLAR, classic particle fog; columns: roll 0 to "
+     << fmt(o.rollMaxDeg, "%g") << " degrees.\n\n![head roll strip](images/head-roll-strip.png)\n\n";
+  return md.str();
+}
 
-  // Stereo: each eye against the ray-march's same eye, and the binocular difference.
+// Stereo: each eye against the ray-march's same eye, and the binocular difference.
+std::string stereoEyes(StudyContext& c, const std::vector<std::pair<std::string, Scene>>& stereoScenes,
+                       HeadMotionScores& scores, Section& section) {
+  const StudyOptions& o = c.options;
   const Variant variants[] = {{"FOLAR", Method::Folar, BillboardFacing::Center},
                               {"FOLAR (eye-facing)", Method::Folar, BillboardFacing::Eye},
                               {"particle", Method::Particle, BillboardFacing::Center},
                               {"particle (eye-facing)", Method::Particle, BillboardFacing::Eye}};
   std::ostringstream stereoCsv, stereoTable, stereoImages;
-  std::map<std::string, std::vector<double>> diffTau;  // binocular-difference SSE tau per variant
   stereoCsv << "scene,method,eye,channel,sse,rmse\n";
   stereoTable << "| scene | method | left SSE tau | left SSE L | right SSE tau | right SSE L | (left - right) SSE tau | "
                  "(left - right) SSE L |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -129,14 +140,14 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
     st.width = s.width, st.height = s.height;
     s.stereo = st;
     const std::array<View, 2> centre = stereoViews(s);
-    const std::vector<ImageF> march = render(s, {centre[0], centre[1]}, Method::Raymarch);
+    const std::vector<ImageF> march = renderEyes(c, s, {centre[0], centre[1]}, Method::Raymarch);
     const ImageF marchDiff = eyeDifference(march[0], march[1]);
     std::vector<std::vector<unsigned char>> pairs = {previewRgb(sideBySide(march[0], march[1]), false)}, anaglyphs;
     anaglyphs.push_back(anaglyphRgb(pairs.back(), 2 * s.width, s.height));
     for (const Variant& v : variants) {
       s.stereo->facing = v.facing;
       const std::array<View, 2> eyes = stereoViews(s);
-      const std::vector<ImageF> img = render(s, {eyes[0], eyes[1]}, v.method);
+      const std::vector<ImageF> img = renderEyes(c, s, {eyes[0], eyes[1]}, v.method);
       const ChannelScores l = score(march[0], img[0]), r = score(march[1], img[1]);
       const Comparison d = compareImages(marchDiff, eyeDifference(img[0], img[1]), {"R", "G"}, 1e30);
       std::string dSse[2];
@@ -145,9 +156,10 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
         const char* ch = k == 0 ? "tau" : "L";
         stereoCsv << name << "," << v.label << ",left," << ch << "," << l.sse[k] << "," << fmt(l.rmse[k], "%.6g") << "\n";
         stereoCsv << name << "," << v.label << ",right," << ch << "," << r.sse[k] << "," << fmt(r.rmse[k], "%.6g") << "\n";
-        stereoCsv << name << "," << v.label << ",left-right," << ch << "," << dSse[k] << "," << fmt(d.channels[k].rmse, "%.6g") << "\n";
+        stereoCsv << name << "," << v.label << ",left-right," << ch << "," << dSse[k] << ","
+                  << fmt(d.channels[k].rmse, "%.6g") << "\n";
       }
-      if (d.channels[0].sse.defined) diffTau[v.label].push_back(d.channels[0].sse.value);
+      if (d.channels[0].sse.defined) scores.diffTau[v.label].push_back(d.channels[0].sse.value);
       stereoTable << "| " << name << " | " << v.label << " | " << l.sse[0] << " | " << l.sse[1] << " | " << r.sse[0] << " | "
                   << r.sse[1] << " | " << dSse[0] << " | " << dSse[1] << " |\n";
       if (v.facing == BillboardFacing::Center) {
@@ -157,17 +169,26 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
     }
     int w = 0, h = 0;
     const std::vector<unsigned char> pairRgb = montageRgb(pairs, 2 * s.width, s.height, 1, 2, w, h);
-    writePng((images / ("stereo-" + name + ".png")).string(), w, h, 3, pairRgb);
+    writePng(c.imagePath("stereo-" + name + ".png"), w, h, 3, pairRgb);
     const std::vector<unsigned char> anaRgb = montageRgb(anaglyphs, s.width, s.height, 3, 2, w, h);
-    writePng((images / ("stereo-" + name + "-anaglyph.png")).string(), w, h, 3, anaRgb);
-    stereoImages << "| " << name << " | ![](images/stereo-" << name << ".png) | ![](images/stereo-" << name << "-anaglyph.png) |\n";
-    log << "stereo " << name << " (" << fmt(study::secondsSince(start), "%.1f") << " s)\n";
+    writePng(c.imagePath("stereo-" + name + "-anaglyph.png"), w, h, 3, anaRgb);
+    stereoImages << "| " << name << " | ![](images/stereo-" << name << ".png) | ![](images/stereo-" << name
+                 << "-anaglyph.png) |\n";
+    c.log << "stereo " << name << " (" << fmt(c.elapsed(), "%.1f") << " s)\n";
   }
-  const std::string stereoCsvPath = (fs::path(o.out) / "stereo.csv").string();
-  study::writeText(stereoCsvPath, stereoCsv.str());
-  const std::string stereoChart = study::drawChart(o.plotScript, "stereo", stereoCsvPath, (fs::path(o.out) / "stereo.png").string());
+  section.csv.push_back({"stereo.csv", stereoCsv.str()});
+  section.charts.push_back({"stereo", "stereo.csv", "stereo.png"});
+  std::ostringstream md;
+  md << "### Stereo\n\nGroups 1-3 with two eyes " << fmt(o.ipd, "%g") << " apart (the camera's own symmetric frustum per "
+     << "eye, billboards facing the head's centre unless marked eye-facing). \"(left - right)\" compares the "
+     << "binocular difference image (left eye minus right eye) with the ray-march's: the depth cue a viewer fuses.\n\n"
+     << "![stereo errors](stereo.png)\n\n"
+     << stereoTable.str() << "\n" << stereoImages.str() << "\n";
+  return md.str();
+}
 
-  // What the numbers show, stated from the numbers of this run.
+// What the numbers of this run show; the explanations are in docs/accuracy.md.
+std::string findings(const StudyOptions& o, const HeadMotionScores& s) {
   auto range = [](const std::vector<double>& v) {
     double lo = INFINITY, hi = -INFINITY;
     for (double x : v)
@@ -179,51 +200,52 @@ std::string runHeadMotion(const HeadMotionOptions& o, const Scene& rollScene,
     for (double x : v) sum += x;
     return v.empty() ? NAN : sum / v.size();
   };
-  std::ostringstream findings;
-  const auto [ft0, ft1] = range(folarTau);
-  const auto [cl0, cl1] = range(classicL);
-  const auto [fl0, fl1] = range(folarL);
-  findings << "What the numbers show (computed from this run):\n\n"
-           << "- Head roll, tau: FOLAR's SSE stays within [" << fmt(ft0) << ", " << fmt(ft1) << "] over every roll; "
-           << "the classic fog's goes from " << fmt(classicTau.front()) << " at 0 degrees to " << fmt(classicTau.back())
-           << " at " << fmt(o.rollMaxDeg, "%g") << " degrees ("
-           << (classicTau.back() > classicTau.front() ? "it grows: its noise stays on the screen while the world turns"
-                                                      : "it does not grow here")
-           << "). The growth is modest because tau is dominated by the particle's radial profile, which a roll does not "
-           << "change; the noise is what moves.\n"
-           << "- Binocular difference (left - right), tau: mean SSE " << fmt(mean(diffTau["FOLAR"])) << " for FOLAR against "
-           << fmt(mean(diffTau["particle"])) << " for the classic fog over groups 1-3: "
-           << (mean(diffTau["FOLAR"]) < mean(diffTau["particle"]) ? "FOLAR's eyes differ the way two views of a volume do, "
-                                                                     "the cards' by one shift per card"
-                                                                   : "no advantage for FOLAR at this size")
-           << ".\n"
-           << "- The classic fog has no beam: its SSE(L) is in [" << fmt(cl0) << ", " << fmt(cl1) << "] over the rolls "
-           << "(2 = uncorrelated); a card lit where it stands shows a glow cut at the laser's origin, not a line.\n"
-           << "- Surprising: FOLAR's SSE(L) varies with the roll, in [" << fmt(fl0) << ", " << fmt(fl1) << "], although its "
-           << "tau does not. L peaks steeply at the beam core, so its normalised SSE is dominated by the few pixels whose "
-           << "rays pass nearest the beam, and which pixels those are changes as the roll turns the pixel grid (the same "
-           << "makes one eye score differently from the other; docs/accuracy.md measures it against a converged march).\n"
-           << "- Not visible in these 60-degree views: the thesis's 2R billboard cuts the silhouette of a sphere seen from "
-           << "near (atan(R/d) against asin(R/d)); a headset's wide per-eye frustum shows it (docs/accuracy.md, "
-           << "`examples/scenes/stereo-group1.json`).\n\n";
-
-  std::ostringstream md;
-  md << "## Head motion: what FOLAR is for\n\n"
-     << "Classic particle fog (`--method particle`, docs/spec-resolutions.md) textures each billboard with the fog's "
-     << "noise in the quad's own coordinates; FOLAR and the ray-march compute the fog in the world. Errors are the "
-     << "normalised SSE (0 = same up to a positive affine map, 2 = uncorrelated) and RMSE against the ray-march "
-     << "(step " << fmt(o.step, "%g") << ") of the same pose, raw channels (tau, L). Numbers: `head_roll.csv`, "
-     << "`stereo.csv`.\n\n### Head roll\n\nGroup 1's view, the head rolled to the right about its view axis in steps of "
-     << fmt(o.rollStepDeg, "%g") << " degrees; billboards keep facing the eye with the head's up, as engines build them.\n\n"
-     << (rollChart.empty() ? "![error against roll](head_roll.png)\n" : rollChart + "\n") << "\n"
-     << rollTable.str() << "\nRows: ray-march, FOLAR, classic particle fog; columns: roll 0 to "
-     << fmt(o.rollMaxDeg, "%g") << " degrees.\n\n![head roll strip](images/head-roll-strip.png)\n\n"
-     << "### Stereo\n\nGroups 1-3 with two eyes " << fmt(o.ipd, "%g") << " apart (the camera's own symmetric frustum per "
-     << "eye, billboards facing the head's centre unless marked eye-facing). \"(left - right)\" compares the "
-     << "binocular difference image (left eye minus right eye) with the ray-march's: the depth cue a viewer fuses.\n\n"
-     << (stereoChart.empty() ? "![stereo errors](stereo.png)\n" : stereoChart + "\n") << "\n"
-     << stereoTable.str() << "\n" << stereoImages.str() << "\n" << findings.str();
-  return md.str();
+  auto meanOf = [&](const char* label) {
+    const auto it = s.diffTau.find(label);
+    return it == s.diffTau.end() ? NAN : mean(it->second);
+  };
+  const auto [ft0, ft1] = range(s.folarTau);
+  const auto [cl0, cl1] = range(s.classicL);
+  const auto [fl0, fl1] = range(s.folarL);
+  const double folarDiff = meanOf("FOLAR"), classicDiff = meanOf("particle");
+  std::ostringstream out;
+  out << "What the numbers show (computed from this run; docs/accuracy.md explains them):\n\n"
+      << "- Head roll, tau: FOLAR's SSE stays within [" << fmt(ft0) << ", " << fmt(ft1) << "] over every roll; "
+      << "the classic fog's goes from " << fmt(s.classicTau.front()) << " at 0 degrees to " << fmt(s.classicTau.back())
+      << " at " << fmt(o.rollMaxDeg, "%g") << " degrees ("
+      << (s.classicTau.back() > s.classicTau.front() ? "it grows with the roll" : "it does not grow here") << ").\n"
+      << "- Binocular difference (left - right), tau: mean SSE " << fmt(folarDiff) << " for FOLAR against "
+      << fmt(classicDiff) << " for the classic fog over groups 1-3 ("
+      << (folarDiff < classicDiff ? "FOLAR's is lower" : "no advantage for FOLAR at this size") << ").\n"
+      << "- The classic fog's SSE(L) is in [" << fmt(cl0) << ", " << fmt(cl1) << "] over the rolls (2 = uncorrelated).\n"
+      << "- FOLAR's SSE(L) varies with the roll, in [" << fmt(fl0) << ", " << fmt(fl1) << "], while its SSE(tau) stays "
+      << "within " << fmt(ft1 - ft0, "%.2g") << ".\n\n";
+  return out.str();
 }
 
-}  // namespace folar
+}  // namespace
+
+Section headMotionSection(StudyContext& c) {
+  const Scene* rollScene = c.scene("group1-sigma1");
+  std::vector<std::pair<std::string, Scene>> stereoScenes;
+  for (const char* name : {"group1-sigma1", "group2-sigma1", "group3-sigma1"})
+    if (const Scene* s = c.scene(name)) stereoScenes.emplace_back(name, *s);
+  if (!rollScene || stereoScenes.size() != 3)
+    return {"## Head motion\n\nNot run: groups 1-3 at sigma 1 are missing from " + c.options.scenesDir + ".\n", {}, {}};
+  Section section;
+  HeadMotionScores scores;
+  const std::string roll = headRoll(c, *rollScene, scores, section);
+  const std::string stereo = stereoEyes(c, stereoScenes, scores, section);
+  std::ostringstream md;
+  md << "## Head motion: what FOLAR is for\n\n"
+     << "Classic particle fog (`--method particle`, docs/method.md) textures each billboard with the fog's "
+     << "noise in the quad's own coordinates; FOLAR and the ray-march compute the fog in the world. Errors are the "
+     << "normalised SSE (0 = same up to a positive affine map, 2 = uncorrelated) and RMSE against the ray-march "
+     << "(step " << fmt(kMarchStep, "%g") << ") of the same pose, raw channels (tau, L). Numbers: `head_roll.csv`, "
+     << "`stereo.csv`.\n\n"
+     << roll << stereo << findings(c.options, scores);
+  section.markdown = md.str();
+  return section;
+}
+
+}  // namespace folar::study

@@ -32,11 +32,9 @@ inline void writeText(const std::string& path, const std::string& text) {
   });
 }
 
-// Runs `python3 plotScript kind csv png`; returns an empty note on success, else what went wrong
-// (for the report).
+// Runs `python3 plotScript kind csv png`; returns an empty note on success, else what went wrong.
 inline std::string drawChart(const std::string& plotScript, const char* kind, const std::string& csvPath,
                              const std::string& pngPath) {
-  if (plotScript.empty()) return "The chart was not drawn (no plot script given).";
   const std::string cmd = "/usr/bin/python3 '" + plotScript + "' " + kind + " '" + csvPath + "' '" + pngPath + "' 2>&1";
   if (std::system(cmd.c_str()) != 0) return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
   return {};
