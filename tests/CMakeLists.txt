@@ -1,4 +1,4 @@
-# One GoogleTest executable per module: tests/<module>_test.cpp.
+# One GoogleTest executable per module: tests/<module>_test.cpp, linked to the libraries it tests.
 include(GoogleTest)
 
 function(folar_test name)
@@ -7,6 +7,16 @@ function(folar_test name)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# What tests of the command-line tool need: the binary, the shipped scenes, the chart script.
+function(folar_cli_test name)
+  folar_test(${name} ${ARGN})
+  target_compile_definitions(${name}_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
+                                                  FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
+                                                  FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/reproduce/plot_study.py")
+  add_dependencies(${name}_test folar)
+endfunction()
+
+# core
 folar_test(cg)
 folar_test(lanes)
 folar_test(elementary)
@@ -16,41 +26,25 @@ folar_test(icosahedron)
 folar_test(frames)
 folar_test(parallel)
 folar_test(image_io OpenEXR::OpenEXR)
-folar_test(cli folar_precompute)
-target_compile_definitions(cli_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
-                                            FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/reproduce/plot_study.py")
-add_dependencies(cli_test folar)
+folar_cli_test(image_compare)
+folar_cli_test(scene)
+# precompute
+folar_test(raymap folar_precompute)
+folar_test(lsm folar_precompute)
+folar_test(ilsm folar_precompute)
+folar_test(lut folar_precompute)
+folar_test(lut_sampling folar_precompute)
+# raster
+folar_test(folar_shader folar_precompute folar_raster)
+folar_test(particle_shader folar_precompute folar_raster)
+folar_test(pipeline folar_precompute folar_raster)
+target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# baseline, and both methods side by side
+folar_test(baseline folar_precompute folar_baseline)
+folar_test(stereo folar_precompute folar_raster folar_baseline)
+# the command-line tool
+folar_cli_test(cli folar_precompute)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)
 target_link_libraries(noise_golden_gen PRIVATE folar_core)
-
-# Precompute suites
-function(folar_precompute_test name)
-  folar_test(${name} folar_precompute)
-endfunction()
-folar_precompute_test(raymap)
-folar_precompute_test(lsm)
-folar_precompute_test(ilsm)
-folar_precompute_test(lut)
-folar_precompute_test(lut_sampling)
-folar_precompute_test(folar_shader)
-target_link_libraries(folar_shader_test PRIVATE folar_raster)
-folar_precompute_test(pipeline)
-target_link_libraries(pipeline_test PRIVATE folar_raster)
-target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-folar_test(scene)
-target_compile_definitions(scene_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>"
-                                              FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes"
-                                            FOLAR_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/examples/reproduce/plot_study.py")
-add_dependencies(scene_test folar)
-folar_precompute_test(baseline)
-target_link_libraries(baseline_test PRIVATE folar_baseline)
-folar_test(image_compare)
-target_compile_definitions(image_compare_test PRIVATE FOLAR_EXE="$<TARGET_FILE:folar>")
-add_dependencies(image_compare_test folar)
-folar_precompute_test(stereo)
-target_link_libraries(stereo_test PRIVATE folar_raster folar_baseline)
-folar_precompute_test(particle_shader)
-target_link_libraries(particle_shader_test PRIVATE folar_raster)

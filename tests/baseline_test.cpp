@@ -21,13 +21,9 @@ const LsmTable& lsmTable() {
 }
 
 Scene homogeneousScene(double sigma) {
-  Scene s;
-  s.width = s.height = 24;
+  Scene s = test::group1Scene(24);
   s.sigma = sigma;
   s.fog.alpha = 0.0f;
-  s.camera = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
-  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-  s.particles = {Particle{{0, 0, 0}, 2.0f}};
   return s;
 }
 

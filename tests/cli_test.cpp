@@ -17,20 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exitCode;
-  std::string output;
-};
-
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(FOLAR_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using folar::test::CommandResult;
+CommandResult run(const std::string& args) { return folar::test::runCommand(std::string(FOLAR_EXE) + " " + args); }
 
 using folar::test::freshDir;
 

@@ -21,14 +21,7 @@
 namespace folar {
 namespace {
 
-Scene baseScene(int size = 64) {
-  Scene s;
-  s.width = s.height = size;
-  s.camera = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
-  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-  s.particles = {Particle{{0, 0, 0}, 2.0f}};
-  return s;
-}
+Scene baseScene(int size = 64) { return test::group1Scene(size); }
 
 glm::dvec3 g(const Vec3d& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }

@@ -106,14 +106,11 @@ TEST_P(SceneRefusal, RenderExitsNonZeroNamingFilePathAndRangeAndWritesNothing) {
   const fs::path dir = test::freshDir(std::string("scene_") + c.name);
   const std::string scenePath = (dir / "bad.json").string();
   std::ofstream(scenePath) << text;
-  const std::string cmd = std::string(FOLAR_EXE) + " render " + scenePath + " --out " + (dir / "out.exr").string() +
-                          " --png " + (dir / "out.png").string() + " --tables-dir " + (dir / "tables").string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  EXPECT_NE(WEXITSTATUS(status), 0) << out;
+  const test::CommandResult r =
+      test::runCommand(std::string(FOLAR_EXE) + " render " + scenePath + " --out " + (dir / "out.exr").string() + " --png " +
+                       (dir / "out.png").string() + " --tables-dir " + (dir / "tables").string());
+  const std::string& out = r.output;
+  EXPECT_NE(r.exitCode, 0) << out;
   EXPECT_NE(out.find(scenePath), std::string::npos) << out;
   EXPECT_NE(out.find(c.path), std::string::npos) << out;
   EXPECT_NE(out.find(c.allowed), std::string::npos) << out;

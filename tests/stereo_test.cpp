@@ -46,11 +46,8 @@ const Samplers& samplers() {
 
 // Group 1's particle and laser, seen from `eye` towards the origin.
 Scene groupScene(int size, const Vec3d& eye = {0, 1.472, 0.910}, const Vec3d& up = {0, -0.526, -0.851}) {
-  Scene s;
-  s.width = s.height = size;
+  Scene s = test::group1Scene(size);
   s.camera = makeCameraBasis(eye, eye * -1.0, up);
-  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-  s.particles = {Particle{{0, 0, 0}, 2.0f}};
   return s;
 }
 

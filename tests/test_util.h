@@ -1,14 +1,18 @@
 // Shared test helpers: a deterministic random source and ulp distances.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <random>
 #include <string>
 
+#include "scene.h"
 #include "vec3.h"
 
 namespace folar::test {
@@ -65,5 +69,31 @@ inline std::filesystem::path freshDir(const std::string& name) {
 }
 
 inline uint32_t bitsOf(float x) { return std::bit_cast<uint32_t>(x); }
+
+// A shell command's exit code and its standard output and error, interleaved.
+struct CommandResult {
+  int exitCode;
+  std::string output;
+};
+inline CommandResult runCommand(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// The thesis's Group 1 (docs/method.md section 6): the particle at the origin (size 2), the laser
+// from (-0.310, -0.252, 0) along +z, the camera 1.73 from the particle along (0, -0.851, -0.526)
+// with the up hint (0, -0.526, -0.851), a size x size image, default fog at sigma 1.
+inline Scene group1Scene(int size) {
+  Scene s;
+  s.width = s.height = size;
+  s.camera = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
+  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+  s.particles = {Particle{{0, 0, 0}, 2.0f}};
+  return s;
+}
 
 }  // namespace folar::test
