@@ -1,4 +1,4 @@
-// The project's own elementary functions: expLane, logLane, atanLane, atan2Lane.
+// The project's own elementary functions: expLane, logLane, expm1Lane, atanLane, atan2Lane.
 //
 // Built only from the exactly rounded operations of lanes.h, so their bits do not depend on the
 // C library, the compiler or the lane width. Range reduction follows Cody and Waite and the
@@ -77,6 +77,19 @@ template <class F> inline F logLane(F x) {
   r = select(x == F(0), -inf, r);
   r = select(x < F(0), F(NAN), r);
   return select(x != x, x, r);
+}
+
+// e^x - 1 without the cancellation of expLane(x) - 1 near 0. For |x| < 1/2, Kahan's identity
+// e^x - 1 = (u - 1) x / ln u with u = expLane(x): the rounding errors of u and ln u cancel in the
+// ratio (u - 1) / ln u (where u rounds to 1, |x| < 2^-24, the result is x, off by less than x^2/2);
+// elsewhere u - 1 loses nothing. A few ulp over the whole domain (tests/elementary_test.cpp).
+// expm1(+-0) = +-0, expm1(+inf) = +inf, expm1(-inf) = -1, NaN propagates. The result has the
+// sign of x (or is 0): expLane and logLane are monotone (checked on every float) with
+// expLane(0) = 1 and logLane(1) = 0, so u - 1 and ln u both have the sign of x.
+template <class F> inline F expm1Lane(F x) {
+  const F u = expLane(x);
+  const F near = select(u == F(1), x, (u - F(1)) * (x / logLane(u)));
+  return select(absLane(x) < F(0.5), near, u - F(1));
 }
 
 // Arc tangent, result in [-pi/2, pi/2]. atan(+-0) = +-0, atan(+-inf) = +-pi/2.

@@ -1,4 +1,4 @@
-// Accuracy of the project's own exp, log, atan and atan2 against double references.
+// Accuracy of the project's own exp, log, expm1, atan and atan2 against double references.
 #include "elementary.h"
 
 #include <gtest/gtest.h>
@@ -61,6 +61,26 @@ TEST(Elementary, LogWithinOneUlpOverAllPositiveFloats) {
   EXPECT_LE(s.maxUlp, 1.0);
 }
 
+// expm1Lane over its whole domain (beyond 89 exp overflows; below -104 the result is -1), with the
+// sign property integratedIncrease relies on: the result never has the opposite sign of x.
+TEST(Elementary, Expm1WithinThreeUlpOverItsWholeDomainAndKeepsTheSignOfX) {
+  int64_t wrongSign = 0;
+  const Sweep s = sweepBits(-110.0f, 89.0f, 10 * kStride + 1,
+                            [&](float x) {
+                              const float r = expm1Lane(x);
+                              wrongSign += (x > 0 && !(r >= 0)) || (x < 0 && !(r <= 0));
+                              return r;
+                            },
+                            [](double x) { return std::expm1(x); });
+  report("expm1", s);
+  EXPECT_LE(s.maxUlp, 3.0);
+  EXPECT_EQ(wrongSign, 0);
+  // expLane(x) - 1, the form it replaces, is far off near 0: 1e-5 comes out with about 30 ulp,
+  // 1e-7 with over 10^6 (e^x rounds to 1 + 2^-23 or to 1).
+  EXPECT_GT(test::ulpError(expLane(1e-5f) - 1.0f, std::expm1(double(1e-5f))), 20.0);
+  EXPECT_GT(test::ulpError(expLane(1e-7f) - 1.0f, std::expm1(double(1e-7f))), 1e6);
+}
+
 TEST(Elementary, AtanWithinThreeUlpOverAllFloats) {
   const Sweep s = sweepBits(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), kStride,
                             [](float x) { return atanLane(x); }, [](double x) { return std::atan(x); });
@@ -120,6 +140,14 @@ TEST(Elementary, LogEdgeInputs) {
   EXPECT_LE(test::ulpError(logLane(1e-40f), std::log(static_cast<double>(1e-40f))), 1.0);
 }
 
+TEST(Elementary, Expm1EdgeInputs) {
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const EdgeCase cases[] = {{0.0f, 0.0},           {-0.0f, -0.0},       {denorm, denorm},  {-denorm, -denorm},
+                            {1e-30f, 1e-30f},      {-1e-30f, -1e-30f},  {INFINITY, INFINITY}, {-INFINITY, -1.0},
+                            {NAN, NAN},            {89.0f, INFINITY},   {-20.0f, -1.0},    {-1e30f, -1.0}};
+  for (const EdgeCase& c : cases) expectExact("expm1", expm1Lane(c.x), c.expected, c.x);
+}
+
 TEST(Elementary, AtanAndAtan2EdgeInputs) {
   const double pi = 3.14159265358979323846;
   expectExact("atan", atanLane(0.0f), 0.0, 0.0f);
@@ -156,6 +184,31 @@ TEST(Elementary, DISABLED_ExhaustiveExpAndLog) {
   report("log (every float)", l);
   EXPECT_LE(e.maxUlp, 1.0);
   EXPECT_LE(l.maxUlp, 1.0);
+}
+
+// expm1Lane's sign argument and IlsmSampler::integratedIncrease rest on expLane and logLane never
+// decreasing: checked on every float in increasing order, with expm1Lane's accuracy on every float.
+// Run by hand like the test above (docs/determinism.md).
+TEST(Elementary, DISABLED_ExhaustiveExpAndLogAreMonotoneAndExpm1WithinThreeUlp) {
+  auto decreases = [](uint32_t firstBits, uint32_t lastBits, bool negative, auto fn) {
+    int64_t count = 0;
+    float previous = -INFINITY;
+    for (uint64_t i = 0; i <= uint64_t(lastBits - firstBits); ++i) {
+      const uint32_t bits = negative ? lastBits - uint32_t(i) : firstBits + uint32_t(i);  // increasing value
+      const float y = fn(std::bit_cast<float>(bits));
+      count += y < previous;
+      previous = y;
+    }
+    return count;
+  };
+  auto exp = [](float x) { return expLane(x); };
+  const uint32_t negZero = 0x80000000u;
+  // exp on [-104, -0] then [+0, 89]; log on (0, +inf].
+  EXPECT_EQ(decreases(negZero, test::bitsOf(-104.0f), true, exp) + decreases(0u, test::bitsOf(89.0f), false, exp), 0);
+  EXPECT_EQ(decreases(1u, test::bitsOf(INFINITY), false, [](float x) { return logLane(x); }), 0);
+  const Sweep m = sweepBits(-110.0f, 89.0f, 1, [](float x) { return expm1Lane(x); }, [](double x) { return std::expm1(x); });
+  report("expm1 (every float)", m);
+  EXPECT_LE(m.maxUlp, 3.0);
 }
 
 }  // namespace

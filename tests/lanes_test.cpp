@@ -60,6 +60,7 @@ TEST(Lanes, ElementaryFunctionsMatchScalarBitForBit) {
   expectLanesMatchScalar("floor", [](auto x) { return floorLane(x); });
   expectLanesMatchScalar("exp", [](auto x) { return expLane(x); });
   expectLanesMatchScalar("log", [](auto x) { return logLane(x); });
+  expectLanesMatchScalar("expm1", [](auto x) { return expm1Lane(x); });
   expectLanesMatchScalar("atan", [](auto x) { return atanLane(x); });
   expectLanesMatchScalar("atan2", [](auto x) { return atan2Lane(x, x * decltype(x)(0.37f) - decltype(x)(1)); });
   expectLanesMatchScalar("sqrt", [](auto x) { return sqrtLane(x); });
