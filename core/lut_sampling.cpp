@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "icosahedron.h"
 
@@ -50,6 +51,13 @@ IlsmSampler::IlsmSampler(const IlsmTable& table, double sigma) : n_(table.resolu
   lo_.assign(table.lnL.begin() + lo, table.lnL.begin() + lo + slice);
   hi_.assign(table.lnL.begin() + hi, table.lnL.begin() + hi + slice);
   fv_ = b.weight;
+  // integratedIncrease needs every column non-decreasing along lambda (the table is cumulative).
+  for (const std::vector<float>* s : {&lo_, &hi_})
+    for (int w = 1; w < n_; ++w)
+      for (int u = 0; u < n_; ++u)
+        if (!((*s)[size_t(w) * n_ + u] >= (*s)[size_t(w - 1) * n_ + u]))
+          throw std::invalid_argument("ilsm: ln L decreases along lambda at x sample " + std::to_string(u) +
+                                      ", lambda sample " + std::to_string(w) + " (an integrated model never does)");
 }
 
 }  // namespace folar

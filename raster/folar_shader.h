@@ -147,16 +147,19 @@ template <class F> F nearestLitOffset(const RayRange<F>& range, const LaserRay<F
 }
 
 // Step 10's Q = (Lx(lmax s) - Lx(lmin s)) / s with lambda s = q + t s, and its s -> 0 limit
-// (tMax - tMin) L_sigma(sqrt(x^2 + q^2)) exp(-sigma |q|).
+// (tMax - tMin) L_sigma(sqrt(x^2 + q^2)) exp(-sigma |q|). Never negative for tMin <= tMax: the
+// difference is the table's increase from lmin s to lmax s, formed so that it cannot change sign
+// (IlsmSampler::integratedIncrease). The plain difference of the two lookups went negative where
+// both ends lie on one side of the laser's nearest point, past the beam core, where Lx has
+// saturated: there the two lookups' rounding (an ulp of ln L each) exceeds the true increase
+// (docs/accuracy.md, "Q and L are never negative").
 template <class F>
 F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray, F x) {
   const F sigma(scene.sigma);
   const auto tiny = ray.s < F(kParallelSine);
   const F s = select(tiny, F(1), ray.s);
   const F ux = IlsmSampler::coordOfX(x);
-  const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
-  const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
-  const F general = (hi - lo) / s;
+  const F general = scene.ilsm->integratedIncrease(ux, ray.q + range.tMin * s, ray.q + range.tMax * s) / s;
   const F limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
                   expLane(-sigma * absLane(ray.q));
   return select(tiny, limit, general);
@@ -196,7 +199,10 @@ FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Ve
   const F q = integratedRadiance(scene, range, laser, x);
   const F a = laserAttenuation(scene, range, laser);
   const F dens = density(scene.fog, (nIn - centre) / radius);
-  const F L = q * a * tau * dens;
+  // A zero factor makes L exactly 0 even where the thesis attenuation overflowed to +inf (its
+  // exponent is unbounded near parallel, SPEC 4 step 10): +inf * 0 would be NaN.
+  const auto dark = q == F(0) || tau == F(0) || dens == F(0);
+  const F L = select(dark, F(0), q * a * tau * dens);
   return {tau, select(empty, F(0), L)};
 }
 

@@ -280,6 +280,43 @@ TEST(IntegratedRadiance, ApproachesTheParallelLimitContinuously) {
   EXPECT_NEAR(at(1.0001e-4) / at(0.9999e-4), 1.0, 0.006);
 }
 
+// Issue 14's root cause, at the fragment stage: Q = (Lx(lmax s) - Lx(lmin s)) / s taken as the
+// difference of two lookups went negative (and so L, and ln L NaN) where both ends lie on one side
+// of the laser's nearest point past the beam core, L saturated. Random rays and ranges through a
+// fog of sigma 5 (the shipped scenes' failing density): Q is never negative. (Its accuracy against
+// the double lookups: IlsmSampler.IncreaseIsNeverNegativeAndMatchesTheDoubleLookups...)
+TEST(IntegratedRadiance, NeverNegativeWhereTheDifferenceOfTwoLookupsIs) {
+  const double sigma = 5.0;
+  IlsmParams ip;
+  ip.resolution = 32;
+  ip.lsm.resolution = 32;
+  const IlsmTable ilsmTable = buildIlsm(ip, sigmaSamplesFor({sigma}, ip.resolution), {2, nullptr});
+  const RaymapSampler raymap(tables().noisy);
+  const LsmSampler lsm(tables().lsm, 1.0);  // only the s -> 0 limit reads it
+  const IlsmSampler ilsm(ilsmTable, sigma);
+  FolarScene scene = makeScene(raymap, lsm, ilsm);
+  scene.sigma = float(sigma);
+  test::Random rng(9);
+  int differenceNegative = 0, oneSide = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const Vec3f m = rng.vec3(-1, 1), d = rng.direction();
+    const float t0 = rng.uniform(-1, 1), t1 = rng.uniform(-1, 1);
+    const RayRange<float> range{std::min(t0, t1), std::max(t0, t1)};
+    const LaserRay<float> ray = laserRay(scene.laser, m, d);
+    if (ray.s < kParallelSine) continue;
+    const float x = laserDistance(ray);
+    const float value = integratedRadiance(scene, range, ray, x);
+    ASSERT_GE(value, 0.0f) << i;
+    const float muLo = ray.q + range.tMin * ray.s, muHi = ray.q + range.tMax * ray.s;
+    const float ux = IlsmSampler::coordOfX(x);
+    differenceNegative += (ilsm.integratedAt(ux, muHi) - ilsm.integratedAt(ux, muLo)) < 0;
+    oneSide += (muLo > 0) == (muHi > 0);
+  }
+  std::printf("[ radiance ] one side of the laser: %d ranges; the difference of two lookups is negative at %d\n",
+              oneSide, differenceNegative);
+  EXPECT_GT(differenceNegative, 0);  // the form this replaces fails here
+}
+
 TEST(Attenuation, ThesisFormIsUnboundedNearParallelScaledFormIsNot) {
   const RaymapSampler raymap(tables().noisy);
   const LsmSampler lsm(tables().lsm, 1.0);
@@ -295,6 +332,47 @@ TEST(Attenuation, ThesisFormIsUnboundedNearParallelScaledFormIsNot) {
   EXPECT_TRUE(std::isfinite(scaled));
   EXPECT_LE(scaled, std::exp(1.0f * (std::fabs(ray.q) + 1.0f)));
   EXPECT_GT(thesis, 1e30f);  // exp(+sigma * 510): overflows
+}
+
+// SPEC 4 step 10: the thesis attenuation exp(-sigma lmax) may overflow to +inf (reported, never
+// hidden), but a fragment with Q = 0, tau = 0 or Density(N_in) = 0 has no light: L is 0 there,
+// not +inf * 0 = NaN. Eyes near the laser axis at sigma 100, where both happen often.
+TEST(FolarFragment, ThesisAttenuationOverflowTimesZeroLightIsZeroNotNaN) {
+  const double sigma = 100.0;
+  LsmParams lp;
+  lp.resolution = 32;
+  IlsmParams ip;
+  ip.resolution = 32;
+  ip.lsm = lp;
+  const LsmTable lsmTable = buildLsm(lp, sigmaSamplesFor({sigma}, lp.resolution), {2, nullptr});
+  const IlsmTable ilsmTable = buildIlsm(ip, sigmaSamplesFor({sigma}, ip.resolution), {2, nullptr});
+  const RaymapSampler raymap(tables().noisy);
+  const LsmSampler lsm(lsmTable, sigma);
+  const IlsmSampler ilsm(ilsmTable, sigma);
+  FolarScene scene = makeScene(raymap, lsm, ilsm);
+  scene.sigma = float(sigma);
+  scene.settings.attenuation = AttenuationMode::Thesis;
+  test::Random rng(10);
+  int overflowDark = 0, overflowLit = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float side = rng.unit() < 0.5f ? -1.0f : 1.0f;  // drawn in a fixed order
+    const Vec3f eye = normalize(Vec3f{rng.uniform(-0.05f, 0.05f), rng.uniform(-0.05f, 0.05f), side}) * 1.73f;
+    const Vec3f fragment = rng.vec3(-0.9f, 0.9f);
+    const FolarRaw<float> raw = folarFragment(scene, eye, fragment, Vec3f{0, 0, 0}, 1.0f, INFINITY);
+    ASSERT_FALSE(std::isnan(raw.L)) << i;
+    ASSERT_GE(raw.L, 0.0f) << i;
+    // Which case it was: the attenuation of this fragment's range.
+    const RayOffset<float> ray = rayOffset(eye, fragment, Vec3f{0, 0, 0});
+    const float r = sampleFacets(raymap, ray, 1.0f).r;
+    const LaserRay<float> laser = laserRay(scene.laser, fragment, ray.d);
+    const RayRange<float> range = clipToHalfLine(chordRange(r, length(eye - fragment), INFINITY), laser);
+    if (range.tMin > range.tMax || laserAttenuation(scene, range, laser) != INFINITY) continue;
+    overflowDark += raw.L == 0.0f;
+    overflowLit += raw.L == INFINITY;
+  }
+  std::printf("[ thesis   ] attenuation +inf: L = 0 at %d fragments, L = +inf at %d\n", overflowDark, overflowLit);
+  EXPECT_GT(overflowDark, 0);  // +inf * 0 would be NaN at each of these
+  EXPECT_GT(overflowLit, 0);   // the overflow itself is reported, not hidden
 }
 
 TEST(FolarFragment, FiniteForParallelRaysAndAnEyeInsideTheSpheroidAndLanesMatch) {
