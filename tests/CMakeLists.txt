@@ -38,6 +38,8 @@ folar_test(lut_sampling folar_precompute)
 folar_test(folar_shader folar_precompute folar_raster)
 folar_test(particle_shader folar_precompute folar_raster)
 folar_test(pipeline folar_precompute folar_raster)
+folar_test(folar_sweep folar_precompute folar_raster)
+target_compile_definitions(folar_sweep_test PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
 target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # baseline, and both methods side by side
 folar_test(baseline folar_precompute folar_baseline)
