@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -22,6 +23,25 @@ std::string formatNumber(double v) {
   return s.str();
 }
 
+constexpr double kCoordLimit = limits::kCoordinate;
+
+// A key or string from the file as it may appear in a message: printable ASCII kept, anything
+// else (control characters, terminal escapes, bytes above 126) written as \xNN.
+std::string printable(const std::string& text) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : text) {
+    if (c >= 32 && c < 127) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
 // Walks a JSON document, checking types, ranges and keys, with the JSON path in every message.
 class Reader {
  public:
@@ -37,7 +57,7 @@ class Reader {
       if (!allowed.count(it.key())) {
         std::string list;
         for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
-        fail(where + "/" + it.key(), "unknown key; allowed keys here: " + list);
+        fail(where + "/" + printable(it.key()), "unknown key; allowed keys here: " + list);
       }
     return j;
   }
@@ -62,6 +82,9 @@ class Reader {
   int integer(const json& j, const std::string& where, int lo, int hi) const {
     if (!j.is_number_integer())
       fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    // Above the largest signed 64-bit value the number is unsigned: compare it as such.
+    if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+      fail(where, "value " + j.dump() + " outside the allowed range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     const auto v = j.get<long long>();
     if (v < lo || v > hi)
       fail(where, "value " + std::to_string(v) + " outside the allowed range [" + std::to_string(lo) + ", " +
@@ -73,6 +96,16 @@ class Reader {
     if (!j.is_array() || j.size() != 3) fail(where, "expected an array of 3 numbers");
     const Vec3d v{number(j[0], where + "/0", lo, hi), number(j[1], where + "/1", lo, hi), number(j[2], where + "/2", lo, hi)};
     if (nonZero && !(v.x != 0 || v.y != 0 || v.z != 0)) fail(where, "must not be the zero vector");
+    return v;
+  }
+
+  // A direction: a non-zero vector whose length is a positive finite double (so that it can be
+  // normalised: components such as 1e-200 square to 0).
+  Vec3d direction(const json& j, const std::string& where) const {
+    const Vec3d v = vec3(j, where, -kCoordLimit, kCoordLimit, true);
+    if (!(length(v) > 0))
+      fail(where, "too short to give a direction (its length underflows to 0); allowed: components whose squares do "
+                  "not all underflow, e.g. magnitudes above 1e-150");
     return v;
   }
 
@@ -96,8 +129,6 @@ class Reader {
 };
 
 Vec3f toFloat(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
-
-constexpr double kCoordLimit = limits::kCoordinate;
 
 EyeFov parseFov(const Reader& r, const json& j, const std::string& where) {
   r.object(j, where, {"left", "right", "up", "down"});
@@ -167,8 +198,40 @@ FovTangents fovTangents(const EyeFov& fov) {
 
 Scene parseScene(const std::string& text, const std::string& path) {
   json root;
+  // Strict: a key given twice in one object is refused (JSON parsers differ on which one wins).
+  struct Frame {
+    bool array;
+    int index = -1;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> frames;
+  auto pointer = [&] {
+    std::string p;
+    for (const Frame& f : frames) p += f.array ? (f.index >= 0 ? "/" + std::to_string(f.index) : "") : (f.key.empty() ? "" : "/" + printable(f.key));
+    return p;
+  };
+  auto visit = [&](int, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (!frames.empty() && frames.back().array && (event == E::value || event == E::object_start || event == E::array_start))
+      ++frames.back().index;
+    if (event == E::object_start) frames.push_back(Frame{false, -1, {}, {}});
+    if (event == E::array_start) frames.push_back(Frame{true, -1, {}, {}});
+    if (event == E::object_end || event == E::array_end) frames.pop_back();
+    if (event == E::key) {
+      Frame& f = frames.back();
+      const std::string key = parsed.get<std::string>();
+      if (!f.keys.insert(key).second) {
+        f.key.clear();
+        throw SceneError(path + ": " + (pointer().empty() ? "/" : pointer()) + ": key \"" + printable(key) +
+                         "\" appears twice; allowed: each key at most once per object");
+      }
+      f.key = key;
+    }
+    return true;
+  };
   try {
-    root = json::parse(text);
+    root = json::parse(text, visit);
   } catch (const json::out_of_range& e) {
     // JSON has no infinities or NaN: a non-finite number can only be one that overflows a double.
     throw SceneError(path + ": a number is not finite (" + std::string(e.what()) + "); every number must be a finite double");
@@ -188,15 +251,16 @@ Scene parseScene(const std::string& text, const std::string& path) {
   if (cam.contains("direction") == cam.contains("target"))
     r.fail("/camera", "give exactly one of \"direction\" and \"target\"");
   if (cam.contains("direction")) {
-    direction = r.vec3(cam["direction"], "/camera/direction", -kCoordLimit, kCoordLimit, true);
+    direction = r.direction(cam["direction"], "/camera/direction");
   } else {
     direction = r.vec3(cam["target"], "/camera/target", -kCoordLimit, kCoordLimit, false) - position;
-    if (!(direction.x != 0 || direction.y != 0 || direction.z != 0)) r.fail("/camera/target", "equals the camera position");
+    if (!(length(direction) > 0)) r.fail("/camera/target", "equals (or is too close to) the camera position");
   }
-  const Vec3d up = r.vec3(r.required(cam, "up", "/camera"), "/camera/up", -kCoordLimit, kCoordLimit, true);
+  const Vec3d up = r.direction(r.required(cam, "up", "/camera"), "/camera/up");
   try {
     s.camera = makeCameraBasis(position, direction, up);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
+    // The position is in range and both vectors have a length: what is left is the hint's angle.
     r.fail("/camera/up", e.what());
   }
   if (cam.contains("fov_y_deg")) s.fovYDeg = r.number(cam["fov_y_deg"], "/camera/fov_y_deg", limits::kFovYDeg);
@@ -218,8 +282,12 @@ Scene parseScene(const std::string& text, const std::string& path) {
   // laser
   const json& laser = r.object(r.required(root, "laser", ""), "/laser", {"origin", "direction", "color"});
   const Vec3d origin = r.vec3(r.required(laser, "origin", "/laser"), "/laser/origin", -kCoordLimit, kCoordLimit, false);
-  const Vec3d dir = r.vec3(r.required(laser, "direction", "/laser"), "/laser/direction", -kCoordLimit, kCoordLimit, true);
-  s.laser = makeLaserFrame(origin, dir);
+  const Vec3d dir = r.direction(r.required(laser, "direction", "/laser"), "/laser/direction");
+  try {
+    s.laser = makeLaserFrame(origin, dir);
+  } catch (const InputError& e) {
+    r.fail("/laser/direction", e.what());
+  }
   if (laser.contains("color")) s.realistic.laserColor = toFloat(r.vec3(laser["color"], "/laser/color", 0, 1, false));
 
   // particles
@@ -268,6 +336,11 @@ Scene parseScene(const std::string& text, const std::string& path) {
 }
 
 Scene loadScene(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw SceneError(path + ": is a directory, not a scene file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw SceneError(path + ": is not a regular file (a scene file is read whole, not from a pipe or device)");
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the scene file");
   std::stringstream text;

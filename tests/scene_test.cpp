@@ -38,6 +38,33 @@ TEST(Scene, ShippedScenesParse) {
   EXPECT_GE(count, 20);
 }
 
+// A folder, or a pipe, given as the scene is refused by name before anything is read.
+TEST(Scene, ADirectoryIsRefusedAsNotASceneFile) {
+  const fs::path dir = test::freshDir("scene_dir");
+  try {
+    loadScene(dir.string());
+    FAIL() << "a directory was read as a scene";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+// Messages never echo a control character from the file (a terminal escape in a key).
+TEST(Scene, MessagesEscapeControlCharactersFromTheFile) {
+  std::string text = kGood;
+  text.replace(text.find("\"coloring\""), 10, "\"\\u001b]0;pwned\\u0007\": 1, \"coloring\"");
+  try {
+    parseScene(text, "esc.json");
+    FAIL() << "an unknown key was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\x1b'), std::string::npos) << m;
+    EXPECT_EQ(m.find('\x07'), std::string::npos) << m;
+    EXPECT_NE(m.find("\\x1b]0;pwned\\x07"), std::string::npos) << m;
+  }
+}
+
 TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
   const Scene s = parseScene(kGood, "good.json");
   EXPECT_EQ(s.width, 32);
@@ -164,6 +191,17 @@ INSTANTIATE_TEST_SUITE_P(
                  "\"center\", \"eye\""},
         BadScene{"StereoUnknownKey", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd_mm\": 64}",
                  "/stereo/ipd_mm", "allowed keys"},
+        BadScene{"DuplicateKey", "\"sigma\": 1.0", "\"sigma\": 5.0, \"sigma\": 1.0", "/fog", "at most once"},
+        BadScene{"DuplicateKeyInAnArray", "\"size\": 2.0", "\"size\": 2.0, \"size\": 1.0", "/particles/0",
+                 "at most once"},
+        BadScene{"LaserDirectionUnderflows", "\"direction\": [0, 0, 1]", "\"direction\": [0, 0, 1e-200]",
+                 "/laser/direction", "too short"},
+        BadScene{"CameraDirectionUnderflows", "\"direction\": [0, -0.851, -0.526]", "\"direction\": [0, 0, 1e-200]",
+                 "/camera/direction", "too short"},
+        BadScene{"WidthBeyondInt64", "\"width\": 32", "\"width\": 18446744073709551615", "/camera/width",
+                 "value 18446744073709551615 outside the allowed range [1, 8192]"},
+        BadScene{"KeyWithATerminalEscape", "\"coloring\": \"raw\"", "\"\\u001b[31m\": 1, \"coloring\": \"raw\"",
+                 "/\\x1b[31m", "unknown key"},
         BadScene{"StereoBadPreset", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": \"wide\"}",
                  "/stereo/fov_deg", "\"headset\""}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
