@@ -11,6 +11,7 @@ add_library(folar_core
   lut.cpp
   lut_sampling.cpp
   noise.cpp
+  output_files.cpp
   parallel.cpp
   progress.cpp
   scene.cpp

@@ -9,7 +9,10 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <png.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdio>
 #include <stdexcept>
@@ -47,11 +50,42 @@ ImageF sideBySide(const ImageF& left, const ImageF& right) {
   return out;
 }
 
+namespace {
+
+// Temporaries of `target` left by processes that no longer run (killed between write and
+// rename): .NAME.tmp.PID beside it, PID not alive.
+void removeStaleTemporaries(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const std::string prefix = "." + target.filename().string() + ".tmp.";
+  std::error_code ec;
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    const pid_t p = static_cast<pid_t>(std::stol(pid));
+    if (p != ::getpid() && ::kill(p, 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
+
+}  // namespace
+
+std::string temporaryPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  removeStaleTemporaries(target);
+  // Hidden temporary beside the target (same file system, so the rename is atomic).
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+}
+
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  // Hidden temporary beside the target (same file system, so the rename is atomic).
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  const fs::path temp = temporaryPath(path);
   try {
     write(temp.string());
     std::error_code ec;
@@ -64,10 +98,10 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   }
 }
 
-void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes) {
+void writeExrFile(const std::string& temp, const ImageF& image, const Attributes& attributes, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.channels.empty())
     throw std::runtime_error(path + ": refusing to write an empty image");
-  writeAtomically(path, [&](const std::string& temp) {
+  {
     try {
       Imf::Header header(image.width, image.height);
       header.compression() = Imf::ZIP_COMPRESSION;
@@ -85,7 +119,11 @@ void writeExr(const std::string& path, const ImageF& image, const Attributes& at
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ": cannot write OpenEXR: " + e.what());
     }
-  });
+  }
+}
+
+void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes) {
+  writeAtomically(path, [&](const std::string& temp) { writeExrFile(temp, image, attributes, path); });
 }
 
 ImageF readExr(const std::string& path, Attributes* stringAttributes) {
@@ -117,14 +155,14 @@ ImageF readExr(const std::string& path, Attributes* stringAttributes) {
   }
 }
 
-void writePng(const std::string& path, int width, int height, int channels,
-              const std::vector<unsigned char>& pixels) {
+void writePngFile(const std::string& temp, int width, int height, int channels, const std::vector<unsigned char>& pixels,
+                  const std::string& path) {
   if (channels != 1 && channels != 3 && channels != 4)
     throw std::runtime_error(path + ": PNG needs 1, 3 or 4 channels, got " + std::to_string(channels));
   if (pixels.size() != static_cast<size_t>(width) * height * channels)
     throw std::runtime_error(path + ": pixel buffer does not match " + std::to_string(width) + "x" +
                              std::to_string(height) + "x" + std::to_string(channels));
-  writeAtomically(path, [&](const std::string& temp) {
+  {
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     png.width = static_cast<png_uint_32>(width);
@@ -134,7 +172,11 @@ void writePng(const std::string& path, int width, int height, int channels,
     const std::string message = png.message;
     png_image_free(&png);
     if (!ok) throw std::runtime_error(path + ": cannot write PNG: " + message);
-  });
+  }
+}
+
+void writePng(const std::string& path, int width, int height, int channels, const std::vector<unsigned char>& pixels) {
+  writeAtomically(path, [&](const std::string& temp) { writePngFile(temp, width, height, channels, pixels, path); });
 }
 
 }  // namespace folar

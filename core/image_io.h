@@ -49,4 +49,13 @@ void writePng(const std::string& path, int width, int height, int channels,
 // Runs write(tempPath) and renames tempPath to path; removes tempPath if write throws.
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
+// The hidden temporary a write of path goes to first: .NAME.tmp.PID in the same folder (so the
+// rename is atomic). Removes the temporaries of NAME left by processes that no longer run.
+std::string temporaryPath(const std::string& path);
+
+// The writers without the rename: into file directly (messages name path).
+void writeExrFile(const std::string& file, const ImageF& image, const Attributes& attributes, const std::string& path);
+void writePngFile(const std::string& file, int width, int height, int channels, const std::vector<unsigned char>& pixels,
+                  const std::string& path);
+
 }  // namespace folar

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iterator>
 #include <string>
 
@@ -205,6 +206,87 @@ TEST(Cli, StereoOutputsWithoutAStereoSceneAreRefusedAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir / "a.png"));
   EXPECT_FALSE(fs::exists(dir / "eyes-left.exr"));
   EXPECT_FALSE(fs::exists(dir / "tables"));
+  fs::remove_all(dir);
+}
+
+// A small scene of the shipped Group 1 at 24^2 with tiny tables, written into dir.
+std::string tinyScene(const fs::path& dir) {
+  std::ifstream in(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  for (const std::string key : {"\"width\": 512", "\"height\": 512"}) s.replace(s.find(key), key.size(), key.substr(0, key.size() - 3) + "24");
+  s.replace(s.rfind('}'), 1, ", \"tables\": {\"raymap_res\": 16, \"lsm_res\": 12, \"ilsm_res\": 12}}");
+  const std::string path = (dir / "scene.json").string();
+  std::ofstream(path) << s;
+  return path;
+}
+
+std::string bytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// No output may be an input or another output (by identity: a hard link counts), and each is
+// refused before any work (no tables built, nothing written); the input keeps its bytes.
+TEST(Cli, OutputsThatAreInputsOrEachOtherAreRefusedBeforeAnyWork) {
+  const fs::path dir = freshDir("clobber");
+  const std::string scene = tinyScene(dir), before = bytesOf(scene);
+  fs::create_hard_link(scene, dir / "link.exr");
+  const std::string tables = " --tables-dir " + (dir / "tables").string();
+  const struct {
+    std::string args, mention;
+  } cases[] = {
+      {"render " + scene + " --out " + scene + tables, "--out"},
+      {"render " + scene + " --out " + (dir / "link.exr").string() + tables, "is the input"},
+      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "a.exr").string() + tables, "--png"},
+      {"render " + scene + " --out " + (dir / "a.png").string() + tables, "ending in .exr"},
+      {"render " + scene + " --out ''" + tables, "empty"},
+      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "." / "a.exr").string() + tables,
+       "--png"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = run(c.args);
+    EXPECT_NE(r.exitCode, 0) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.mention), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "tables")) << c.args;
+    EXPECT_FALSE(fs::exists(dir / "a.exr")) << c.args;
+    EXPECT_EQ(bytesOf(scene), before) << c.args;
+  }
+  // compare: --diff may not be either image; a file error exits 4 and leaves A as it was.
+  const std::string a = (dir / "A.exr").string();
+  ASSERT_EQ(run("render " + scene + " --out " + a + tables).exitCode, 0);
+  const std::string imageBefore = bytesOf(a);
+  for (const std::string& args : {"compare " + a + " " + a + " --diff " + a, "compare " + a + " " + a + " --heatmap " + a,
+                                   "compare " + a + " " + a + " --diff " + (dir / "d.exr").string() + " --heatmap " +
+                                       (dir / "d.exr").string()}) {
+    const CommandResult r = run(args);
+    EXPECT_EQ(r.exitCode, 4) << args << "\n" << r.output;
+    EXPECT_EQ(bytesOf(a), imageBefore) << args;
+    EXPECT_FALSE(fs::exists(dir / "d.exr")) << args;
+  }
+  fs::remove_all(dir);
+}
+
+// A render's files are all or nothing: when a write fails (here the file size limit, ulimit -f,
+// with SIGXFSZ ignored so that the write returns an error), none of them is left, nor a temporary.
+TEST(Cli, AFailedWriteLeavesNoneOfTheRendersFiles) {
+  const fs::path dir = freshDir("allornothing");
+  const std::string scene = tinyScene(dir);
+  const std::string tables = " --tables-dir " + (dir / "tables").string();
+  ASSERT_EQ(run("precompute --quiet --out " + (dir / "tables").string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1")
+                .exitCode, 0);
+  const std::string render = std::string(FOLAR_EXE) + " render " + scene + " --out " + (dir / "o.exr").string() + " --png " +
+                             (dir / "o.png").string() + tables;
+  const CommandResult r = folar::test::runCommand("bash -c \"trap '' XFSZ; ulimit -f 2; " + render + "\"");
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("o.exr"), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "scene.json" || name == "tables") << name << " was left behind";
+  }
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,8 @@
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 
+#include "errors.h"
+#include "output_files.h"
 #include "test_util.h"
 
 #include <unistd.h>
@@ -91,6 +93,78 @@ TEST(Png, WritesAValidFileWithTheSignature) {
   const unsigned char expected[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   EXPECT_EQ(0, std::memcmp(sig, expected, 8));
   EXPECT_THROW(writePng(path, 2, 2, 3, std::vector<unsigned char>(5)), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// A set of outputs is all or nothing: when one file fails to write, none is put in place and
+// no temporary is left; an existing target keeps its bytes.
+TEST(OutputFiles, AFailedWriteLeavesNoTargetAndNoTemporary) {
+  const fs::path dir = test::freshDir("outputs");
+  const std::string exr = (dir / "a.exr").string(), png = (dir / "a.png").string();
+  std::ofstream(png) << "previous";
+  {
+    OutputFiles out({});
+    out.claim("--out", exr);
+    out.claim("--png", png);
+    out.writeExr(exr, ImageF(4, 4, {"R"}));
+    EXPECT_THROW(out.writePng(png, 4, 4, 3, std::vector<unsigned char>(5)), std::runtime_error);  // wrong size
+  }
+  EXPECT_FALSE(fs::exists(exr));
+  std::ifstream kept(png);
+  std::string text;
+  kept >> text;
+  EXPECT_EQ(text, "previous");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != "a.png";
+  EXPECT_EQ(entries, 0) << "a temporary was left behind";
+  // Committed: both in place.
+  OutputFiles out({});
+  out.claim("--out", exr);
+  out.claim("--png", png);
+  out.writeExr(exr, ImageF(4, 4, {"R"}));
+  out.writePng(png, 4, 4, 3, std::vector<unsigned char>(48));
+  out.commit();
+  EXPECT_TRUE(fs::exists(exr));
+  EXPECT_EQ(readExr(exr).width, 4);
+  fs::remove_all(dir);
+}
+
+// Outputs are refused when they are an input (by name, through a hard or symbolic link) or
+// another output, a directory, or empty.
+TEST(OutputFiles, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
+  const fs::path dir = test::freshDir("claims");
+  const std::string input = (dir / "scene.json").string();
+  std::ofstream(input) << "{}";
+  fs::create_hard_link(input, dir / "hard.exr");
+  fs::create_symlink(input, dir / "soft.exr");
+  OutputFiles out({input});
+  for (const std::string& bad : {input, (dir / "hard.exr").string(), (dir / "soft.exr").string(), (dir / "." / "scene.json").string()}) {
+    try {
+      out.claim("--out", bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("is the input"), std::string::npos) << e.what();
+    }
+  }
+  out.claim("--out", (dir / "x.exr").string());
+  EXPECT_THROW(out.claim("--png", (dir / "sub" / ".." / "x.exr").string()), InputError);  // the same file again
+  EXPECT_THROW(out.claim("--out", ""), InputError);
+  EXPECT_THROW(out.claim("--out", dir.string()), InputError);
+  fs::remove_all(dir);
+}
+
+// A temporary left by a process that died between write and rename is removed by the next write
+// of the same file; one of a live process is not.
+TEST(AtomicWrite, StaleTemporariesOfDeadProcessesAreRemoved) {
+  const fs::path dir = test::freshDir("stale");
+  const std::string target = (dir / "t.exr").string();
+  // A pid that does not run: the largest pid_t the kernel could not have given out.
+  const fs::path dead = dir / ".t.exr.tmp.999999999", live = dir / (".t.exr.tmp." + std::to_string(::getppid()));
+  std::ofstream(dead) << "x";
+  std::ofstream(live) << "x";
+  writeExr(target, ImageF(2, 2, {"R"}));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
   fs::remove_all(dir);
 }
 

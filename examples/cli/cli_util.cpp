@@ -1,10 +1,13 @@
 #include "cli_util.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+
+#include "errors.h"
 
 namespace folar::cli {
 
@@ -32,6 +35,14 @@ CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
   return cmd.add_option("--threads", threads, "Worker threads (0 = all cores)")
       ->check(rangeOf(limits::kThreads))
       ->capture_default_str();
+}
+
+void requireExtension(const std::string& flag, const std::string& path, const std::string& ext) {
+  if (path.empty()) throw InputError(flag + ": the output path is empty");
+  std::string got = std::filesystem::path(path).extension().string();
+  for (char& ch : got) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (got != ext)
+    throw InputError(flag + " " + path + ": writes " + ext.substr(1) + " files; give a name ending in " + ext);
 }
 
 void ensureParentFolder(const std::string& path) {

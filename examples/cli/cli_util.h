@@ -19,6 +19,10 @@ inline CLI::Range rangeOf(limits::Range<int> r) { return CLI::Range(r.lo, r.hi);
 // --threads N (0 = all cores), checked against limits::kThreads.
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads);
 
+// Refuses (InputError naming the flag) a path whose extension is not ext (compared without case):
+// an output flag writes one format, never another's bytes under its name.
+void requireExtension(const std::string& flag, const std::string& path, const std::string& ext);
+
 // Creates the folder a file will be written into.
 void ensureParentFolder(const std::string& path);
 

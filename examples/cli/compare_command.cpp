@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "image_compare.h"
 #include "image_preview.h"
+#include "output_files.h"
 
 namespace folar::cli {
 
@@ -22,7 +23,7 @@ CLI::App* CompareCommand::add(CLI::App& app) {
   cmd->add_option("--failpercent", failPercent, "Percent of differing pixels allowed before failure")
       ->check(finiteIn(0, 100))
       ->capture_default_str();
-  cmd->add_option("--hardfail", hardFail, "Any difference above this fails")->check(CLI::PositiveNumber);
+  cmd->add_option("--hardfail", hardFail, "Any difference above this fails")->check(finiteIn(0, 1e30));
   cmd->add_option("--diff", diff, "Write |A - B| per channel as OpenEXR");
   cmd->add_option("--heatmap", heatmap, "Write a PNG heat map of the largest difference");
   return cmd;
@@ -30,6 +31,21 @@ CLI::App* CompareCommand::add(CLI::App& app) {
 
 int CompareCommand::run() const {
   ImageF imgA, imgB;
+  // Outputs are checked against both inputs and each other before anything is read.
+  OutputFiles outputs({a, b});
+  try {
+    if (!diff.empty()) {
+      requireExtension("--diff", diff, ".exr");
+      outputs.claim("--diff", diff);
+    }
+    if (!heatmap.empty()) {
+      requireExtension("--heatmap", heatmap, ".png");
+      outputs.claim("--heatmap", heatmap);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
+    return 4;
+  }
   try {
     imgA = readExr(a);
     imgB = readExr(b);
@@ -73,10 +89,16 @@ int CompareCommand::run() const {
   if (cmp.nonFinite)
     std::printf("  non-finite values: %lld (first: %s)\n", static_cast<long long>(cmp.nonFinite), cmp.firstNonFinite.c_str());
   if (!diff.empty() || !heatmap.empty()) {
-    ImageF d;
-    const std::vector<unsigned char> heat = differenceHeatmap(imgA, imgB, names, &d);
-    if (!diff.empty()) writeExr(diff, d, {{"folar.kind", "compare-diff"}});
-    if (!heatmap.empty()) writePng(heatmap, imgA.width, imgA.height, 3, heat);
+    try {
+      ImageF d;
+      const std::vector<unsigned char> heat = differenceHeatmap(imgA, imgB, names, &d);
+      if (!diff.empty()) outputs.writeExr(diff, d, {{"folar.kind", "compare-diff"}});
+      if (!heatmap.empty()) outputs.writePng(heatmap, imgA.width, imgA.height, 3, heat);
+      outputs.commit();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
+      return 4;
+    }
   }
   if (hard || tooMany) {
     std::printf("FAILURE\n");

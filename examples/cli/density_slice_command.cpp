@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "density_image.h"
 #include "image_io.h"
+#include "output_files.h"
 #include "parallel.h"
 
 namespace folar::cli {
@@ -38,6 +39,13 @@ int DensitySliceCommand::run() const {
   fog.intensity = static_cast<float>(intensity);
   fog.v0 = {static_cast<float>(v0[0]), static_cast<float>(v0[1]), static_cast<float>(v0[2])};
   const SlicePlane slicePlane = parseSlicePlane(plane);
+  OutputFiles outputs({});
+  requireExtension("--out", out, ".exr");
+  outputs.claim("--out", out);
+  if (!noPng) {
+    requireExtension("--png", png, ".png");
+    outputs.claim("--png", png);
+  }
   const int workers = resolveThreads(threads);
 
   const auto start = std::chrono::steady_clock::now();
@@ -53,8 +61,7 @@ int DensitySliceCommand::run() const {
   params.precision(9);
   params << "alpha=" << fog.alpha << " s0=" << fog.s0 << " v0=(" << fog.v0.x << "," << fog.v0.y << "," << fog.v0.z
          << ") intensity=" << fog.intensity << " plane=" << slicePlaneName(slicePlane) << " resolution=" << resolution;
-  ensureParentFolder(out);
-  writeExr(out, image, {{"folar.kind", "density-slice"}, {"folar.parameters", params.str()},
+  outputs.writeExr(out, image, {{"folar.kind", "density-slice"}, {"folar.parameters", params.str()},
                         {"folar.channels", "R=Density G=Texture B=Distrib A=1"}});
   if (!noPng) {
     // PNG preview: density / max density of the image, linear 8-bit gray.
@@ -63,9 +70,9 @@ int DensitySliceCommand::run() const {
       const float t = maxDensity > 0 ? density[i] / maxDensity : 0.0f;
       gray[i] = static_cast<unsigned char>(std::lround(std::clamp(t, 0.0f, 1.0f) * 255.0f));
     }
-    ensureParentFolder(png);
-    writePng(png, image.width, image.height, 1, gray);
+    outputs.writePng(png, image.width, image.height, 1, gray);
   }
+  outputs.commit();
   std::printf("density slice %dx%d (%s), %d thread(s), %.1f ms\n", resolution, resolution, params.str().c_str(), workers,
               seconds * 1e3);
   std::printf("  density: max %.6g, mean %.6g\n", maxDensity, sum / static_cast<double>(density.size()));

@@ -10,6 +10,7 @@
 #include "image_preview.h"
 #include "lut_sampling.h"
 #include "methods.h"
+#include "output_files.h"
 #include "parallel.h"
 #include "view.h"
 
@@ -51,6 +52,23 @@ int RenderCommand::run() const {
   if (!stereo && (!eyesOut.empty() || !anaglyph.empty()))
     throw InputError(std::string(mono ? "--mono" : scene + " has no \"stereo\" section") +
                      ": --eyes-out and --anaglyph need a stereo render (docs/scene-format.md)");
+  // Every output, checked against the scene and each other before any work.
+  OutputFiles outputs({scene});
+  requireExtension("--out", out, ".exr");
+  outputs.claim("--out", out);
+  if (!png.empty()) {
+    requireExtension("--png", png, ".png");
+    outputs.claim("--png", png);
+  }
+  if (stereo && !eyesOut.empty())
+    for (const char* eye : {"-left", "-right"}) {
+      outputs.claim("--eyes-out", eyesOut + eye + ".exr");
+      outputs.claim("--eyes-out", eyesOut + eye + ".png");
+    }
+  if (stereo && !anaglyph.empty()) {
+    requireExtension("--anaglyph", anaglyph, ".png");
+    outputs.claim("--anaglyph", anaglyph);
+  }
   if (coloring == "raw") s.coloring = ColoringMode::Raw;
   if (coloring == "realistic") s.coloring = ColoringMode::Realistic;
   const Method m = parseMethod(method);
@@ -81,35 +99,23 @@ int RenderCommand::run() const {
   };
   const int eyeW = stereo ? images[0].width : image.width, eyeH = image.height;
   const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
-  ensureParentFolder(out);
-  writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));
-  std::vector<std::string> written = {out};
+  outputs.writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));
   // One preview of the pair, so both eyes share one normalisation.
   const std::vector<unsigned char> preview = previewRgb(image, realistic);
-  if (!png.empty()) {
-    ensureParentFolder(png);
-    writePng(png, image.width, image.height, 3, preview);
-    written.push_back(png);
-  }
+  if (!png.empty()) outputs.writePng(png, image.width, image.height, 3, preview);
   if (stereo && !eyesOut.empty()) {
-    ensureParentFolder(eyesOut + "-left.exr");
     for (int e = 0; e < 2; ++e) {
       const std::string name = eyesOut + (e == 0 ? "-left" : "-right");
-      writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye"));
-      writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
-      written.push_back(name + ".exr");
-      written.push_back(name + ".png");
+      outputs.writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye"));
+      outputs.writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
     }
   }
-  if (stereo && !anaglyph.empty()) {
-    ensureParentFolder(anaglyph);
-    writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
-    written.push_back(anaglyph);
-  }
+  if (stereo && !anaglyph.empty()) outputs.writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
+  outputs.commit();
   std::printf("rendered %s with %s: %s%s, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n", scene.c_str(),
               method.c_str(), stereo ? "two eyes of " : "", eyeSize.c_str(), static_cast<long long>(work), workName,
               workers, seconds * 1e3, realistic ? "realistic" : "raw");
-  for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
+  for (const std::string& w : outputs.paths()) std::printf("  wrote %s\n", w.c_str());
   return 0;
 }
 
