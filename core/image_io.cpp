@@ -14,7 +14,9 @@
 
 #include <cerrno>
 
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <filesystem>
 #include <stdexcept>
@@ -126,32 +128,113 @@ void writeExr(const std::string& path, const ImageF& image, const Attributes& at
   writeAtomically(path, [&](const std::string& temp) { writeExrFile(temp, image, attributes, path); });
 }
 
-ImageF readExr(const std::string& path, Attributes* stringAttributes) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": file does not exist");
-  try {
-    Imf::InputFile file(path.c_str());
-    if (stringAttributes) {
-      stringAttributes->clear();
-      for (auto it = file.header().begin(); it != file.header().end(); ++it)
-        if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
-          stringAttributes->emplace_back(it.name(), a->value());
+namespace {
+
+// The raw header of an OpenEXR file, walked before OpenEXR sees it: magic, version flags, then
+// per part the attributes (name, type, int32 size, value) up to an empty name. Throws where a
+// declared size does not fit in the file, so no parser allocates from a size the file lacks.
+void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
+  std::ifstream in(path, std::ios::binary);
+  auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": cannot read OpenEXR: " + what); };
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), 8)) fail("shorter than its 8-byte magic and version");
+  if (!(head[0] == 0x76 && head[1] == 0x2f && head[2] == 0x31 && head[3] == 0x01)) fail("wrong magic number");
+  const uint32_t flags = uint32_t(head[5]) << 8 | uint32_t(head[6]) << 16 | uint32_t(head[7]) << 24;
+  if (head[4] != 2) fail("version " + std::to_string(head[4]) + " (expected 2)");
+  if (flags & 0x800) fail("deep (non-image) data is not read by folar");
+  const bool multipart = flags & 0x1000;
+  const size_t maxName = (flags & 0x400) ? 255 : 31;
+  uintmax_t at = 8;
+  auto readString = [&](size_t limit, const char* what) {
+    std::string s;
+    for (char c; in.get(c);) {
+      ++at;
+      if (c == '\0') return s;
+      if (s.size() >= limit) fail(std::string(what) + " longer than " + std::to_string(limit) + " bytes");
+      s += c;
     }
+    fail(std::string("truncated in the header (") + what + ")");
+    return s;
+  };
+  for (int part = 0;; ++part) {
+    int attributes = 0;
+    for (;;) {
+      const std::string name = readString(maxName, "an attribute name");
+      if (name.empty()) break;
+      const std::string type = readString(maxName, "an attribute type");
+      unsigned char sz[4];
+      if (!in.read(reinterpret_cast<char*>(sz), 4)) fail("truncated in attribute '" + name + "'");
+      at += 4;
+      const int32_t size = int32_t(uint32_t(sz[0]) | uint32_t(sz[1]) << 8 | uint32_t(sz[2]) << 16 | uint32_t(sz[3]) << 24);
+      if (size < 0 || uintmax_t(size) > fileBytes - at)
+        fail("attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the " +
+             std::to_string(fileBytes - at) + " left in the file");
+      if (type == "preview") {
+        unsigned char wh[8];
+        if (size < 8 || !in.read(reinterpret_cast<char*>(wh), 8)) fail("preview attribute too short");
+        const uint64_t w = uint32_t(wh[0]) | uint32_t(wh[1]) << 8 | uint32_t(wh[2]) << 16 | uint32_t(wh[3]) << 24;
+        const uint64_t h = uint32_t(wh[4]) | uint32_t(wh[5]) << 8 | uint32_t(wh[6]) << 16 | uint32_t(wh[7]) << 24;
+        if (8 + 4 * w * h != uint64_t(size)) fail("preview image of " + std::to_string(w) + "x" + std::to_string(h) +
+                                                  " does not match its " + std::to_string(size) + " bytes");
+        in.seekg(size - 8, std::ios::cur);
+      } else {
+        in.seekg(size, std::ios::cur);
+      }
+      at += uintmax_t(size);
+      if (++attributes > 10000) fail("more than 10000 header attributes");
+    }
+    if (!multipart) return;
+    if (part > 1000) fail("more than 1000 parts");
+    if (in.peek() == 0) return;  // an empty header ends the list of parts
+  }
+}
+
+}  // namespace
+
+ImageF readExr(const std::string& path, Attributes* stringAttributes, const std::function<void(const ExrHeader&)>& checkHeader) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw std::runtime_error(path + ": file does not exist");
+  if (!fs::is_regular_file(status)) throw std::runtime_error(path + ": is not a regular file");
+  ExrHeader info;
+  info.fileBytes = fs::file_size(path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot read its size: " + ec.message());
+  checkExrBytes(path, info.fileBytes);
+  try {
+    Imf::Header::setMaxImageSize(kMaxExrWidth, kMaxExrHeight);
+    Imf::Header::setMaxTileSize(4096, 4096);
+    Imf::InputFile file(path.c_str());
+    for (auto it = file.header().begin(); it != file.header().end(); ++it)
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) info.strings.emplace_back(it.name(), a->value());
     const Imath::Box2i dw = file.header().dataWindow();
-    const int width = dw.max.x - dw.min.x + 1, height = dw.max.y - dw.min.y + 1;
-    std::vector<std::string> names;
+    info.width = dw.max.x - dw.min.x + 1, info.height = dw.max.y - dw.min.y + 1;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
-      names.emplace_back(it.name());
-    ImageF image(width, height, names);
+      info.channelNames.emplace_back(it.name());
+    const uintmax_t pixelBytes = uintmax_t(info.width) * uintmax_t(info.height) * info.channelNames.size() * sizeof(float);
+    const uintmax_t allowed = std::max(kExrFloorBytes, kExrMaxExpansion * info.fileBytes);
+    if (pixelBytes > allowed)
+      throw std::runtime_error("its " + std::to_string(info.width) + "x" + std::to_string(info.height) + " pixels of " +
+                               std::to_string(info.channelNames.size()) + " channels would take " +
+                               std::to_string(pixelBytes >> 20) + " MiB, more than " + std::to_string(kExrMaxExpansion) +
+                               " times the file's " + std::to_string(info.fileBytes) + " bytes (and more than " +
+                               std::to_string(kExrFloorBytes >> 20) + " MiB): refused as a decompression bomb");
+    if (checkHeader) checkHeader(info);
+    ImageF image(info.width, info.height, info.channelNames);
     Imf::FrameBuffer frame;
-    for (size_t c = 0; c < names.size(); ++c) {
-      char* base = (char*)(image.channels[c].data() - dw.min.x - static_cast<ptrdiff_t>(dw.min.y) * width);
-      frame.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(width)));
+    for (size_t c = 0; c < info.channelNames.size(); ++c) {
+      char* base = (char*)(image.channels[c].data() - dw.min.x - static_cast<ptrdiff_t>(dw.min.y) * info.width);
+      frame.insert(info.channelNames[c],
+                   Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(info.width)));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
+    if (stringAttributes) *stringAttributes = std::move(info.strings);
     return image;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": cannot read OpenEXR: " + e.what());
+    const std::string what = e.what();
+    if (what.rfind(path + ":", 0) == 0) throw;
+    throw std::runtime_error(path + ": cannot read OpenEXR: " + what);
   }
 }
 

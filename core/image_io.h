@@ -4,6 +4,7 @@
 // once it is complete, so a failure never leaves a half-written file (the target is untouched).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -38,9 +39,27 @@ ImageF sideBySide(const ImageF& left, const ImageF& right);
 // Extra string attributes go into the header. Throws std::runtime_error naming the file.
 void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes = {});
 
-// Reads every channel of an OpenEXR file as float, and its string attributes if asked.
-// Throws std::runtime_error naming the file (missing, not OpenEXR, truncated, ...).
-ImageF readExr(const std::string& path, Attributes* stringAttributes = nullptr);
+// What an OpenEXR file's header declares, read before any pixel memory is allocated.
+struct ExrHeader {
+  int width = 0, height = 0;
+  std::vector<std::string> channelNames;
+  Attributes strings;  // the string attributes, in order
+  uintmax_t fileBytes = 0;
+};
+
+// Reads every channel of an OpenEXR file as float, and its string attributes if asked. Bounded
+// for hostile files: only a regular file is opened; every header attribute's declared size must
+// fit in the file (checked on the raw bytes before OpenEXR parses them, with a preview image's
+// declared size matching its data); deep files are refused; data windows are limited to
+// kMaxExrWidth x kMaxExrHeight (and tiles to 4096^2) by OpenEXR's own sanity check; and the pixels
+// may take at most max(kExrFloorBytes, kExrMaxExpansion x the file's size) bytes, a ratio only
+// nearly constant images reach. checkHeader, if given, sees the header before the pixels are
+// allocated (table loaders refuse unexpected sizes there). Throws std::runtime_error naming the
+// file (missing, not OpenEXR, truncated, over a limit, ...).
+inline constexpr int kMaxExrWidth = 16384, kMaxExrHeight = 1 << 18;
+inline constexpr uintmax_t kExrFloorBytes = uintmax_t(48) << 20, kExrMaxExpansion = 48;
+ImageF readExr(const std::string& path, Attributes* stringAttributes = nullptr,
+               const std::function<void(const ExrHeader&)>& checkHeader = {});
 
 // Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top.
 void writePng(const std::string& path, int width, int height, int channels,

@@ -183,7 +183,7 @@ void checkFinite(const std::string& path, const std::string& name, const std::ve
                                std::to_string(i % width) + ", row " + std::to_string(i / width));
 }
 
-void checkSize(const std::string& path, const ImageF& img, int width, int height) {
+void checkSize(const std::string& path, const ExrHeader& img, int width, int height) {
   if (img.width != width || img.height != height)
     throw std::runtime_error(path + ": image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                              ", expected " + std::to_string(width) + "x" + std::to_string(height) +
@@ -262,11 +262,12 @@ void saveIlsm(const std::string& path, const IlsmTable& t) {
 }
 
 RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected) {
-  Attributes attrs;
-  const ImageF img = readExr(path, &attrs);
-  validateAttributes(path, attrs, describe(expected));
   const int n = expected.resolution;
-  checkSize(path, img, n, n);
+  // The header is checked before the pixels are allocated.
+  const ImageF img = readExr(path, nullptr, [&](const ExrHeader& h) {
+    validateAttributes(path, h.strings, describe(expected));
+    checkSize(path, h, n, n);
+  });
   RaymapTable t{expected, {}};
   for (int g = 0; g < kGroupCount; ++g)
     for (const char* what : {"tau", "r"}) {
@@ -294,13 +295,14 @@ struct SampledFile {
 
 SampledFile readSampledFile(const std::string& path, const Attributes& expected, int resolution,
                             const std::vector<int>& need, int rowsPerSample) {
-  Attributes attrs;
   SampledFile f;
-  f.img = readExr(path, &attrs);
-  validateAttributes(path, attrs, expected);
-  f.sigma = readSigma(path, attrs, resolution);
-  requireSamples(path, f.sigma, need);
-  checkSize(path, f.img, resolution, static_cast<int>(f.sigma.indices.size()) * rowsPerSample);
+  // The header is checked before the pixels are allocated.
+  f.img = readExr(path, nullptr, [&](const ExrHeader& h) {
+    validateAttributes(path, h.strings, expected);
+    f.sigma = readSigma(path, h.strings, resolution);
+    requireSamples(path, f.sigma, need);
+    checkSize(path, h, resolution, static_cast<int>(f.sigma.indices.size()) * rowsPerSample);
+  });
   return f;
 }
 

@@ -26,6 +26,7 @@ folar_test(icosahedron)
 folar_test(frames)
 folar_test(parallel)
 folar_test(image_io OpenEXR::OpenEXR)
+target_compile_definitions(image_io_test PRIVATE FOLAR_EXR_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/exr")
 folar_cli_test(image_compare)
 folar_cli_test(scene)
 # precompute

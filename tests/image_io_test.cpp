@@ -1,5 +1,8 @@
 #include "image_io.h"
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfStringAttribute.h>
@@ -93,6 +96,36 @@ TEST(Png, WritesAValidFileWithTheSignature) {
   const unsigned char expected[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   EXPECT_EQ(0, std::memcmp(sig, expected, 8));
   EXPECT_THROW(writePng(path, 2, 2, 3, std::vector<unsigned char>(5)), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// The hostile files of tests/fuzz/regressions/exr (tests/fuzz/make_hostile_exr.py says how each
+// was made): each is refused, naming the file, without the memory it declares. Before the bounds,
+// window-16000.exr (8.7 KB) made the reader allocate 4 GiB and run for 18 s.
+TEST(Exr, HostileFilesAreRefusedWithBoundedMemory) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(FOLAR_EXR_REGRESSIONS_DIR)) {
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    try {
+      readExr(e.path().string());
+      ADD_FAILURE() << e.path() << " was read";
+    } catch (const std::runtime_error& err) {
+      EXPECT_NE(std::string(err.what()).find(e.path().string()), std::string::npos) << err.what();
+    }
+    getrusage(RUSAGE_SELF, &after);
+    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024) << e.path() << ": peak memory grew by " << after.ru_maxrss - before.ru_maxrss << " KiB";
+    ++files;
+  }
+  EXPECT_GE(files, 6);
+}
+
+// A pipe where a file is expected is refused, not read (it could block forever).
+TEST(Exr, APipeIsRefusedNotRead) {
+  const fs::path dir = freshDir("fifo");
+  const std::string fifo = (dir / "table.exr").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(readExr(fifo), std::runtime_error);
   fs::remove_all(dir);
 }
 
