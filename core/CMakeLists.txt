@@ -16,7 +16,14 @@ add_library(folar_core
   progress.cpp
   scene.cpp
   view.cpp)
-target_include_directories(folar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(folar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+# version.h: the project version and the commit built, refreshed on every build.
+add_custom_target(folar_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/version.h
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.h
+  COMMENT "version.h")
+add_dependencies(folar_core folar_version)
 target_link_libraries(folar_core
   PUBLIC folar_flags Threads::Threads
   PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)

@@ -7,7 +7,12 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFloatAttribute.h>
+#include <ImfIntAttribute.h>
+#include <ImfMatrixAttribute.h>
 #include <ImfStringAttribute.h>
+#include <ImfVecAttribute.h>
 #include <png.h>
 #include <signal.h>
 #include <unistd.h>
@@ -26,6 +31,35 @@ namespace folar {
 ImageF::ImageF(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channelNames(std::move(names)) {
   channels.assign(channelNames.size(), std::vector<float>(static_cast<size_t>(w) * h, 0.0f));
+}
+
+std::string attributeText(const AttributeValue& value) {
+  auto number = [](double v, const char* format) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, format, v);
+    return std::string(buf);
+  };
+  auto list = [&](const float* v, int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += (i ? "," : "") + number(v[i], "%.9g");
+    return s;
+  };
+  return std::visit(
+      [&](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) return v;
+        else if constexpr (std::is_same_v<T, int>) return std::to_string(v);
+        else if constexpr (std::is_same_v<T, float>) return number(v, "%.9g");
+        else if constexpr (std::is_same_v<T, double>) return number(v, "%.17g");
+        else return list(v.data(), int(v.size()));
+      },
+      value);
+}
+
+const AttributeValue* findAttribute(const Attributes& attributes, const std::string& name) {
+  for (const auto& [k, v] : attributes)
+    if (k == name) return &v;
+  return nullptr;
 }
 
 int ImageF::channelIndex(const std::string& name) const {
@@ -107,7 +141,19 @@ void writeExrFile(const std::string& temp, const ImageF& image, const Attributes
     try {
       Imf::Header header(image.width, image.height);
       header.compression() = Imf::ZIP_COMPRESSION;
-      for (const auto& [name, value] : attributes) header.insert(name, Imf::StringAttribute(value));
+      for (const auto& [name, value] : attributes)
+        std::visit(
+            [&, &name = name](const auto& v) {
+              using T = std::decay_t<decltype(v)>;
+              if constexpr (std::is_same_v<T, std::string>) header.insert(name, Imf::StringAttribute(v));
+              else if constexpr (std::is_same_v<T, int>) header.insert(name, Imf::IntAttribute(v));
+              else if constexpr (std::is_same_v<T, float>) header.insert(name, Imf::FloatAttribute(v));
+              else if constexpr (std::is_same_v<T, double>) header.insert(name, Imf::DoubleAttribute(v));
+              else if constexpr (std::is_same_v<T, std::array<float, 3>>) header.insert(name, Imf::V3fAttribute(Imath::V3f(v[0], v[1], v[2])));
+              else header.insert(name, Imf::M44fAttribute(Imath::M44f(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9],
+                                                                     v[10], v[11], v[12], v[13], v[14], v[15])));
+            },
+            value);
       Imf::FrameBuffer frame;
       for (size_t c = 0; c < image.channels.size(); ++c) {
         header.channels().insert(image.channelNames[c], Imf::Channel(Imf::FLOAT));
@@ -191,7 +237,7 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
 
 }  // namespace
 
-ImageF readExr(const std::string& path, Attributes* stringAttributes, const std::function<void(const ExrHeader&)>& checkHeader) {
+ImageF readExr(const std::string& path, Attributes* attributes, const std::function<void(const ExrHeader&)>& checkHeader) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -205,8 +251,21 @@ ImageF readExr(const std::string& path, Attributes* stringAttributes, const std:
     Imf::Header::setMaxImageSize(kMaxExrWidth, kMaxExrHeight);
     Imf::Header::setMaxTileSize(4096, 4096);
     Imf::InputFile file(path.c_str());
-    for (auto it = file.header().begin(); it != file.header().end(); ++it)
-      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) info.strings.emplace_back(it.name(), a->value());
+    for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+      const Imf::Attribute& a = it.attribute();
+      if (const auto* t = dynamic_cast<const Imf::StringAttribute*>(&a)) info.attributes.emplace_back(it.name(), t->value());
+      else if (const auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) info.attributes.emplace_back(it.name(), i->value());
+      else if (const auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) info.attributes.emplace_back(it.name(), f->value());
+      else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&a)) info.attributes.emplace_back(it.name(), d->value());
+      else if (const auto* v = dynamic_cast<const Imf::V3fAttribute*>(&a))
+        info.attributes.emplace_back(it.name(), std::array<float, 3>{v->value().x, v->value().y, v->value().z});
+      else if (const auto* m = dynamic_cast<const Imf::M44fAttribute*>(&a)) {
+        Matrix44f values;
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) values[4 * r + c] = m->value()[r][c];
+        info.attributes.emplace_back(it.name(), values);
+      }
+    }
     const Imath::Box2i dw = file.header().dataWindow();
     info.width = dw.max.x - dw.min.x + 1, info.height = dw.max.y - dw.min.y + 1;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
@@ -229,7 +288,7 @@ ImageF readExr(const std::string& path, Attributes* stringAttributes, const std:
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
-    if (stringAttributes) *stringAttributes = std::move(info.strings);
+    if (attributes) *attributes = std::move(info.attributes);
     return image;
   } catch (const std::exception& e) {
     const std::string what = e.what();

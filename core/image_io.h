@@ -4,16 +4,27 @@
 // once it is complete, so a failure never leaves a half-written file (the target is untouched).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace folar {
 
-// String header attributes, in order.
-using Attributes = std::vector<std::pair<std::string, std::string>>;
+// Header attributes, in order: text, int, float, double, a 3-vector of floats (v3f) or a 4 x 4
+// float matrix, row-major as OpenEXR stores it (m44f).
+using Matrix44f = std::array<float, 16>;
+using AttributeValue = std::variant<std::string, int, float, double, std::array<float, 3>, Matrix44f>;
+using Attributes = std::vector<std::pair<std::string, AttributeValue>>;
+
+// The value as text: strings as they are, numbers so that they read back to the same value
+// (%.9g for floats, %.17g for doubles), vectors and matrices as comma-separated numbers.
+std::string attributeText(const AttributeValue& value);
+// The attribute called name, or nullptr.
+const AttributeValue* findAttribute(const Attributes& attributes, const std::string& name);
 
 // Planar float image: channel c, row y (0 at the top), column x at data[c][y * width + x].
 struct ImageF {
@@ -43,11 +54,11 @@ void writeExr(const std::string& path, const ImageF& image, const Attributes& at
 struct ExrHeader {
   int width = 0, height = 0;
   std::vector<std::string> channelNames;
-  Attributes strings;  // the string attributes, in order
+  Attributes attributes;  // the header's attributes of the types AttributeValue holds, in order
   uintmax_t fileBytes = 0;
 };
 
-// Reads every channel of an OpenEXR file as float, and its string attributes if asked. Bounded
+// Reads every channel of an OpenEXR file as float, and its attributes if asked. Bounded
 // for hostile files: only a regular file is opened; every header attribute's declared size must
 // fit in the file (checked on the raw bytes before OpenEXR parses them, with a preview image's
 // declared size matching its data); deep files are refused; data windows are limited to
@@ -58,7 +69,7 @@ struct ExrHeader {
 // file (missing, not OpenEXR, truncated, over a limit, ...).
 inline constexpr int kMaxExrWidth = 16384, kMaxExrHeight = 1 << 18;
 inline constexpr uintmax_t kExrFloorBytes = uintmax_t(48) << 20, kExrMaxExpansion = 48;
-ImageF readExr(const std::string& path, Attributes* stringAttributes = nullptr,
+ImageF readExr(const std::string& path, Attributes* attributes = nullptr,
                const std::function<void(const ExrHeader&)>& checkHeader = {});
 
 // Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top.

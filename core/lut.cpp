@@ -2,6 +2,7 @@
 
 #include "errors.h"
 #include "input_limits.h"
+#include "version.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -35,6 +36,14 @@ std::string joinDoubles(const std::vector<double>& v) {
   return s;
 }
 
+const char* kRaymapUnits =
+    "gNN.tau: integral of Density along the chord, in units of the spheroid radius R (world optical depth = sigma R tau); "
+    "gNN.r: the chord's half-length h in units of R";
+const char* kLsmUnits =
+    "L and LNN: in-scattered radiance L_sigma(x) per unit laser radiance (Llaser = 1); x and sigma in world units";
+const char* kIlsmUnits =
+    "lnL: natural log of L_{sigma,x}(lambda), the radiance integrated along lambda (world units) per unit laser radiance";
+
 const char* kSampleConvention = "sample n of N at t = n/(N-1); lookup index t*(N-1), linear, t clamped to [0,1]";
 
 std::string groupChannel(int g, const char* what) {
@@ -54,17 +63,17 @@ std::string iterateChannel(int e) {
 
 Attributes describe(const RaymapParams& p) {
   return {{"folar.table", "raymap"},
-          {"folar.schema", std::to_string(kLutSchemaVersion)},
-          {"raymap.resolution", std::to_string(p.resolution)},
-          {"raymap.step", formatDouble(p.step)},
+          {"folar.schema", kLutSchemaVersion},
+          {"raymap.resolution", p.resolution},
+          {"raymap.step", p.step},
           {"raymap.texels", "col c, row r (row 0 at the top): a = ((c+0.5)/N - 0.5)*2.5, b = (0.5 - (r+0.5)/N)*2.5, "
                             "offset v = a*right_k + b*up_k, units of the spheroid radius"},
           {"raymap.quadrature", "|v| >= 1: (0, 0); else h = sqrt(1-|v|^2), n = max(1, ceil(2h/step)) midpoint steps "
                                 "over [-h, h] along n_k; tau = integral of Density, r = h"},
-          {"fog.alpha", formatDouble(p.fog.alpha)},
-          {"fog.s0", formatDouble(p.fog.s0)},
-          {"fog.v0", formatDouble(p.fog.v0.x) + "," + formatDouble(p.fog.v0.y) + "," + formatDouble(p.fog.v0.z)},
-          {"fog.intensity", formatDouble(p.fog.intensity)},
+          {"fog.alpha", p.fog.alpha},
+          {"fog.s0", p.fog.s0},
+          {"fog.v0", std::array<float, 3>{p.fog.v0.x, p.fog.v0.y, p.fog.v0.z}},
+          {"fog.intensity", p.fog.intensity},
           {"fog.noise", "Density = clamp(alpha*fBm(s0*v+v0)+1, 0, 2) * intensity*max(1-|v|^2, 0); "
                         "fBm = sum_{i=1..5} 0.5^i snoise(2^i p); snoise = keijiro/NoiseShader SimplexNoise3D "
                         "(float, exact gradient-tie test)"}};
@@ -72,12 +81,12 @@ Attributes describe(const RaymapParams& p) {
 
 Attributes describe(const LsmParams& p) {
   return {{"folar.table", "lsm"},
-          {"folar.schema", std::to_string(kLutSchemaVersion)},
-          {"lsm.resolution", std::to_string(p.resolution)},
-          {"lsm.H", std::to_string(p.iterations)},
-          {"lsm.rho", formatDouble(p.rho)},
-          {"lsm.Nc", std::to_string(p.cells)},
-          {"lsm.M", std::to_string(p.layers)},
+          {"folar.schema", kLutSchemaVersion},
+          {"lsm.resolution", p.resolution},
+          {"lsm.H", p.iterations},
+          {"lsm.rho", p.rho},
+          {"lsm.Nc", p.cells},
+          {"lsm.M", p.layers},
           {"lsm.cellWidth", "l(v) = 0.5*exp(-4*v^2)/256"},
           {"lsm.axes", "column n: x = exp(20u-10), u = t_n; row: sigma sample (see sigma.samples), sigma = 10^(4v-2), v = t_n"},
           {"lsm.sampleConvention", kSampleConvention},
@@ -88,9 +97,9 @@ Attributes describe(const LsmParams& p) {
 
 Attributes describe(const IlsmParams& p) {
   Attributes a = {{"folar.table", "ilsm"},
-                  {"folar.schema", std::to_string(kLutSchemaVersion)},
-                  {"ilsm.resolution", std::to_string(p.resolution)},
-                  {"ilsm.subSteps", std::to_string(p.subSteps)},
+                  {"folar.schema", kLutSchemaVersion},
+                  {"ilsm.resolution", p.resolution},
+                  {"ilsm.subSteps", p.subSteps},
                   {"ilsm.axes", "column: x = exp(20u-10); row within a slice: lambda = exp(20w-10); "
                                 "slice: sigma sample (see sigma.samples), sigma = 10^(4v-2)"},
                   {"ilsm.sampleConvention", kSampleConvention},
@@ -150,24 +159,59 @@ int IlsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, s
 namespace {
 
 std::string attribute(const Attributes& attrs, const std::string& key) {
-  for (const auto& [k, v] : attrs)
-    if (k == key) return v;
-  return {};
+  const AttributeValue* v = findAttribute(attrs, key);
+  return v ? attributeText(*v) : std::string();
 }
 
-bool hasAttribute(const Attributes& attrs, const std::string& key) {
-  return std::any_of(attrs.begin(), attrs.end(), [&](const auto& kv) { return kv.first == key; });
-}
-
-// Checks the file's identity attributes against the expected description; names the first difference.
+// Checks the file's identity attributes against the expected description (value and type);
+// names the first difference.
 void validateAttributes(const std::string& path, const Attributes& file, const Attributes& expected) {
   for (const auto& [key, value] : expected) {
-    if (!hasAttribute(file, key))
-      throw std::runtime_error(path + ": header attribute '" + key + "' is missing (expected '" + value + "')");
-    const std::string got = attribute(file, key);
-    if (got != value)
-      throw std::runtime_error(path + ": parameter '" + key + "' is '" + got + "', expected '" + value + "'");
+    const AttributeValue* got = findAttribute(file, key);
+    if (!got)
+      throw std::runtime_error(path + ": header attribute '" + key + "' is missing (expected '" + attributeText(value) + "')");
+    if (*got != value)
+      throw std::runtime_error(path + ": parameter '" + key + "' is '" + attributeText(*got) + "', expected '" +
+                               attributeText(value) + "'");
   }
+}
+
+// FNV-1a 64 of every channel's name and float data, channels by name (the order OpenEXR keeps
+// them in, whatever order they were written in): the data checksum a table
+// file carries (folar.checksum), so that a file whose pixels changed after it was written is
+// detected even when its header is intact.
+std::string dataChecksum(const ImageF& img) {
+  uint64_t h = 1469598103934665603ull;
+  auto add = [&](const void* p, size_t n) {
+    for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
+  };
+  std::vector<size_t> order(img.channels.size());
+  for (size_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return img.channelNames[a] < img.channelNames[b]; });
+  for (size_t c : order) {
+    add(img.channelNames[c].data(), img.channelNames[c].size() + 1);
+    add(img.channels[c].data(), img.channels[c].size() * sizeof(float));
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// What every table file carries besides its identity: the data checksum, the generator, units.
+Attributes withProvenance(Attributes a, const ImageF& img, const char* units) {
+  a.emplace_back("folar.checksum", dataChecksum(img));
+  a.emplace_back("folar.generator", std::string("folar ") + kFolarVersion + " (" + kFolarCommit + ")");
+  a.emplace_back("folar.units", units);
+  return a;
+}
+
+void checkChecksum(const std::string& path, const ImageF& img, const Attributes& attrs) {
+  const std::string stored = attribute(attrs, "folar.checksum");
+  if (stored.empty()) throw std::runtime_error(path + ": header attribute 'folar.checksum' is missing");
+  const std::string actual = dataChecksum(img);
+  if (stored != actual)
+    throw std::runtime_error(path + ": the data does not match its checksum (" + stored + " in the header, " + actual +
+                             " computed): the file was changed after it was written");
 }
 
 const std::vector<float>& channel(const std::string& path, const ImageF& img, const std::string& name) {
@@ -234,7 +278,7 @@ void saveRaymap(const std::string& path, const RaymapTable& t) {
     img.channelNames.push_back(groupChannel(g, "r"));
   }
   img.channels = t.channels;
-  writeExr(path, img, describe(t.params));
+  writeExr(path, img, withProvenance(describe(t.params), img, kRaymapUnits));
 }
 
 void saveLsm(const std::string& path, const LsmTable& t) {
@@ -248,7 +292,7 @@ void saveLsm(const std::string& path, const LsmTable& t) {
     img.channelNames.push_back(iterateChannel(static_cast<int>(e)));
     img.channels.push_back(t.iterates[e]);
   }
-  writeExr(path, img, withSigma(describe(t.params), t.sigma));
+  writeExr(path, img, withProvenance(withSigma(describe(t.params), t.sigma), img, kLsmUnits));
 }
 
 void saveIlsm(const std::string& path, const IlsmTable& t) {
@@ -258,14 +302,15 @@ void saveIlsm(const std::string& path, const IlsmTable& t) {
   img.height = static_cast<int>(t.sigma.indices.size()) * n;
   img.channelNames = {"lnL"};
   img.channels = {t.lnL};
-  writeExr(path, img, withSigma(describe(t.params), t.sigma));
+  writeExr(path, img, withProvenance(withSigma(describe(t.params), t.sigma), img, kIlsmUnits));
 }
 
 RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected) {
   const int n = expected.resolution;
   // The header is checked before the pixels are allocated.
-  const ImageF img = readExr(path, nullptr, [&](const ExrHeader& h) {
-    validateAttributes(path, h.strings, describe(expected));
+  Attributes attrs;
+  const ImageF img = readExr(path, &attrs, [&](const ExrHeader& h) {
+    validateAttributes(path, h.attributes, describe(expected));
     checkSize(path, h, n, n);
   });
   RaymapTable t{expected, {}};
@@ -275,6 +320,7 @@ RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected) {
       t.channels.push_back(channel(path, img, name));
       checkFinite(path, name, t.channels.back(), n);
     }
+  checkChecksum(path, img, attrs);
   return t;
 }
 
@@ -284,6 +330,7 @@ namespace {
 // (which must include the needed ones) and an image of rowsPerSample rows per sample.
 struct SampledFile {
   ImageF img;
+  Attributes attributes;
   SigmaSamples sigma;
   // A channel, checked to be finite.
   std::vector<float> finiteChannel(const std::string& path, const std::string& name) const {
@@ -297,9 +344,9 @@ SampledFile readSampledFile(const std::string& path, const Attributes& expected,
                             const std::vector<int>& need, int rowsPerSample) {
   SampledFile f;
   // The header is checked before the pixels are allocated.
-  f.img = readExr(path, nullptr, [&](const ExrHeader& h) {
-    validateAttributes(path, h.strings, expected);
-    f.sigma = readSigma(path, h.strings, resolution);
+  f.img = readExr(path, &f.attributes, [&](const ExrHeader& h) {
+    validateAttributes(path, h.attributes, expected);
+    f.sigma = readSigma(path, h.attributes, resolution);
     requireSamples(path, f.sigma, need);
     checkSize(path, h, resolution, static_cast<int>(f.sigma.indices.size()) * rowsPerSample);
   });
@@ -316,6 +363,7 @@ LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::
   t.sigma = f.sigma;
   t.total = f.finiteChannel(path, "L");
   for (int e = 0; e <= expected.iterations; ++e) t.iterates.push_back(f.finiteChannel(path, iterateChannel(e)));
+  checkChecksum(path, f.img, f.attributes);
   return t;
 }
 
@@ -326,6 +374,7 @@ IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected, const st
   t.source = path;
   t.sigma = f.sigma;
   t.lnL = f.finiteChannel(path, "lnL");
+  checkChecksum(path, f.img, f.attributes);
   return t;
 }
 

@@ -18,7 +18,8 @@
 
 namespace folar {
 
-inline constexpr int kLutSchemaVersion = 1;
+// 2: typed parameter attributes, a data checksum (folar.checksum), generator and units.
+inline constexpr int kLutSchemaVersion = 2;
 
 // Parameters Definition
 struct RaymapParams {

@@ -14,11 +14,13 @@ namespace folar {
 
 std::string cacheKey(const Attributes& identity) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a 64
-  for (const auto& [k, v] : identity)
-    for (const std::string* s : {&k, &v}) {
+  for (const auto& [k, v] : identity) {
+    const std::string value = std::to_string(v.index()) + ":" + attributeText(v);  // type and value
+    for (const std::string* s : {&k, &value}) {
       for (unsigned char c : *s) h = (h ^ c) * 1099511628211ull;
       h = (h ^ 0xffu) * 1099511628211ull;  // separator
     }
+  }
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

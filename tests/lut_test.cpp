@@ -71,12 +71,15 @@ TEST(LutFiles, RoundTripEveryBit) {
   // The header says what shaped the table.
   Attributes attrs;
   readExr((dir / "lsm.exr").string(), &attrs);
-  std::map<std::string, std::string> a(attrs.begin(), attrs.end());
-  EXPECT_EQ(a["folar.table"], "lsm");
-  EXPECT_EQ(a["folar.schema"], "1");
-  EXPECT_EQ(a["lsm.H"], "10");
-  EXPECT_EQ(a["lsm.Nc"], "30");
-  EXPECT_EQ(a["sigma.requested"], "1,3");
+  std::map<std::string, AttributeValue> a(attrs.begin(), attrs.end());
+  EXPECT_EQ(a["folar.table"], AttributeValue("lsm"));
+  EXPECT_EQ(a["folar.schema"], AttributeValue(2));  // typed: ints and floats, not their text
+  EXPECT_EQ(a["lsm.H"], AttributeValue(10));
+  EXPECT_EQ(a["lsm.Nc"], AttributeValue(30));
+  EXPECT_EQ(a["lsm.rho"], AttributeValue(1.0));
+  EXPECT_EQ(a["sigma.requested"], AttributeValue("1,3"));
+  EXPECT_EQ(attributeText(a["folar.checksum"]).rfind("fnv1a64:", 0), 0u);
+  EXPECT_NE(attributeText(a["folar.generator"]).find("folar "), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -160,14 +163,28 @@ TEST_F(LutRefusals, WrongTableKindAndSchema) {
   expectRefusal([&] { loadLsm(path, lsm, {}); }, path, "parameter 'folar.table' is 'raymap', expected 'lsm'");
   Attributes attrs = describe(f.raymap);
   for (auto& kv : attrs)
-    if (kv.first == "folar.schema") kv.second = "0";
+    if (kv.first == "folar.schema") kv.second = 1;
   writeModified([](ImageF&) {}, attrs);
-  expectRefusal([&] { loadRaymap(path, f.raymap); }, path, "parameter 'folar.schema' is '0', expected '1'");
+  expectRefusal([&] { loadRaymap(path, f.raymap); }, path, "parameter 'folar.schema' is '1', expected '2'");
 }
 
 TEST_F(LutRefusals, NonFiniteValue) {
   writeModified([](ImageF& img) { img.channels[3][5 * 16 + 9] = NAN; }, {});
   expectRefusal([&] { loadRaymap(path, f.raymap); }, path, "non-finite value at column 9, row 5");
+}
+
+// A file whose header is intact but whose data changed after it was written (tau times 10) is
+// refused by its checksum; without the checksum it would load and render wrong.
+TEST_F(LutRefusals, DataChangedUnderAnIntactHeaderFailsItsChecksum) {
+  writeModified(
+      [](ImageF& img) {
+        for (float& v : img.channels[0]) v *= 10.0f;
+      },
+      {});
+  expectRefusal([&] { loadRaymap(path, f.raymap); }, path, "does not match its checksum");
+  // An untouched rewrite of the same data keeps it loadable.
+  saveRaymap(path, table);
+  EXPECT_NO_THROW(loadRaymap(path, f.raymap));
 }
 
 TEST_F(LutRefusals, DensitySampleNotBuilt) {

@@ -72,7 +72,7 @@ int LutInfoCommand::run() const {
   Attributes attrs;
   const ImageF img = readExr(path, &attrs);
   std::printf("%s: %dx%d, %zu channels\n", path.c_str(), img.width, img.height, img.channels.size());
-  for (const auto& [k, v] : attrs) std::printf("  %s = %s\n", k.c_str(), v.c_str());
+  for (const auto& [k, v] : attrs) std::printf("  %s = %s\n", k.c_str(), attributeText(v).c_str());
   printChannelSummary(img);
   return 0;
 }
