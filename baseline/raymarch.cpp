@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "coloring.h"
+#include "errors.h"
 #include "density.h"
 #include "parallel.h"
 #include "view.h"
@@ -77,8 +78,41 @@ MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye
   return {tau, L, evaluated};
 }
 
+int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views, const RaymarchSettings& settings) {
+  double total = 0;
+  const double particles = double(scene.particles.size());
+  for (const View& v : views) {
+    const Projection& proj = v.projection;
+    const Vec3d eye(proj.camera.position);
+    // Up to 64 x 64 rays, fewer with many particles (each ray costs a pass over them).
+    const int side = std::clamp(static_cast<int>(std::sqrt(1e7 / std::max(1.0, particles))), 4, 64);
+    const int sx = std::max(1, proj.width / side), sy = std::max(1, proj.height / side);
+    double samples = 0, rays = 0;
+    for (int py = sy / 2; py < proj.height; py += sy)
+      for (int px = sx / 2; px < proj.width; px += sx) {
+        const Vec3d dir = proj.pixelDirection(px, py);
+        const double maxDistance = std::min(settings.renderDistance, backgroundDistance(scene.background, eye, dir));
+        const int64_t last = static_cast<int64_t>(std::floor(maxDistance / settings.step));
+        for (const SampleRange& r : settings.skipEmptySpace ? occupiedSamples(scene, eye, dir, settings.step, last)
+                                                            : std::vector<SampleRange>{{0, last}})
+          samples += double(r.last - r.first + 1);
+        rays += 1;
+      }
+    total += samples / rays * double(proj.width) * double(proj.height) * particles;
+  }
+  return static_cast<int64_t>(std::min(total, 9e18));
+}
+
 std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
                                         const RaymarchSettings& settings, int threads, RaymarchStats* stats) {
+  if (settings.workLimit > 0) {
+    const int64_t estimate = estimateRaymarchWork(scene, views, settings);
+    if (estimate > settings.workLimit)
+      throw InputError(scene.path + ": this ray-march would evaluate the density about " + std::to_string(estimate) +
+                       " times (samples times particles), more than the work limit of " +
+                       std::to_string(settings.workLimit) + " (docs/reliability.md); raise it with --work-limit N, or 0 "
+                       "for none");
+  }
   std::vector<ImageF> images;
   std::vector<int64_t> firstRow;
   int64_t rows = 0;
@@ -118,6 +152,7 @@ std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<Vi
           image.at(3, px, y) = 1.0f;
         }
       }
+      if (settings.progress) settings.progress->advance(1);
     }
     samples += local;
   });

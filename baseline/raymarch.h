@@ -11,6 +11,7 @@
 
 #include "image_io.h"
 #include "lut_sampling.h"
+#include "progress.h"
 #include "scene.h"
 #include "view.h"
 
@@ -20,7 +21,16 @@ struct RaymarchSettings {
   double step = 0.01;
   double renderDistance = 5.0;
   bool skipEmptySpace = true;  // same bits either way (tested); false marches every sample
+  // > 0: refuse (InputError, before marching) a frame whose estimated density evaluations (samples
+  // times particles) exceed it. progress, if given, advances by one per image row.
+  int64_t workLimit = 0;
+  Progress* progress = nullptr;
 };
+
+// An estimate of the density evaluations (a sample's position times each particle) a frame of
+// these views costs, from the occupied samples of up to 64 x 64 rays per view (fewer with many
+// particles: at most about 1e7 ray-particle tests) scaled to its pixels.
+int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views, const RaymarchSettings& settings);
 
 // One ray's result.
 struct MarchResult {

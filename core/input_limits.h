@@ -3,6 +3,7 @@
 // renderers check these (and only these), so a limit changes in one line and messages agree.
 #pragma once
 
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -44,6 +45,10 @@ inline constexpr Range<double> kNoiseOffset{-1e4, 1e4};
 inline constexpr Range<double> kIntensity{0, 1e6};
 // Stereo: interpupillary distance (world units).
 inline constexpr Range<double> kIpd{0, 10};
+// The work a render may do unless the user raises the limit (--work-limit): fragments shaded by
+// FOLAR or the classic fog, or density evaluations (samples times particles) of the ray-march.
+// 2e10 is about ten minutes on 2 cores at 30 ns per fragment.
+inline constexpr int64_t kDefaultWorkLimit = 20'000'000'000;
 // The ray-march step (world units).
 inline constexpr Range<double> kMarchStep{1e-4, 1};
 

@@ -1,4 +1,6 @@
-// Progress: a thread-safe "label: 45% (3.2 s left)" line on stderr for long work.
+// Progress: a thread-safe "label: 45% (3.2 s left)" line on stderr for long work, drawn only when
+// stderr is a terminal (a log file gets no carriage returns) and only once the work has run for a
+// second (quick work prints nothing).
 #pragma once
 
 #include <atomic>
@@ -24,7 +26,7 @@ class Progress {
   std::atomic<int64_t> done_{0};
   std::chrono::steady_clock::time_point start_, lastPrint_;
   std::mutex mutex_;
-  bool finished_ = false;
+  bool finished_ = false, printed_ = false;
 };
 
 }  // namespace folar

@@ -30,11 +30,22 @@ struct TileGrid {
 };
 
 // Per-tile triangle lists, packed: tile t's triangle indices are indices[offsets[t] .. offsets[t+1]),
-// ascending (submission order).
+// ascending (submission order). When the lists would hold more than kMaxBinEntries entries (huge
+// triangles times many tiles: 1 GiB), every tile instead lists every triangle (`all`), which the
+// rasterizer's bounding-box test then filters: the same fragments in the same order, in bounded
+// memory.
+inline constexpr int64_t kMaxBinEntries = int64_t(1) << 28;
 struct TileBins {
   std::vector<int64_t> offsets;
   std::vector<int32_t> indices;
+  bool all = false;
+  int64_t triangles = 0;
+  // The range of list positions for a tile, and the triangle at a position.
+  int64_t begin(int64_t tile) const { return all ? 0 : offsets[tile]; }
+  int64_t end(int64_t tile) const { return all ? triangles : offsets[tile + 1]; }
+  int32_t at(int64_t position) const { return all ? static_cast<int32_t>(position) : indices[position]; }
 };
-TileBins binTriangles(const std::vector<SetupTriangle>& triangles, const TileGrid& grid);
+TileBins binTriangles(const std::vector<SetupTriangle>& triangles, const TileGrid& grid,
+                      int64_t maxEntries = kMaxBinEntries);
 
 }  // namespace folar

@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 
@@ -29,17 +30,27 @@ struct ViewJob {
 // background distance lanes) returns the fragments' RawFragment, colored as the scene says.
 template <int W, class Shade>
 std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
-                                     const Shade& shade) {
+                                     const RasterSettings& settings, const Shade& shade) {
   using F = Lanes<W>;
   // Vertex stage, clipping, setup and binning, per view.
+  std::vector<ViewGeometry> geometries;
+  int64_t estimate = 0;
+  for (const View& v : views) {
+    geometries.push_back(setupView(scene, v));
+    estimate += estimateFragments(geometries.back());
+  }
+  if (settings.workLimit > 0 && estimate > settings.workLimit)
+    throw InputError(scene.path + ": this frame would shade about " + std::to_string(estimate) +
+                     " fragments, more than the work limit of " + std::to_string(settings.workLimit) +
+                     " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
   std::vector<ViewJob> jobs;
   std::vector<ImageF> images;
   int64_t tiles = 0;
-  for (const View& v : views) {
+  for (size_t i = 0; i < views.size(); ++i) {
+    const View& v = views[i];
     const TileGrid grid(v.projection.width, v.projection.height);
-    ViewGeometry geometry = setupView(scene, v);
-    TileBins bins = binTriangles(geometry.triangles, grid);
-    jobs.push_back({&v, std::move(geometry), grid, std::move(bins), tiles});
+    TileBins bins = binTriangles(geometries[i].triangles, grid, settings.maxBinEntries);
+    jobs.push_back({&v, std::move(geometries[i]), grid, std::move(bins), tiles});
     tiles += grid.count();
     images.emplace_back(grid.width, grid.height, std::vector<std::string>{"R", "G", "B", "A"});
   }
@@ -69,6 +80,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
         blendBatch(image, batch, raw, scene.coloring, scene.realistic);
       });
       if (!realistic) resolveTile(image, rect);
+      if (settings.progress) settings.progress->advance(1);
     }
   });
   if (stats) stats->fragments = fragments.load();
@@ -79,13 +91,30 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
 template <class Shade>
 std::vector<ImageF> renderAtWidth(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
                                   const RasterSettings& settings, const Shade& shade) {
-  if (settings.batchWidth == 1) return renderBillboards<1>(scene, views, threads, stats, shade);
-  if (settings.batchWidth == kFragmentBatch) return renderBillboards<kFragmentBatch>(scene, views, threads, stats, shade);
+  if (settings.batchWidth == 1) return renderBillboards<1>(scene, views, threads, stats, settings, shade);
+  if (settings.batchWidth == kFragmentBatch)
+    return renderBillboards<kFragmentBatch>(scene, views, threads, stats, settings, shade);
   throw InputError("raster batch width " + std::to_string(settings.batchWidth) + " is not one of 1, " +
                    std::to_string(kFragmentBatch));
 }
 
 }  // namespace
+
+int64_t frameTiles(const std::vector<View>& views) {
+  int64_t tiles = 0;
+  for (const View& v : views) tiles += TileGrid(v.projection.width, v.projection.height).count();
+  return tiles;
+}
+
+int64_t estimateFragments(const ViewGeometry& geometry) {
+  double total = 0;
+  const double subPixelArea = double(int64_t(1) << (2 * kSubPixelBits));
+  for (const SetupTriangle& t : geometry.triangles) {
+    const double box = double(t.maxX - t.minX + 1) * double(t.maxY - t.minY + 1);
+    total += std::min(box, double(t.area) / 2 / subPixelArea + 0.5 * double(t.maxX - t.minX + t.maxY - t.minY + 2));
+  }
+  return static_cast<int64_t>(std::min(total, 9e18));
+}
 
 std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views, const FrameTables& tables,
                                      int threads, RenderStats* stats, const RasterSettings& settings) {

@@ -22,8 +22,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "binning.h"
 #include "image_io.h"
 #include "lut_sampling.h"
+#include "progress.h"
 #include "raster_limits.h"
 #include "scene.h"
 #include "setup.h"
@@ -45,10 +47,22 @@ struct RenderStats {
 
 // How the rasterizer runs: the fragment batch width (lanes shaded at once). 1 is the scalar path,
 // every fragment through the float reference shader; kFragmentBatch the vector path. Both give
-// the same bits (tested on the golden scenes).
+// the same bits (tested on the golden scenes). workLimit > 0 refuses (InputError, before any
+// shading or binning) a frame whose estimated fragments exceed it; progress, if given, advances
+// by one per tile rendered (its total must be the frame's tile count: frameTiles).
 struct RasterSettings {
   int batchWidth = kFragmentBatch;  // 1 or kFragmentBatch
+  int64_t workLimit = 0;
+  Progress* progress = nullptr;
+  int64_t maxBinEntries = kMaxBinEntries;  // binning.h; smaller only in tests of the fallback
 };
+
+// The number of tiles a frame of these views has (for a Progress over them).
+int64_t frameTiles(const std::vector<View>& views);
+
+// An upper estimate of the fragments a frame shades: per triangle after setup, the smaller of its
+// area and its bounding box in pixels (the depth test can only remove some).
+int64_t estimateFragments(const ViewGeometry& geometry);
 
 // Renders the scene with FOLAR. Channels R, G, B, A: raw coloring (tau, L, ln L, 1) or realistic.
 ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats = nullptr,

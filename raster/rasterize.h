@@ -40,8 +40,8 @@ int64_t rasterizeTile(const ViewGeometry& geometry, const TileBins& bins, int64_
     fragments += batch.count;
     batch.count = 0;
   };
-  for (int64_t b = bins.offsets[tile]; b < bins.offsets[tile + 1]; ++b) {
-    const int32_t index = bins.indices[b];
+  for (int64_t b = bins.begin(tile); b < bins.end(tile); ++b) {
+    const int32_t index = bins.at(b);
     const SetupTriangle& t = geometry.triangles[index];
     const int32_t particle = geometry.triangleParticle[index];
     if (particle != batch.particle) {

@@ -126,3 +126,28 @@ TEST(Raymarch, BackgroundEndsTheMarch) {
 
 }  // namespace
 }  // namespace folar
+
+namespace folar {
+namespace {
+
+// The work estimate the CLI checks before rendering is close to what the march evaluates: within
+// 10% for one particle and for ten, and it scales with the particle count.
+TEST(Raymarch, WorkEstimateIsWithinTenPercentOfTheDensityEvaluations) {
+  const LsmSampler lsm(lsmTable(), 1.0);
+  for (int particles : {1, 10}) {
+    Scene s = homogeneousScene(1.0);
+    s.width = s.height = 40;
+    s.particles.assign(particles, Particle{{0, 0, 0}, 2.0f});
+    RaymarchSettings settings;
+    RaymarchStats stats;
+    renderRaymarch(s, lsm, settings, 2, &stats);
+    const double actual = double(stats.samples) * particles;
+    const double estimate = double(estimateRaymarchWork(s, {monoView(s)}, settings));
+    EXPECT_NEAR(estimate / actual, 1.0, 0.1) << particles << " particles";
+    settings.workLimit = static_cast<int64_t>(estimate / 2);
+    EXPECT_THROW(renderRaymarch(s, lsm, settings, 2), InputError);
+  }
+}
+
+}  // namespace
+}  // namespace folar

@@ -290,6 +290,28 @@ TEST(Cli, AFailedWriteLeavesNoneOfTheRendersFiles) {
   fs::remove_all(dir);
 }
 
+// 20,000 full-view particles at 8192^2 (about 1.3e12 fragments: weeks at today's speed) are
+// refused by the work limit before any table is built, and --work-limit 0 would allow them.
+TEST(Cli, AnEnormousRenderIsRefusedBeforeAnyWork) {
+  const fs::path dir = freshDir("enormous");
+  std::string particles;
+  for (int i = 0; i < 20000; ++i) particles += std::string(i ? "," : "") + "{\"center\": [0, 0, 0], \"size\": 2}";
+  const std::string scene = (dir / "huge.json").string();
+  std::ofstream(scene) << R"({"camera": {"position": [0, 1.472, 0.910], "direction": [0, -0.851, -0.526],
+    "up": [0, -0.526, -0.851], "width": 8192, "height": 8192}, "fog": {"sigma": 1.0},
+    "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [)" + particles + "]}";
+  for (const char* method : {"folar", "particle", "raymarch"}) {
+    const CommandResult r = run("render " + scene + " --method " + method + " --out " + (dir / "o.exr").string() +
+                                " --tables-dir " + (dir / "tables").string());
+    EXPECT_NE(r.exitCode, 0) << method;
+    EXPECT_NE(r.output.find("work limit"), std::string::npos) << method << "\n" << r.output;
+    EXPECT_NE(r.output.find("--work-limit"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "tables")) << method;
+    EXPECT_FALSE(fs::exists(dir / "o.exr")) << method;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Cli, NoSubcommandIsAnError) {
   const CommandResult r = run("");
   EXPECT_NE(r.exitCode, 0);

@@ -253,6 +253,47 @@ ImageF render(const Scene& s, int threads, RenderStats* stats = nullptr) {
   return renderFolar(s, {&raymap, &lsm, &ilsm}, threads, stats);
 }
 
+// Past a cap on the bins' size every tile scans every triangle instead (bounded memory for huge
+// triangles over many tiles): the same fragments in the same order, so the same bits.
+TEST(Binning, TheUnbinnedFallbackGivesTheBinnedBits) {
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, 1.0);
+  const IlsmSampler ilsm(frame().ilsm, 1.0);
+  Scene s = baseScene(150);
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  RasterSettings capped;
+  capped.maxBinEntries = 1;
+  const TileGrid grid(s.width, s.height);
+  EXPECT_TRUE(binTriangles(setupView(s, monoView(s)).triangles, grid, 1).all);
+  for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
+    s.coloring = mode;
+    const ImageF binned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2), scanned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2, nullptr, capped);
+    for (size_t c = 0; c < 4; ++c)
+      ASSERT_EQ(0, std::memcmp(binned.channels[c].data(), scanned.channels[c].data(), binned.channels[c].size() * 4)) << c;
+  }
+}
+
+// The fragment estimate is an upper bound of what a frame shades and not far above it, and a
+// work limit below it refuses the frame before anything is shaded.
+TEST(Render, FragmentEstimateBoundsTheFragmentsShadedAndTheLimitRefuses) {
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, 1.0);
+  const IlsmSampler ilsm(frame().ilsm, 1.0);
+  test::Random rng(21);
+  for (int trial = 0; trial < 6; ++trial) {
+    Scene s = baseScene(100);
+    for (int i = 0; i < 20 * trial; ++i) s.particles.push_back(Particle{rng.vec3(-1, 1), rng.uniform(0.05f, 1.0f)});
+    RenderStats stats;
+    renderFolar(s, {&raymap, &lsm, &ilsm}, 2, &stats);
+    const int64_t estimate = estimateFragments(setupView(s, monoView(s)));
+    EXPECT_GE(estimate, stats.fragments) << trial;
+    EXPECT_LE(double(estimate), 1.5 * double(stats.fragments)) << trial;  // off-screen parts of triangles count
+    RasterSettings limited;
+    limited.workLimit = stats.fragments / 2;
+    EXPECT_THROW(renderFolar(s, {&raymap, &lsm, &ilsm}, 2, nullptr, limited), InputError);
+  }
+}
+
 TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
   Scene s = baseScene(150);  // not a multiple of the tile size
   s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};

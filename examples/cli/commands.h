@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "input_limits.h"
 #include "scene.h"
 #include "study.h"
 #include "tables.h"
@@ -47,6 +48,7 @@ struct RenderCommand {
   std::string method = "folar";
   double step = 0.01;
   int threads = 0;
+  int64_t workLimit = limits::kDefaultWorkLimit;
   CLI::App* add(CLI::App& app);
   int run() const;
 };

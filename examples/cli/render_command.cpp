@@ -43,6 +43,10 @@ CLI::App* RenderCommand::add(CLI::App& app) {
       ->check(CLI::IsMember({"folar", "raymarch", "particle"}))
       ->capture_default_str();
   cmd->add_option("--step", step, "Ray-march step (world units)")->check(finiteIn(limits::kMarchStep))->capture_default_str();
+  cmd->add_option("--work-limit", workLimit,
+                  "Refuse a frame estimated to shade more fragments (ray-march: density evaluations); 0 = no limit")
+      ->check(CLI::Range(int64_t(0), int64_t(1) << 62))
+      ->capture_default_str();
   return cmd;
 }
 
@@ -73,12 +77,6 @@ int RenderCommand::run() const {
   if (coloring == "realistic") s.coloring = ColoringMode::Realistic;
   const Method m = parseMethod(method);
   const int workers = resolveThreads(threads);
-  const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), std::cout);
-  const RaymapSampler raymap(set.raymap);
-  const LsmSampler lsm(set.lsm, s.sigma);
-  const IlsmSampler ilsm(set.ilsm, s.sigma);
-  int64_t work = 0;
-  const char* workName = m == Method::Raymarch ? "density samples" : "fragments";
   std::vector<View> views;
   if (stereo) {
     const auto eyes = stereoViews(s);
@@ -86,8 +84,22 @@ int RenderCommand::run() const {
   } else {
     views = {monoView(s)};
   }
+  // The work, estimated before the tables are built or anything is rendered.
+  const int64_t estimate = estimateWork(s, views, m, step);
+  if (workLimit > 0 && estimate > workLimit)
+    throw InputError(scene + ": this render would " + (m == Method::Raymarch ? "evaluate the density" : "shade") +
+                     " about " + std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
+                     ", more than the work limit of " + std::to_string(workLimit) +
+                     " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
+  const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), std::cout);
+  const RaymapSampler raymap(set.raymap);
+  const LsmSampler lsm(set.lsm, s.sigma);
+  const IlsmSampler ilsm(set.ilsm, s.sigma);
+  int64_t work = 0;
+  const char* workName = m == Method::Raymarch ? "density samples" : "fragments";
   const auto start = std::chrono::steady_clock::now();
-  std::vector<ImageF> images = renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work);
+  std::vector<ImageF> images =
+      renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work, RenderControl{workLimit, true});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The pair side by side, or the one mono image moved (not copied) out.
   const ImageF image = stereo ? sideBySide(images[0], images[1]) : std::move(images[0]);
