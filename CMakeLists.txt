@@ -37,6 +37,14 @@ if(FOLAR_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(folar_flags INTERFACE -march=${FOLAR_ARCH})
 endif()
 
+# -DFOLAR_FUZZ=ON (clang): every library built with coverage and sanitizers for the libFuzzer
+# targets of tests/fuzz (docs/reliability.md).
+option(FOLAR_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(FOLAR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-divide-by-zero -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-divide-by-zero)
+endif()
+
 enable_testing()
 
 add_subdirectory(core)

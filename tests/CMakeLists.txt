@@ -51,3 +51,7 @@ folar_cli_test(cli folar_precompute)
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)
 target_link_libraries(noise_golden_gen PRIVATE folar_core)
+
+if(FOLAR_FUZZ)
+  add_subdirectory(fuzz)
+endif()
