@@ -19,6 +19,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(hwy REQUIRED)  # Highway: the lane types of the per-ISA kernel units (core/simd/)
 
 # Flags for the project's own code. Bit-exactness rules (docs/determinism.md):
 # no contraction into FMA, no fast-math, IEEE semantics. -fno-math-errno only stops
@@ -36,6 +37,35 @@ set(FOLAR_ARCH "x86-64-v2" CACHE STRING "-march value for x86-64 builds (empty: 
 if(FOLAR_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(folar_flags INTERFACE -march=${FOLAR_ARCH})
 endif()
+
+# Per-ISA kernel units (docs/determinism.md, "Instruction sets"). folar_isa_objects(<name>
+# <sources>) makes the OBJECT libraries <name>_sse4, <name>_avx2 and <name>_avx512, compiling the
+# same sources once per instruction set with its -m flags; the rest of the program stays at
+# FOLAR_ARCH and calls them only through the dispatch of core/isa.h. No FMA or F16C/BMI2 flags:
+# no fused multiply-add can be emitted on SSE4/AVX2 (the scalar path does not fuse), and
+# Highway is told not to require them (HWY_DISABLE_*). tests/check_isa_objects.sh checks every
+# object: only lane-typed global symbols, no FMA or approximate-reciprocal instruction.
+set(FOLAR_ISA_FLAGS_sse4 -msse4.1 -msse4.2 -mpopcnt)
+set(FOLAR_ISA_FLAGS_avx2 -msse4.1 -msse4.2 -mpopcnt -mavx -mavx2)
+set(FOLAR_ISA_FLAGS_avx512 -msse4.1 -msse4.2 -mpopcnt -mavx -mavx2 -mavx512f -mavx512vl -mavx512dq -mavx512bw)
+set(FOLAR_ISA_HWY_sse4 HWY_SSE4)
+set(FOLAR_ISA_HWY_avx2 HWY_AVX2)
+set(FOLAR_ISA_HWY_avx512 HWY_AVX3)
+set(FOLAR_ISA_ENUM_sse4 Sse4)
+set(FOLAR_ISA_ENUM_avx2 Avx2)
+set(FOLAR_ISA_ENUM_avx512 Avx512)
+set(FOLAR_ISAS sse4 avx2 avx512)
+function(folar_isa_objects name)
+  foreach(isa IN LISTS FOLAR_ISAS)
+    add_library(${name}_${isa} OBJECT ${ARGN})
+    target_compile_options(${name}_${isa} PRIVATE ${FOLAR_ISA_FLAGS_${isa}})
+    target_compile_definitions(${name}_${isa} PRIVATE FOLAR_ISA_TU FOLAR_HWY_TARGET=${FOLAR_ISA_HWY_${isa}}
+                               FOLAR_ISA_ENUM=${FOLAR_ISA_ENUM_${isa}} HWY_DISABLE_PCLMUL_AES HWY_DISABLE_BMI2_FMA
+                               HWY_DISABLE_F16C)
+    target_link_libraries(${name}_${isa} PRIVATE folar_flags hwy::hwy)
+    target_include_directories(${name}_${isa} PRIVATE ${CMAKE_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
+  endforeach()
+endfunction()
 
 enable_testing()
 

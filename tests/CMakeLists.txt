@@ -54,3 +54,7 @@ folar_precompute_test(stereo)
 target_link_libraries(stereo_test PRIVATE folar_baseline)
 folar_precompute_test(particle_shader)
 target_link_libraries(particle_shader_test PRIVATE folar_raster)
+
+# Instruction sets: every vector set gives the scalar bits (skips a set the CPU lacks).
+folar_precompute_test(isa)
+target_link_libraries(isa_test PRIVATE folar_raster)
