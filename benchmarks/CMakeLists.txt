@@ -7,3 +7,7 @@ target_link_libraries(folar_precompute_bench PRIVATE folar_precompute benchmark:
 add_executable(folar_raster_bench raster_bench.cpp)
 target_link_libraries(folar_raster_bench PRIVATE folar_raster folar_precompute folar_baseline benchmark::benchmark)
 target_compile_definitions(folar_raster_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+
+# Per-instruction-set stage and fragment costs through the dispatched kernels.
+add_executable(folar_isa_bench isa_bench.cpp)
+target_link_libraries(folar_isa_bench PRIVATE folar_raster folar_precompute benchmark::benchmark)

@@ -58,3 +58,30 @@ target_link_libraries(particle_shader_test PRIVATE folar_raster)
 # Instruction sets: every vector set gives the scalar bits (skips a set the CPU lacks).
 folar_precompute_test(isa)
 target_link_libraries(isa_test PRIVATE folar_raster)
+
+# ISA leak safety (docs/determinism.md): every per-ISA object defines only global symbols of its
+# own lane types, contains no FMA or approximate reciprocal, and nothing beyond its ISA.
+foreach(isa IN LISTS FOLAR_ISAS)
+  foreach(unit folar_core_kernels folar_shade_kernels)
+    add_test(NAME IsaObjects.${unit}_${isa}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_objects.sh ${isa} $<TARGET_OBJECTS:${unit}_${isa}>)
+  endforeach()
+endforeach()
+# The check can fail: a unit with a float instantiation of fbm and an FMA, built with the AVX-512
+# flags (never linked), must be refused with both named.
+add_library(folar_isa_leak_demo OBJECT isa_leak_demo.cpp)
+target_compile_options(folar_isa_leak_demo PRIVATE ${FOLAR_ISA_FLAGS_avx512})
+target_compile_definitions(folar_isa_leak_demo PRIVATE FOLAR_ISA_TU FOLAR_HWY_TARGET=HWY_AVX3 HWY_DISABLE_PCLMUL_AES
+                           HWY_DISABLE_BMI2_FMA HWY_DISABLE_F16C)
+target_link_libraries(folar_isa_leak_demo PRIVATE folar_flags hwy::hwy)
+target_include_directories(folar_isa_leak_demo PRIVATE ${CMAKE_SOURCE_DIR}/core)
+add_test(NAME IsaObjects.CheckFailsOnAFloatInstantiationAndAnFma
+         COMMAND bash -c "out=$(bash '${CMAKE_CURRENT_SOURCE_DIR}/check_isa_objects.sh' avx512 '$<TARGET_OBJECTS:folar_isa_leak_demo>'); s=$?; echo \"$out\"; [ $s -ne 0 ] && grep -q 'folar::fbm<float>' <<< \"$out\" && grep -q vfmadd <<< \"$out\"")
+
+# The dispatched binary under qemu-user on CPUs without AVX (Nehalem) and without AVX-512
+# (Haswell): auto follows the CPU, runs there and gives this machine's bits.
+add_executable(folar_isa_probe isa_probe.cpp)
+target_link_libraries(folar_isa_probe PRIVATE folar_raster folar_precompute)
+add_test(NAME IsaQemu.AutoPicksTheCpusSetAndGivesTheSameBits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/qemu_isa_test.sh $<TARGET_FILE:folar_isa_probe>)
+set_tests_properties(IsaQemu.AutoPicksTheCpusSetAndGivesTheSameBits PROPERTIES TIMEOUT 600)

@@ -9,7 +9,9 @@
 #   2. no fused multiply-add and no approximate reciprocal (square root) instruction: the scalar
 #      path rounds every product and quotient;
 #   3. no instruction beyond the ISA: SSE4 objects use no VEX/EVEX encoding, AVX2 objects no
-#      ZMM or mask register.
+#      ZMM or mask register;
+#   4. AVX2 objects: no gather indexed by ymm4/xmm4, which QEMU 7.2's TCG decodes as "no index"
+#      (core/simd/hwy_lanes.h), so that tests/qemu_isa_test.sh can compare bits.
 # Usage: check_isa_objects.sh <sse4|avx2|avx512> <object>...   Exit status 1 names each failure.
 set -uo pipefail
 isa="$1"
@@ -53,6 +55,14 @@ for obj in "$@"; do
     echo "FAIL $obj: instructions beyond $isa:"
     echo "$beyond" | sed 's/^/    /'
     status=1
+  fi
+  if [ "$isa" = avx2 ]; then
+    vsib4=$(echo "$dis" | grep -E 'gather.*,%[xy]mm4,' | sort | uniq -c)
+    if [ -n "$vsib4" ]; then
+      echo "FAIL $obj: gathers indexed by ymm4 (wrong under QEMU 7.2, see core/simd/hwy_lanes.h):"
+      echo "$vsib4" | sed 's/^/    /'
+      status=1
+    fi
   fi
   [ $status -eq 0 ] && echo "ok   $obj: $count global/weak symbols, all $marker-specific; no FMA, no approximation, nothing beyond $isa"
 done

@@ -182,7 +182,27 @@ inline SimdInt maxInt(SimdInt a, SimdInt b) { return SimdInt(hn::Max(a.v, b.v));
 
 // table[index] per lane: the hardware gather on AVX2 and AVX-512 (vpgatherdd / vgatherdps),
 // Highway's lane-by-lane loads on SSE4.
+#if HWY_TARGET == HWY_AVX2
+// On AVX2 the gather is written out so that its index is never ymm4: QEMU 7.2's TCG (Debian 12's
+// qemu-user, which tests/qemu_isa_test.sh runs this code under) decodes a VSIB index field of 4
+// without REX.X as "no index" and reads table[0] in every lane. The clobber keeps the compiler
+// from putting any operand in ymm4; tests/check_isa_objects.sh checks that no AVX2 gather
+// indexes with it. Tables are read-only while kernels run, so no memory clobber is needed.
+inline __m256i gatherAvx2(const void* t, __m256i i, bool isFloat) {
+  __m256i r, mask = _mm256_set1_epi32(-1);
+  if (isFloat)
+    asm("vgatherdps %[m], (%[t],%[i],4), %[r]" : [r] "=&x"(r), [m] "+&x"(mask) : [t] "r"(t), [i] "x"(i) : "xmm4");
+  else
+    asm("vpgatherdd %[m], (%[t],%[i],4), %[r]" : [r] "=&x"(r), [m] "+&x"(mask) : [t] "r"(t), [i] "x"(i) : "xmm4");
+  return r;
+}
+inline SimdInt gatherTable(const int32_t* t, SimdInt i) { return SimdInt(VI{gatherAvx2(t, i.v.raw, false)}); }
+inline SimdFloat gatherTable(const float* t, SimdInt i) {
+  return SimdFloat(VF{_mm256_castsi256_ps(gatherAvx2(t, i.v.raw, true))});
+}
+#else
 inline SimdInt gatherTable(const int32_t* t, SimdInt i) { return SimdInt(hn::GatherIndex(DI(), t, i.v)); }
 inline SimdFloat gatherTable(const float* t, SimdInt i) { return SimdFloat(hn::GatherIndex(DF(), t, i.v)); }
+#endif
 
 }  // namespace folar::HWY_NAMESPACE

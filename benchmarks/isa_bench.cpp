@@ -1,0 +1,231 @@
+// Per-instruction-set cost of the per-fragment stages through the dispatched kernels
+// (core/kernels.h, raster/shade.h): BM_<stage>/<isa>, isa = scalar, sse4, avx2, avx512 (a set
+// the CPU lacks is left out, said on stderr). Counter time_per_fragment = CPU time per evaluated
+// point / fragment (kIsRate | kInvert; printed with its SI prefix, 61.7ns).
+//   build/benchmarks/folar_isa_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// Fragments: 4096 fixed random fragments of a Group-1 view of the unit particle (as
+// raster_bench's stage benchmarks), thesis-default tables from build/lut-cache.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "isa.h"
+#include "kernels.h"
+#include "parallel.h"
+#include "shade.h"
+#include "tables.h"
+
+namespace folar {
+namespace {
+
+constexpr int kCount = 4096;
+
+struct Points {
+  std::vector<float> x, y, z;
+};
+Points makePoints(float lo, float hi, bool unit, float yScale = 1.0f) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<float> u(lo, hi);
+  Points p;
+  for (int i = 0; i < kCount; ++i) {
+    Vec3f v{u(rng), u(rng) * yScale, u(rng)};
+    if (unit) v = normalize(v);
+    p.x.push_back(v.x), p.y.push_back(v.y), p.z.push_back(v.z);
+  }
+  return p;
+}
+
+struct World {
+  TableSet tables;
+  RaymapSampler raymap;
+  LsmSampler lsm;
+  IlsmSampler ilsm;
+  FolarScene scene;
+  ParticleScene particles;
+  Vec3f eye{0.0f, 1.472f, 0.910f};
+  Points fragments, noise, ball, directions;
+  std::vector<float> bg, ax, mu, tau, L;
+  std::vector<int32_t> group;
+  static TableSet load() {
+    TableRequest r;
+    r.sigmas = {1.0};
+    r.threads = defaultThreadCount();
+    r.quiet = true;
+    std::ostringstream log;
+    return ensureTables(defaultCacheDir(), r, log);
+  }
+  World() : tables(load()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
+    scene.sigma = 1.0f;
+    scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+    scene.raymap = &raymap;
+    scene.lsm = &lsm;
+    scene.ilsm = &ilsm;
+    particles.sigma = 1.0f;
+    particles.laser = scene.laser;
+    particles.lsm = &lsm;
+    // The fragments of raster_bench's stage benchmarks: x, z in (-0.9, 0.9), y in (-0.45, 0.45).
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> u(-0.9f, 0.9f);
+    for (int i = 0; i < kCount; ++i) {
+      const float x = u(rng), y = u(rng) * 0.5f, z = u(rng);
+      fragments.x.push_back(x), fragments.y.push_back(y), fragments.z.push_back(z);
+    }
+    noise = makePoints(-50, 50, false);
+    ball = makePoints(-0.57f, 0.57f, false);
+    directions = makePoints(-1, 1, true);
+    bg.assign(kCount, INFINITY);
+    std::mt19937 r2(5);
+    std::uniform_real_distribution<float> v(-1.0f, 1.0f);
+    for (int i = 0; i < kCount; ++i) {
+      group.push_back(static_cast<int32_t>(r2() % kGroupCount));
+      ax.push_back(std::exp(v(r2) * 3.0f));
+      mu.push_back(v(r2) * 2.0f);
+      tau.push_back(std::fabs(v(r2)) * 3.0f);
+      L.push_back(std::fabs(v(r2)) * 40.0f);
+    }
+  }
+};
+const World& world() {
+  static const World w;
+  return w;
+}
+
+void setCounters(benchmark::State& state, int64_t perIteration) {
+  state.SetItemsProcessed(state.iterations() * perIteration);
+  state.counters["time_per_fragment"] = benchmark::Counter(double(perIteration),
+                                                         benchmark::Counter::kIsIterationInvariantRate |
+                                                             benchmark::Counter::kInvert);
+}
+
+template <class Body> void run(benchmark::State& state, Body body) {
+  world();
+  for (auto _ : state) body();
+  setCounters(state, kCount);
+}
+
+std::vector<float>& scratch(int which) {
+  static thread_local std::vector<float> s[8];
+  if (s[which].size() < size_t(4 * kCount)) s[which].resize(4 * kCount);
+  return s[which];
+}
+
+void registerIsa(Isa isa) {
+  const std::string suffix = std::string("/") + isaName(isa);
+  const CoreKernels& k = coreKernels(isa);
+  const ShadeKernels& sk = shadeKernels(isa);
+  auto reg = [&](const std::string& name, auto body) {
+    benchmark::RegisterBenchmark(("BM_" + name + suffix).c_str(), [body](benchmark::State& st) { run(st, body); });
+  };
+  reg("Noise", [&k] {
+    const World& w = world();
+    k.snoise(kCount, w.noise.x.data(), w.noise.y.data(), w.noise.z.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
+  reg("Fbm", [&k] {
+    const World& w = world();
+    k.fbm(kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
+  reg("Density", [&k] {
+    const World& w = world();
+    k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FacetTracing", [&k] {
+    const World& w = world();
+    static thread_local std::vector<int32_t> facet(kCount);
+    k.facets(kCount, w.directions.x.data(), w.directions.y.data(), w.directions.z.data(), facet.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
+  reg("RaymapSample", [&k] {
+    const World& w = world();
+    k.raymapSample(w.raymap, kCount, w.group.data(), w.fragments.x.data(), w.fragments.y.data(), scratch(0).data(),
+                   scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FacetSample", [&sk] {
+    const World& w = world();
+    sk.facetSample(w.raymap, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
+                   w.fragments.z.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("IlsmSample", [&k] {
+    const World& w = world();
+    k.ilsmIntegrated(w.ilsm, kCount, w.ax.data(), w.mu.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
+  reg("Coloring", [&sk] {
+    const World& w = world();
+    sk.realistic(RealisticParams{}, kCount, w.tau.data(), w.L.data(), scratch(0).data(), scratch(1).data(),
+                 scratch(2).data(), scratch(3).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FolarFragment", [&sk] {
+    const World& w = world();
+    sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
+             w.fragments.z.data(), w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("ParticleFragment", [&sk] {
+    const World& w = world();
+    sk.particle(w.particles, Vec3f{0, 0, 0}, 1.0f, Vec3f{1, 0, 0}, Vec3f{0, 0.526f, -0.851f}, kCount,
+                w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  // The complete fragment over one density evaluation at the same points, alternating.
+  benchmark::RegisterBenchmark(("BM_FragmentOverDensity" + suffix).c_str(), [&k, &sk](benchmark::State& st) {
+    const World& w = world();
+    double dens = 0, frag = 0;
+    for (auto _ : st) {
+      const auto t0 = std::chrono::steady_clock::now();
+      k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+      const auto t1 = std::chrono::steady_clock::now();
+      sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
+               w.fragments.z.data(), w.bg.data(), scratch(1).data(), scratch(2).data());
+      const auto t2 = std::chrono::steady_clock::now();
+      benchmark::ClobberMemory();
+      dens += std::chrono::duration<double>(t1 - t0).count();
+      frag += std::chrono::duration<double>(t2 - t1).count();
+    }
+    st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
+    st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
+    st.counters["fragment_over_density"] = frag / dens;
+  });
+  // The complete fragment on 2 threads (each shading its half of 16 x 4096 fragments), wall time.
+  benchmark::RegisterBenchmark(("BM_FolarFragment2Threads" + suffix).c_str(), [&sk](benchmark::State& st) {
+    const World& w = world();
+    constexpr int kRepeat = 16;
+    for (auto _ : st) {
+      parallelFor(2 * kRepeat, 1, 2, [&](int64_t b, int64_t e) {
+        for (int64_t j = b; j < e; ++j)
+          sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
+                   w.fragments.z.data(), w.bg.data(), scratch(4).data(), scratch(5).data());
+      });
+      benchmark::ClobberMemory();
+    }
+    setCounters(st, int64_t(2) * kRepeat * kCount);
+  })->UseRealTime();
+}
+
+}  // namespace
+}  // namespace folar
+
+int main(int argc, char** argv) {
+  for (folar::Isa isa : {folar::Isa::Scalar, folar::Isa::Sse4, folar::Isa::Avx2, folar::Isa::Avx512}) {
+    if (!folar::isaSupported(isa)) {
+      std::cerr << "folar_isa_bench: this CPU lacks " << folar::isaMissingFeatures(isa) << ": " << folar::isaName(isa)
+                << " left out\n";
+      continue;
+    }
+    folar::registerIsa(isa);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
