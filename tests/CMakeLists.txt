@@ -85,3 +85,14 @@ target_link_libraries(folar_isa_probe PRIVATE folar_raster folar_precompute)
 add_test(NAME IsaQemu.AutoPicksTheCpusSetAndGivesTheSameBits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/qemu_isa_test.sh $<TARGET_FILE:folar_isa_probe>)
 set_tests_properties(IsaQemu.AutoPicksTheCpusSetAndGivesTheSameBits PROPERTIES TIMEOUT 600)
+
+# Golden images and whole frames through the dispatched fragment kernels, under every ISA.
+folar_precompute_test(isa_golden)
+target_link_libraries(isa_golden_test PRIVATE folar_raster)
+target_compile_definitions(isa_golden_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# pipeline_test's golden images with FOLAR_ISA set to each ISA (they pass unchanged; once the
+# rasterizer calls raster/shade.h they test every set's frames).
+foreach(isa scalar sse4 avx2 avx512)
+  add_test(NAME Golden.PipelineUnderFolarIsa.${isa} COMMAND pipeline_test --gtest_filter=Golden.*)
+  set_tests_properties(Golden.PipelineUnderFolarIsa.${isa} PROPERTIES ENVIRONMENT FOLAR_ISA=${isa})
+endforeach()
