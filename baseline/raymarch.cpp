@@ -6,6 +6,7 @@
 
 #include "coloring.h"
 #include "density.h"
+#include "kernels.h"
 #include "parallel.h"
 #include "pipeline.h"
 
@@ -56,23 +57,38 @@ MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye
       settings.skipEmptySpace ? occupiedSamples(scene, eye, dir, step, lastSample)
                               : std::vector<SampleRange>{{0, lastSample}};
   const float sigma = static_cast<float>(scene.sigma), stepF = static_cast<float>(step);
+  // The particles as the kernels read them: centres and R = size / 2.
+  thread_local std::vector<float> cx, cy, cz, radius;
+  cx.clear(), cy.clear(), cz.clear(), radius.clear();
+  for (const Particle& p : scene.particles)
+    cx.push_back(p.center.x), cy.push_back(p.center.y), cz.push_back(p.center.z), radius.push_back(0.5f * p.size);
+  const ParticleList particles{static_cast<int>(cx.size()), cx.data(), cy.data(), cz.data(), radius.data()};
+  const CoreKernels& kernels = coreKernels();
+  // Samples go through the kernels a chunk at a time (the density sum, the sample's laser-space z
+  // and L_sigma, then exp(-tau)); tau and L are accumulated in sample order afterwards, so the
+  // bits are those of the sample-by-sample march.
+  constexpr int kChunk = 128;
+  float x[kChunk], y[kChunk], z[kChunk], sigmaI[kChunk], laserZ[kChunk], radiance[kChunk], negTau[kChunk],
+      transmittance[kChunk];
   float tau = 0.0f, L = 0.0f, sigmaPrev = 0.0f;
   int64_t evaluated = 0;
   for (const SampleRange& r : ranges) {
     // Every skipped sample has density 0: it adds (0 + 0)/2 * step = +0 to tau and nothing to L.
-    for (int64_t i = r.first; i <= r.last; ++i) {
-      const double t = static_cast<double>(i) * step;
-      const Vec3f x{float(eye.x + dir.x * t), float(eye.y + dir.y * t), float(eye.z + dir.z * t)};
-      float sigmaI = 0.0f;
-      for (const Particle& p : scene.particles)
-        sigmaI += sigma * density(scene.fog, (x - p.center) / (0.5f * p.size));
-      tau += 0.5f * (sigmaPrev + sigmaI) * stepF;
-      const Vec3f inLaser = scene.laser.pointToLaser(x);
-      if (sigmaI > 0.0f && inLaser.z >= 0.0f) {
-        const float distance = std::sqrt(inLaser.x * inLaser.x + inLaser.y * inLaser.y);
-        L += sigmaI * lsm.radiance(distance) * expLane(-tau) * stepF;
+    for (int64_t first = r.first; first <= r.last; first += kChunk) {
+      const int n = static_cast<int>(std::min<int64_t>(kChunk, r.last - first + 1));
+      for (int k = 0; k < n; ++k) {
+        const double t = static_cast<double>(first + k) * step;
+        x[k] = float(eye.x + dir.x * t), y[k] = float(eye.y + dir.y * t), z[k] = float(eye.z + dir.z * t);
       }
-      sigmaPrev = sigmaI;
+      kernels.marchSamples(scene.fog, sigma, particles, scene.laser, lsm, n, x, y, z, sigmaI, laserZ, radiance);
+      for (int k = 0; k < n; ++k) {
+        tau += 0.5f * (sigmaPrev + sigmaI[k]) * stepF;
+        negTau[k] = -tau;
+        sigmaPrev = sigmaI[k];
+      }
+      kernels.unary(UnaryOp::Exp, n, negTau, transmittance);
+      for (int k = 0; k < n; ++k)
+        if (sigmaI[k] > 0.0f && laserZ[k] >= 0.0f) L += sigmaI[k] * radiance[k] * transmittance[k] * stepF;
     }
     evaluated += r.last - r.first + 1;
   }

@@ -1,8 +1,10 @@
 #include "density_image.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
-#include "lanes.h"
+#include "kernels.h"
 #include "parallel.h"
 
 namespace folar {
@@ -25,32 +27,24 @@ const char* slicePlaneName(SlicePlane plane) {
 
 ImageF densitySlice(const FogParams& fog, SlicePlane plane, int resolution, int threads) {
   if (resolution < 1) throw std::invalid_argument("slice resolution must be at least 1");
-  constexpr int W = 8;
-  using FL = FloatLanes<W>;
   const int n = resolution;
   ImageF image(n, n, {"R", "G", "B", "A"});
+  const CoreKernels& kernels = coreKernels();
   parallelFor(n, 1, threads, [&](int64_t rowBegin, int64_t rowEnd) {
+    std::vector<float> a(n), bl(n), zero(n, 0.0f), tex(n), dist(n);
     for (int64_t r = rowBegin; r < rowEnd; ++r) {
       const float b = (0.5f - (static_cast<float>(r) + 0.5f) / static_cast<float>(n)) * 2.5f;
-      for (int c0 = 0; c0 < n; c0 += W) {
-        // Lanes past the row's end evaluate a repeated last column and are not stored.
-        FL a;
-        for (int i = 0; i < W; ++i) {
-          const int c = c0 + i < n ? c0 + i : n - 1;
-          a.set(i, ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f);
-        }
-        const FL zero(0.0f), bl(b);
-        const Vec3T<FL> v = plane == SlicePlane::XY   ? Vec3T<FL>{a, bl, zero}
-                            : plane == SlicePlane::XZ ? Vec3T<FL>{a, zero, bl}
-                                                      : Vec3T<FL>{zero, a, bl};
-        const FL tex = texture(fog, v), dist = distrib(fog, v);
-        const FL dens = tex * dist;
-        for (int i = 0; i < W && c0 + i < n; ++i) {
-          image.at(0, c0 + i, static_cast<int>(r)) = dens[i];
-          image.at(1, c0 + i, static_cast<int>(r)) = tex[i];
-          image.at(2, c0 + i, static_cast<int>(r)) = dist[i];
-          image.at(3, c0 + i, static_cast<int>(r)) = 1.0f;
-        }
+      for (int c = 0; c < n; ++c) a[c] = ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f;
+      std::fill(bl.begin(), bl.end(), b);
+      const float* x = plane == SlicePlane::YZ ? zero.data() : a.data();
+      const float* y = plane == SlicePlane::XY ? bl.data() : plane == SlicePlane::XZ ? zero.data() : a.data();
+      const float* z = plane == SlicePlane::XY ? zero.data() : bl.data();
+      kernels.textureDistrib(fog, n, x, y, z, tex.data(), dist.data());  // the dispatched lanes
+      for (int c = 0; c < n; ++c) {
+        image.at(0, c, static_cast<int>(r)) = tex[c] * dist[c];
+        image.at(1, c, static_cast<int>(r)) = tex[c];
+        image.at(2, c, static_cast<int>(r)) = dist[c];
+        image.at(3, c, static_cast<int>(r)) = 1.0f;
       }
     }
   });

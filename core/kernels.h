@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "density.h"
+#include "frames.h"
 #include "isa.h"
 #include "lut_sampling.h"
 #include "vec3.h"
@@ -46,6 +47,11 @@ struct CoreKernels {
   // sum over particles in list order of sigma * Density((p - C) / R), starting from +0
   void (*densitySum)(const FogParams& fog, float sigma, const ParticleList& particles, int count, const float* x,
                      const float* y, const float* z, float* out);
+  // The ray-march's samples (baseline/raymarch.cpp): sigma[i] as densitySum, and at the sample's
+  // laser-space position q: laserZ[i] = q.z and radiance[i] = lsm.radiance(sqrt(q.x^2 + q.y^2)).
+  void (*marchSamples)(const FogParams& fog, float sigma, const ParticleList& particles, const LaserFrame& laser,
+                       const LsmSampler& lsm, int count, const float* x, const float* y, const float* z,
+                       float* sigmaOut, float* laserZ, float* radiance);
   // traceFacet(d) and the four slot weights facetWeights(-d, facetSlots(facet)); weights[4 i + s]
   void (*facets)(int count, const float* dx, const float* dy, const float* dz, int32_t* facet, float* weights);
   void (*raymapSample)(const RaymapSampler& sampler, int count, const int32_t* group, const float* a, const float* b,

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "icosahedron.h"
-#include "lanes.h"
+#include "kernels.h"
 #include "parallel.h"
 
 namespace folar {
@@ -19,19 +19,12 @@ RaymapTexel integrateChord(const FogParams& fog, const Vec3f& v, const Vec3f& n,
   if (!(rr < 1.0f)) return {0.0f, 0.0f};
   const float h = std::sqrt(1.0f - rr);
   const int steps = std::max(1, static_cast<int>(std::ceil(2.0f * h / step)));
-  constexpr int W = 8;
-  using FL = FloatLanes<W>;
-  float f[512];  // steps <= ceil(2 / step); buildRaymap checks step >= 0.004
-  for (int m0 = 0; m0 < steps; m0 += W) {
-    FL t;
-    for (int i = 0; i < W; ++i) {
-      const int m = m0 + i < steps ? m0 + i : steps - 1;
-      t.set(i, static_cast<float>(2 * m + 1 - steps) / static_cast<float>(steps) * h);
-    }
-    const Vec3T<FL> p{FL(v.x) + FL(n.x) * t, FL(v.y) + FL(n.y) * t, FL(v.z) + FL(n.z) * t};
-    const FL d = density(fog, p);
-    for (int i = 0; i < W && m0 + i < steps; ++i) f[m0 + i] = d[i];
+  float x[512], y[512], z[512], f[512];  // steps <= ceil(2 / step); buildRaymap checks step >= 0.004
+  for (int m = 0; m < steps; ++m) {
+    const float t = static_cast<float>(2 * m + 1 - steps) / static_cast<float>(steps) * h;
+    x[m] = v.x + n.x * t, y[m] = v.y + n.y * t, z[m] = v.z + n.z * t;
   }
+  coreKernels().density(fog, steps, x, y, z, f);  // the dispatched lanes: the bits of density<float>
   double sum = 0.0;
   for (int m = 0; m < steps / 2; ++m) sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
   if (steps % 2) sum += f[steps / 2];

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "density.h"
+#include "elementary.h"
+#include "isa.h"
 #include "test_tables.h"
 #include "test_util.h"
 
@@ -126,6 +129,53 @@ TEST(Raymarch, BackgroundEndsTheMarch) {
   const MarchResult open = marchRay(s, lsm, eye, dir, 5.0, {});
   const MarchResult cut = marchRay(s, lsm, eye, dir, 3.0, {});  // a wall through the centre
   EXPECT_NEAR(cut.tau, 0.5 * open.tau, 1e-3);
+}
+
+// The march evaluates its samples through the dispatched lanes in chunks and accumulates tau
+// and L in sample order afterwards: under every ISA the bits are those of the sample-by-sample
+// scalar march written out here (the march as it was before the kernels).
+MarchResult sampleBySample(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye, const Vec3d& dir,
+                           double maxDistance, double step) {
+  const int64_t lastSample = static_cast<int64_t>(std::floor(maxDistance / step));
+  const float sigma = static_cast<float>(scene.sigma), stepF = static_cast<float>(step);
+  float tau = 0.0f, L = 0.0f, sigmaPrev = 0.0f;
+  for (int64_t i = 0; i <= lastSample; ++i) {
+    const double t = static_cast<double>(i) * step;
+    const Vec3f x{float(eye.x + dir.x * t), float(eye.y + dir.y * t), float(eye.z + dir.z * t)};
+    float sigmaI = 0.0f;
+    for (const Particle& p : scene.particles) sigmaI += sigma * density(scene.fog, (x - p.center) / (0.5f * p.size));
+    tau += 0.5f * (sigmaPrev + sigmaI) * stepF;
+    const Vec3f inLaser = scene.laser.pointToLaser(x);
+    if (sigmaI > 0.0f && inLaser.z >= 0.0f)
+      L += sigmaI * lsm.radiance(std::sqrt(inLaser.x * inLaser.x + inLaser.y * inLaser.y)) * expLane(-tau) * stepF;
+    sigmaPrev = sigmaI;
+  }
+  return {tau, L, lastSample + 1};
+}
+
+TEST(Raymarch, LanesInEveryIsaGiveTheSampleBySampleBits) {
+  Scene s = homogeneousScene(1.0);
+  s.fog.alpha = 1.0f;
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  const LsmSampler lsm(lsmTable(), 1.0);
+  for (Isa isa : supportedIsas()) {
+    setIsa(isa);
+    test::Random rng(4);
+    for (int i = 0; i < 60; ++i) {
+      const Vec3f e = rng.direction() * rng.uniform(1.5f, 3.0f), target = rng.vec3(-0.6f, 0.6f);
+      const Vec3d eye{e.x, e.y, e.z};
+      const Vec3d dir = normalize(Vec3d{target.x, target.y, target.z} - eye);
+      const MarchResult want = sampleBySample(s, lsm, eye, dir, 5.0, 0.01);
+      for (bool skip : {true, false}) {
+        RaymarchSettings settings;
+        settings.skipEmptySpace = skip;
+        const MarchResult got = marchRay(s, lsm, eye, dir, 5.0, settings);
+        ASSERT_EQ(test::bitsOf(got.tau), test::bitsOf(want.tau)) << isaName(isa) << " ray " << i;
+        ASSERT_EQ(test::bitsOf(got.L), test::bitsOf(want.L)) << isaName(isa) << " ray " << i;
+      }
+    }
+  }
+  setIsa(Isa::Auto);
 }
 
 }  // namespace

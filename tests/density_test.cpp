@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "density_image.h"
+#include "isa.h"
 #include "test_util.h"
 
 namespace folar {
@@ -95,7 +96,9 @@ TEST(DensitySlice, PixelsAreTheDensityAtTheirPosition) {
   FogParams fog;
   fog.v0 = {0.5f, 0.0f, 0.0f};
   const int n = 37;  // not a multiple of the lane width
+  for (Isa isa : supportedIsas())  // the slice goes through the dispatched lanes
   for (SlicePlane plane : {SlicePlane::XY, SlicePlane::XZ, SlicePlane::YZ}) {
+    setIsa(isa);
     const ImageF img = densitySlice(fog, plane, n, 1);
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < n; ++c) {
@@ -106,6 +109,7 @@ TEST(DensitySlice, PixelsAreTheDensityAtTheirPosition) {
         ASSERT_EQ(test::bitsOf(img.at(2, c, r)), test::bitsOf(distrib(fog, v)));
         ASSERT_EQ(img.at(3, c, r), 1.0f);
       }
+    setIsa(Isa::Auto);
   }
 }
 

@@ -7,8 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
+#include "density.h"
 #include "icosahedron.h"
+#include "isa.h"
 #include "test_util.h"
 
 namespace folar {
@@ -103,6 +106,36 @@ TEST(Raymap, NoisyTexelsMatchAFineDoubleQuadratureWithinTheStepError) {
   }
   std::printf("[ raymap   ] %d noisy texels within tolerance; worst error/tolerance %.3f\n", checked, worstRatio);
   EXPECT_GT(checked, 100);
+}
+
+// integrateChord evaluates its samples through the dispatched lanes: under every ISA, the bits of
+// the same midpoint sum over density<float> sample by sample.
+TEST(Raymap, ChordIntegralsThroughEveryIsaGiveTheScalarBits) {
+  FogParams fog;
+  fog.alpha = 1.3f, fog.s0 = 1.7f, fog.v0 = {0.3f, -1.2f, 4.0f};
+  test::Random rng(12);
+  for (Isa isa : supportedIsas()) {
+    setIsa(isa);
+    for (int i = 0; i < 300; ++i) {
+      const Vec3f n = rng.direction(), v = rng.vec3(-0.7f, 0.7f);
+      const float step = i % 3 ? 0.01f : 0.004f;
+      const RaymapTexel got = integrateChord(fog, v, n, step);
+      const float rr = dot(v, v);
+      if (!(rr < 1.0f)) continue;
+      const float h = std::sqrt(1.0f - rr);
+      const int steps = std::max(1, static_cast<int>(std::ceil(2.0f * h / step)));
+      std::vector<float> f(steps);
+      for (int m = 0; m < steps; ++m) {
+        const float t = static_cast<float>(2 * m + 1 - steps) / static_cast<float>(steps) * h;
+        f[m] = density(fog, Vec3f{v.x + n.x * t, v.y + n.y * t, v.z + n.z * t});
+      }
+      double sum = 0.0;
+      for (int m = 0; m < steps / 2; ++m) sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
+      if (steps % 2) sum += f[steps / 2];
+      ASSERT_EQ(test::bitsOf(got.tau), test::bitsOf(static_cast<float>(sum * (2.0 * h / steps)))) << isaName(isa);
+    }
+  }
+  setIsa(Isa::Auto);
 }
 
 TEST(Raymap, AntipodalTexturesAreExactMirrorImages) {

@@ -134,6 +134,24 @@ void densitySumKernel(const FogParams& fog, float sigma, const ParticleList& par
 }
 
 template <class F>
+void marchSamplesKernel(const FogParams& fog, float sigma, const ParticleList& particles, const LaserFrame& laser,
+                        const LsmSampler& lsm, int n, const float* x, const float* y, const float* z, float* sigmaOut,
+                        float* laserZ, float* radiance) {
+  forEachBatch<F>(n, [&](int i) {
+    const Vec3T<F> p = loadBatch3<F>(x, y, z, i, n);
+    F sum(0.0f);
+    for (int j = 0; j < particles.count; ++j) {
+      const Vec3T<F> c{F(particles.cx[j]), F(particles.cy[j]), F(particles.cz[j])};
+      sum = sum + F(sigma) * density(fog, (p - c) / F(particles.radius[j]));
+    }
+    const Vec3T<F> q = laser.pointToLaser(p);
+    storeBatch(sum, sigmaOut, i, n);
+    storeBatch(q.z, laserZ, i, n);
+    storeBatch(lsm.radiance(sqrtLane(q.x * q.x + q.y * q.y)), radiance, i, n);
+  });
+}
+
+template <class F>
 void facetsKernel(int n, const float* dx, const float* dy, const float* dz, int32_t* facet, float* weights) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> d = loadBatch3<F>(dx, dy, dz, i, n);
@@ -180,6 +198,7 @@ template <class F> constexpr CoreKernels makeCoreKernels(Isa isa) {
           &densityKernel<F>,
           &textureDistribKernel<F>,
           &densitySumKernel<F>,
+          &marchSamplesKernel<F>,
           &facetsKernel<F>,
           &raymapSampleKernel<F>,
           &lsmRadianceKernel<F>,
