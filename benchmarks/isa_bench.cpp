@@ -11,11 +11,13 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "isa.h"
 #include "kernels.h"
 #include "parallel.h"
+#include "pipeline.h"
 #include "shade.h"
 #include "tables.h"
 
@@ -47,7 +49,7 @@ struct World {
   FolarScene scene;
   ParticleScene particles;
   Vec3f eye{0.0f, 1.472f, 0.910f};
-  Points fragments, noise, ball, directions;
+  Points fragments, tile, noise, ball, directions;
   std::vector<float> bg, ax, mu, tau, L;
   std::vector<int32_t> group;
   static TableSet load() {
@@ -73,6 +75,23 @@ struct World {
     for (int i = 0; i < kCount; ++i) {
       const float x = u(rng), y = u(rng) * 0.5f, z = u(rng);
       fragments.x.push_back(x), fragments.y.push_back(y), fragments.z.push_back(z);
+    }
+    // A 64 x 64 tile at the centre of a 512^2 Group-1 frame of the same particle: the fragments
+    // a rasterizer shades together, with coherent table reads.
+    {
+      Scene sc;
+      sc.width = sc.height = 512;
+      sc.camera = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
+      const Projection proj = makeProjection(sc);
+      for (const SetupTriangle& t : billboardTriangles(Particle{{0, 0, 0}, 2.0f}, proj, sc.nearPlane))
+        for (int py = 224; py < 288; ++py)
+          for (int px = 224; px < 288; ++px) {
+            const Coverage c = coverage(t, px, py);
+            if (!c.covered) continue;
+            const Vec3d p = interpolateWorld(t, c);
+            tile.x.push_back(float(p.x)), tile.y.push_back(float(p.y)), tile.z.push_back(float(p.z));
+          }
+      if (tile.x.size() != size_t(kCount)) throw std::runtime_error("tile is not 64 x 64 fragments");
     }
     noise = makePoints(-50, 50, false);
     ball = makePoints(-0.57f, 0.57f, false);
@@ -130,6 +149,14 @@ void registerIsa(Isa isa) {
     k.fbm(kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
     benchmark::ClobberMemory();
   });
+  for (NoiseForm form : {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
+    static const char* names[] = {"Table", "Arithmetic", "Gradient49", "TableGradient49"};
+    reg(std::string("FbmForm") + names[static_cast<int>(form)], [&k, form] {
+      const World& w = world();
+      k.fbmAs(form, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+      benchmark::ClobberMemory();
+    });
+  }
   reg("Density", [&k] {
     const World& w = world();
     k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
@@ -168,6 +195,18 @@ void registerIsa(Isa isa) {
     const World& w = world();
     sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
              w.fragments.z.data(), w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FolarFragmentTile", [&sk] {
+    const World& w = world();
+    sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
+             w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FacetSampleTile", [&sk] {
+    const World& w = world();
+    sk.facetSample(w.raymap, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(),
+                   w.tile.z.data(), scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
   reg("ParticleFragment", [&sk] {

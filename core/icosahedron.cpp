@@ -32,6 +32,23 @@ const std::array<float, 3 * kGroupCount>& vertexComponents() {
   return xyz;
 }
 
+const IcosahedronLookup& icosahedronLookup() {
+  static const IcosahedronLookup t = [] {
+    IcosahedronLookup l{};
+    for (int o = 0; o < 8; ++o)
+      for (int c = 0; c < 4; ++c) l.facet[4 * o + c] = kFacetTable[o][c];
+    for (int s = 0; s < kSlotCount; ++s)
+      for (int f = 0; f < kFacetCount; ++f) l.slot[s][f] = kVertexTable[f][s];
+    for (int k = 0; k < kGroupCount; ++k) {
+      l.vertex[0][k] = icosahedronVertices()[k].x;
+      l.vertex[1][k] = icosahedronVertices()[k].y;
+      l.vertex[2][k] = icosahedronVertices()[k].z;
+    }
+    return l;
+  }();
+  return t;
+}
+
 const std::array<GroupFrame, kGroupCount>& groupFrames() {
   static const std::array<GroupFrame, kGroupCount> frames = [] {
     std::array<GroupFrame, kGroupCount> f;

@@ -31,6 +31,16 @@ const std::array<GroupFrame, kGroupCount>& groupFrames();
 // The same vertices as a flat x, y, z array, for per-lane table lookups.
 const std::array<float, 3 * kGroupCount>& vertexComponents();
 
+// The facet, vertex-slot and vertex tables laid out for lookup32 (lanes.h): facet[4 octant +
+// column] = kFacetTable, slot[s][facet] = kVertexTable[facet][s], vertex[c][k] = component c of
+// vertex k; padded to 32 entries.
+struct IcosahedronLookup {
+  alignas(64) int32_t facet[32];
+  alignas(64) int32_t slot[kSlotCount][32];
+  alignas(64) float vertex[3][32];
+};
+const IcosahedronLookup& icosahedronLookup();
+
 // Facet table (table 2): row = octant of d (bit 0: d.x < 0, bit 1: d.y < 0, bit 2: d.z < 0),
 // column = condition (0: N, 1: X-, 2: Y-, 3: Z-).
 extern const int32_t kFacetTable[8][4];
@@ -53,14 +63,13 @@ template <class F> IntOf<F> traceFacet(const Vec3T<F>& d) {
   I column = select(zMinus, I(3), I(0));
   column = select(yMinus, I(2), column);
   column = select(xMinus, I(1), column);
-  return gatherTable(&kFacetTable[0][0], octant * I(4) + column);
+  return lookup32(icosahedronLookup().facet, octant * I(4) + column);
 }
 
 // The vertex table row of a facet, slot by slot.
 template <class F> std::array<IntOf<F>, kSlotCount> facetSlots(IntOf<F> facet) {
   std::array<IntOf<F>, kSlotCount> slots;
-  for (int s = 0; s < kSlotCount; ++s)
-    slots[s] = gatherTable(&kVertexTable[0][s], facet * IntOf<F>(kSlotCount));
+  for (int s = 0; s < kSlotCount; ++s) slots[s] = lookup32(icosahedronLookup().slot[s], facet);
   return slots;
 }
 
@@ -68,12 +77,11 @@ template <class F> std::array<IntOf<F>, kSlotCount> facetSlots(IntOf<F> facet) {
 template <class F>
 std::array<F, kSlotCount> facetWeights(const Vec3T<F>& w, const std::array<IntOf<F>, kSlotCount>& slots) {
   using I = IntOf<F>;
-  const float* xyz = vertexComponents().data();
+  const IcosahedronLookup& t = icosahedronLookup();
   std::array<F, kSlotCount> weights;
   for (int s = 0; s < kSlotCount; ++s) {
     const I safe = maxInt(slots[s], I(0));
-    const I base = safe * I(3);
-    const Vec3T<F> n{gatherTable(xyz, base), gatherTable(xyz + 1, base), gatherTable(xyz + 2, base)};
+    const Vec3T<F> n{lookup32(t.vertex[0], safe), lookup32(t.vertex[1], safe), lookup32(t.vertex[2], safe)};
     const F wi = maxLane(F(1) - length(w - n) / F(kWeightRadius), F(0));
     weights[s] = select(slots[s] == I(kNullVertex), F(0), wi);
   }

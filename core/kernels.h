@@ -40,6 +40,9 @@ struct CoreKernels {
   // snoise(p), fbm(p)
   void (*snoise)(int count, const float* x, const float* y, const float* z, float* out);
   void (*fbm)(int count, const float* x, const float* y, const float* z, float* out);
+  // the same in a given form of the noise (core/noise.h; the kernels above use the set's own)
+  void (*snoiseAs)(NoiseForm form, int count, const float* x, const float* y, const float* z, float* out);
+  void (*fbmAs)(NoiseForm form, int count, const float* x, const float* y, const float* z, float* out);
   // Density(v), and Texture(v) and Distrib(v) separately (v in units of R)
   void (*density)(const FogParams& fog, int count, const float* x, const float* y, const float* z, float* out);
   void (*textureDistrib)(const FogParams& fog, int count, const float* x, const float* y, const float* z,

@@ -262,6 +262,12 @@ template <int W> inline FloatLanes<W> gatherTable(const float* t, IntLanes<W> i)
   return r;
 }
 
+// lookup32(table, index): table[index] for a table of at most 32 entries stored padded to 32 and
+// 64-byte aligned. A gather unless the lane type has a faster exact form (AVX-512 permutes
+// within two registers, core/simd/hwy_lanes.h).
+template <class I> inline auto lookup32(const float* t, I i) { return gatherTable(t, i); }
+template <class I> inline auto lookup32(const int32_t* t, I i) { return gatherTable(t, i); }
+
 // Generic lane functions, written once for every F
 template <class F> inline F absLane(F x) {
   using I = IntOf<F>;

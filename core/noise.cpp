@@ -13,6 +13,12 @@ const NoiseTables& noiseTables() {
       t.gradient[1][x - kPermuteMin] = g.y;
       t.gradient[2][x - kPermuteMin] = g.z;
     }
+    for (int j = 0; j < 64; ++j) {
+      const Vec3f g = j < 49 ? hashGradient(static_cast<float>(j)) : Vec3f{0, 0, 0};
+      t.gradient49[0][j] = g.x;
+      t.gradient49[1][j] = g.y;
+      t.gradient49[2][j] = g.z;
+    }
     return t;
   }();
   return tables;

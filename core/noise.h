@@ -9,6 +9,8 @@
 // exact-arithmetic branch and keijiro's float result, and makes the double evaluation agree.
 #pragma once
 
+#include <array>
+
 #include "cg.h"
 #include "vec3.h"
 
@@ -75,8 +77,9 @@ template <class F> SimplexCell<F> simplexCell(const Vec3T<F>& v) {
 template <class F> struct GradientIndex {
   F gx, gy;
 };
+template <class F> inline F gradientIndexJ(F hash) { return hash - F(49) * floorLane(hash / F(49)); }
 template <class F> inline GradientIndex<F> gradientIndex(F hash) {
-  const F j = hash - F(49) * floorLane(hash / F(49));
+  const F j = gradientIndexJ(hash);
   const F gx = floorLane(j / F(7));
   return {gx, floorLane(j - F(7) * gx)};
 }
@@ -123,13 +126,15 @@ template <class F> F mixCorners(const Vec3T<F> (&x)[4], const Vec3T<F> (&grad)[4
 
 // Tables of the source's integer-valued steps, each entry computed by the float code above for
 // its integer argument, so that a lookup returns the same bits as the arithmetic:
-// permute(x) for integer x in [kPermuteMin, kPermuteMax], and hashGradient(p) for the hashes
-// p in the same range. Arguments in the noise stay in that range for |v| < 2^22 or so; outside
-// it snoise takes the arithmetic path.
+// permute(x) for integer x in [kPermuteMin, kPermuteMax], hashGradient(p) for the hashes p in
+// the same range, and hashGradient(j) for j = 0..48 (the gradient depends on the hash only
+// through j = hash - 49 floor(hash / 49)), padded to 64 entries. Arguments in the noise stay in
+// that range for |v| < 2^22 or so; outside it snoise takes the arithmetic path.
 inline constexpr int kPermuteMin = -2, kPermuteMax = 580;
 struct NoiseTables {
   float permute[kPermuteMax - kPermuteMin + 1];
   float gradient[3][kPermuteMax - kPermuteMin + 1];
+  alignas(64) float gradient49[3][64];
 };
 const NoiseTables& noiseTables();
 
@@ -139,13 +144,61 @@ template <class F> F snoiseArithmetic(const Vec3T<F>& v) {
   for (int c = 0; c < 4; ++c) grad[c] = hashGradient(cell.hash[c]);
   return mixCorners(cell.x, grad);
 }
+
+// Division-free forms of the in-range steps, exact where the table path applies. For an integer
+// x in [0, 2^24), floor(x / 289) with a correctly rounded division is the true quotient (the
+// fraction of x / 289 is 0 or at least 1/289, far above half an ulp), so mod289(x) is x mod 289;
+// x * float(1/289) errs by less than 0.005 in the quotient for x < 1.2e7, so its floor is off by
+// at most one, which one correction each way undoes. Likewise hash mod 49 for an integer hash
+// in [0, 289) (quotient error below 1e-5, fractions 0 or at least 1/49; only an exact multiple
+// can fall one short).
+template <class F> inline F permuteInRange(F x) {  // x an integer in [0, 580]
+  const F y = (x * F(34) + F(1)) * x;
+  F r = y - floorLane(y * F(1.0f / 289.0f)) * F(289);
+  r = select(r < F(0), r + F(289), r);
+  return select(r >= F(289), r - F(289), r);
+}
+template <class F> inline F hashMod49(F hash) {  // hash an integer in [0, 289)
+  const F r = hash - F(49) * floorLane(hash * F(1.0f / 49.0f));
+  return select(r >= F(49), r - F(49), r);
+}
+
+// table[j] for j in [0, 64): a gather, unless the lane type has a faster exact lookup (AVX-512
+// holds the table in registers, core/simd/hwy_lanes.h).
+template <class I> inline auto gatherGradient49(const float* table, I j) { return gatherTable(table, j); }
+
+// The four corners' hashes, with perm = the permutation (a lookup or the arithmetic). The first
+// step's argument c.i.z + o.z takes two values only (o.z is 0 or 1), so perm runs on both and
+// each corner selects its own (the same bits as perm of its argument).
+template <class F, class Perm> std::array<F, 4> cornerHashes(const SimplexCorners<F>& c, Perm perm) {
+  const F pz0 = perm(c.i.z), pz1 = perm(c.i.z + F(1));
+  std::array<F, 4> hash;
+  for (int k = 0; k < 4; ++k) {
+    const F pz = k == 0 ? pz0 : k == 3 ? pz1 : select(c.o[k].z > F(0), pz1, pz0);
+    hash[k] = perm(perm(pz + c.i.y + c.o[k].y) + c.i.x + c.o[k].x);
+  }
+  return hash;
+}
 }  // namespace detail
 
-// 3D simplex noise, about [-1, 1]. For float lanes the integer-valued steps (permutation and
-// gradient) are table lookups of the same float results (docs/noise-ties.md); the arithmetic
-// path is kept for double and for arguments outside the tables.
-template <class F> F snoise(const Vec3T<F>& v) {
-  if constexpr (LaneTraits<F>::kMantissaBits == 23) {
+// How snoise evaluates the integer-valued steps (permutation and gradient) for a lane type.
+// Every form gives the same bits: a looked-up value is the float code's own result for its
+// integer argument (tests/isa_test.cpp checks every form under every ISA).
+enum class NoiseForm {
+  Table,       // permutation and gradient by table lookups (gathers)
+  Arithmetic,  // both computed: snoiseArithmetic
+  Gradient49,  // permutation computed, gradient looked up by j = hash mod 49 in 49 entries
+  TableGradient49,  // permutation by table lookups, gradient by j in 49 entries
+};
+// The form snoise uses for F; a lane type chooses its fastest (core/simd/hwy_lanes.h).
+template <class F> inline constexpr NoiseForm kNoiseForm = NoiseForm::Table;
+
+// 3D simplex noise, about [-1, 1], in the given form. The arithmetic path is kept for double and
+// for arguments outside the tables (then for every lane of a vector).
+template <NoiseForm Form, class F> F snoiseAs(const Vec3T<F>& v) {
+  if constexpr (LaneTraits<F>::kMantissaBits != 23 || Form == NoiseForm::Arithmetic) {
+    return detail::snoiseArithmetic(v);
+  } else {
     using I = IntOf<F>;
     const detail::NoiseTables& t = detail::noiseTables();
     const detail::SimplexCorners<F> c = detail::simplexCorners(v);
@@ -154,19 +207,29 @@ template <class F> F snoise(const Vec3T<F>& v) {
     const auto inRange = c.i.x >= lo && c.i.x <= hi && c.i.y >= lo && c.i.y <= hi && c.i.z >= lo && c.i.z <= hi;
     if (anyOf(!inRange)) return detail::snoiseArithmetic(v);
     const I offset(-detail::kPermuteMin);
-    auto perm = [&](F x) { return gatherTable(t.permute, truncToInt(x) + offset); };
+    constexpr bool tablePermutation = Form == NoiseForm::Table || Form == NoiseForm::TableGradient49;
+    const std::array<F, 4> hash =
+        tablePermutation
+            ? detail::cornerHashes(c, [&](F x) { return gatherTable(t.permute, truncToInt(x) + offset); })
+            : detail::cornerHashes(c, [](F x) { return detail::permuteInRange(x); });
     Vec3T<F> grad[4];
     for (int k = 0; k < 4; ++k) {
-      const F hash = perm(perm(perm(c.i.z + c.o[k].z) + c.i.y + c.o[k].y) + c.i.x + c.o[k].x);
-      const I index = truncToInt(hash) + offset;
-      grad[k] = {gatherTable(t.gradient[0], index), gatherTable(t.gradient[1], index),
-                 gatherTable(t.gradient[2], index)};
+      if constexpr (Form == NoiseForm::Table) {
+        const I index = truncToInt(hash[k]) + offset;
+        grad[k] = {gatherTable(t.gradient[0], index), gatherTable(t.gradient[1], index),
+                   gatherTable(t.gradient[2], index)};
+      } else {
+        // In range every hash is an integer in [0, 289), and j = hash mod 49.
+        const I j = truncToInt(detail::hashMod49(hash[k]));
+        grad[k] = {detail::gatherGradient49(t.gradient49[0], j), detail::gatherGradient49(t.gradient49[1], j),
+                   detail::gatherGradient49(t.gradient49[2], j)};
+      }
     }
     return detail::mixCorners(c.x, grad);
-  } else {
-    return detail::snoiseArithmetic(v);
   }
 }
+
+template <class F> F snoise(const Vec3T<F>& v) { return snoiseAs<kNoiseForm<F>>(v); }
 
 // True where some corner with m > 0 has a gradient tie (the points where ports may differ).
 template <class F> MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
@@ -179,15 +242,16 @@ template <class F> MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
 
 // fBm(p) = sum_{i=1..5} 0.5^i snoise(2^i p) (SPEC section 1: amplitude halves, frequency doubles).
 inline constexpr int kFbmOctaves = 5;
-template <class F> F fbm(const Vec3T<F>& p) {
+template <NoiseForm Form, class F> F fbmAs(const Vec3T<F>& p) {
   F sum(0);
   float amplitude = 0.5f, frequency = 2.0f;
   for (int octave = 1; octave <= kFbmOctaves; ++octave) {
-    sum = sum + F(amplitude) * snoise(p * F(frequency));
+    sum = sum + F(amplitude) * snoiseAs<Form>(p * F(frequency));
     amplitude *= 0.5f;
     frequency *= 2.0f;
   }
   return sum;
 }
+template <class F> F fbm(const Vec3T<F>& p) { return fbmAs<kNoiseForm<F>>(p); }
 
 }  // namespace folar

@@ -153,12 +153,17 @@ F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const La
   const F sigma(scene.sigma);
   const auto tiny = ray.s < F(kParallelSine);
   const F s = select(tiny, F(1), ray.s);
-  const F ux = IlsmSampler::coordOfX(x);
-  const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
-  const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
-  const F general = (hi - lo) / s;
-  const F limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
-                  expLane(-sigma * absLane(ray.q));
+  // Each form is evaluated only if some lane selects it (the same bits: select takes one per lane).
+  F general(0), limit(0);
+  if (anyOf(!tiny)) {
+    const F ux = IlsmSampler::coordOfX(x);
+    const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
+    const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
+    general = (hi - lo) / s;
+  }
+  if (anyOf(tiny))
+    limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
+            expLane(-sigma * absLane(ray.q));
   return select(tiny, limit, general);
 }
 

@@ -244,6 +244,18 @@ TEST_P(IsaBits, NoiseAndFbm) {
   s().fbm(n, p.x.data(), p.y.data(), p.z.data(), want.data());
   expectSameBits("fbm", got, want, where);
   for (int i = 0; i < n; i += 97) ASSERT_EQ(test::bitsOf(want[i]), test::bitsOf(fbm(Vec3f{p.x[i], p.y[i], p.z[i]})));
+  // Every form of the noise, in this set and in the scalar path, gives the same bits.
+  Floats wantSnoise(n);
+  s().snoise(n, p.x.data(), p.y.data(), p.z.data(), wantSnoise.data());
+  for (NoiseForm form : {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
+    const std::string name = "form " + std::to_string(static_cast<int>(form));
+    for (const CoreKernels* kk : {&k(), &s()}) {
+      kk->snoiseAs(form, n, p.x.data(), p.y.data(), p.z.data(), got.data());
+      expectSameBits(name + " snoise", got, wantSnoise, where);
+      kk->fbmAs(form, n, p.x.data(), p.y.data(), p.z.data(), got.data());
+      expectSameBits(name + " fbm", got, want, where);
+    }
+  }
 }
 
 TEST_P(IsaBits, DensityTextureDistribAndTheRayMarchSum) {

@@ -104,6 +104,30 @@ template <class F> void fbmKernel(int n, const float* x, const float* y, const f
 }
 
 template <class F>
+void snoiseAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
+  forEachBatch<F>(n, [&](int i) {
+    const Vec3T<F> v = loadBatch3<F>(x, y, z, i, n);
+    const F r = form == NoiseForm::Table        ? snoiseAs<NoiseForm::Table>(v)
+                : form == NoiseForm::Arithmetic ? snoiseAs<NoiseForm::Arithmetic>(v)
+                : form == NoiseForm::Gradient49 ? snoiseAs<NoiseForm::Gradient49>(v)
+                                                : snoiseAs<NoiseForm::TableGradient49>(v);
+    storeBatch(r, out, i, n);
+  });
+}
+
+template <class F>
+void fbmAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
+  forEachBatch<F>(n, [&](int i) {
+    const Vec3T<F> v = loadBatch3<F>(x, y, z, i, n);
+    const F r = form == NoiseForm::Table        ? fbmAs<NoiseForm::Table>(v)
+                : form == NoiseForm::Arithmetic ? fbmAs<NoiseForm::Arithmetic>(v)
+                : form == NoiseForm::Gradient49 ? fbmAs<NoiseForm::Gradient49>(v)
+                                                : fbmAs<NoiseForm::TableGradient49>(v);
+    storeBatch(r, out, i, n);
+  });
+}
+
+template <class F>
 void densityKernel(const FogParams& fog, int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) { storeBatch(density(fog, loadBatch3<F>(x, y, z, i, n)), out, i, n); });
 }
@@ -195,6 +219,8 @@ template <class F> constexpr CoreKernels makeCoreKernels(Isa isa) {
           &binaryKernel<F>,
           &snoiseKernel<F>,
           &fbmKernel<F>,
+          &snoiseAsKernel<F>,
+          &fbmAsKernel<F>,
           &densityKernel<F>,
           &textureDistribKernel<F>,
           &densitySumKernel<F>,

@@ -25,6 +25,7 @@
 #include <type_traits>
 
 #include "lanes.h"
+#include "noise.h"
 
 // The target the build asked for (FOLAR_HWY_TARGET, set per unit by CMake) must be the one
 // Highway chose from the compiler flags; Highway silently falls back to a narrower one otherwise.
@@ -206,3 +207,38 @@ inline SimdFloat gatherTable(const float* t, SimdInt i) { return SimdFloat(hn::G
 #endif
 
 }  // namespace folar::HWY_NAMESPACE
+
+namespace folar::HWY_NAMESPACE {
+
+#if HWY_TARGET == HWY_AVX3
+// Tables of at most 32 entries (padded to 32, 64-byte aligned) in two registers: one vpermt2ps /
+// vpermt2d per lookup. Exact: a table entry.
+inline SimdFloat lookup32(const float* t, SimdInt i) {
+  return SimdFloat(VF{_mm512_permutex2var_ps(_mm512_load_ps(t), i.v.raw, _mm512_load_ps(t + 16))});
+}
+inline SimdInt lookup32(const int32_t* t, SimdInt i) {
+  return SimdInt(VI{_mm512_permutex2var_epi32(_mm512_load_si512(t), i.v.raw, _mm512_load_si512(t + 16))});
+}
+
+// The noise's 49-entry gradient table (padded to 64) held in four registers: two vpermt2ps pick
+// entry j & 31 from entries 0-31 and from 32-63, bit 5 of j chooses. Exact: a table entry.
+inline SimdFloat gatherGradient49(const float* t, SimdInt j) {
+  const __m512i idx = j.v.raw;
+  const __m512 lo = _mm512_permutex2var_ps(_mm512_load_ps(t), idx, _mm512_load_ps(t + 16));
+  const __m512 hi = _mm512_permutex2var_ps(_mm512_load_ps(t + 32), idx, _mm512_load_ps(t + 48));
+  return SimdFloat(VF{_mm512_mask_blend_ps(_mm512_test_epi32_mask(idx, _mm512_set1_epi32(32)), lo, hi)});
+}
+#endif
+
+}  // namespace folar::HWY_NAMESPACE
+
+namespace folar {
+// The noise form of each set (measured, benchmarks/RESULTS.md).
+#if HWY_TARGET == HWY_AVX3
+template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Gradient49;
+#elif HWY_TARGET == HWY_AVX2
+template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
+#else
+template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
+#endif
+}  // namespace folar
