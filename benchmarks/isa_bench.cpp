@@ -209,6 +209,17 @@ void registerIsa(Isa isa) {
                    w.tile.z.data(), scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
+  reg("LaserStagesTile", [&sk] {
+    const World& w = world();
+    sk.laserStages(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
+                   w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("DensityTile", [&k] {
+    const World& w = world();
+    k.density(w.scene.fog, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(), scratch(0).data());
+    benchmark::ClobberMemory();
+  });
   reg("ParticleFragment", [&sk] {
     const World& w = world();
     sk.particle(w.particles, Vec3f{0, 0, 0}, 1.0f, Vec3f{1, 0, 0}, Vec3f{0, 0.526f, -0.851f}, kCount,

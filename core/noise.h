@@ -22,6 +22,11 @@ template <class F> struct SimplexCell {
   F hash[4];      // permute(permute(permute(i.z + o.z) + i.y + o.y) + i.x + o.x)
 };
 
+// gatherGradient49(table, j): table[j] for j in [0, 64), a table of 64 floats, 64-byte aligned;
+// a gather, unless the lane type has a faster exact lookup (AVX-512 holds the table in
+// registers, core/simd/hwy_lanes.h). Called unqualified, so that a lane type's own is found.
+template <class I> inline auto gatherGradient49(const float* table, I j) { return gatherTable(table, j); }
+
 namespace detail {
 template <class F> inline F mod289(F x) { return x - floorLane(x / F(289)) * F(289); }
 template <class F> inline F permute(F x) { return mod289((x * F(34) + F(1)) * x); }
@@ -163,10 +168,6 @@ template <class F> inline F hashMod49(F hash) {  // hash an integer in [0, 289)
   return select(r >= F(49), r - F(49), r);
 }
 
-// table[j] for j in [0, 64): a gather, unless the lane type has a faster exact lookup (AVX-512
-// holds the table in registers, core/simd/hwy_lanes.h).
-template <class I> inline auto gatherGradient49(const float* table, I j) { return gatherTable(table, j); }
-
 // The four corners' hashes, with perm = the permutation (a lookup or the arithmetic). The first
 // step's argument c.i.z + o.z takes two values only (o.z is 0 or 1), so perm runs on both and
 // each corner selects its own (the same bits as perm of its argument).
@@ -221,8 +222,8 @@ template <NoiseForm Form, class F> F snoiseAs(const Vec3T<F>& v) {
       } else {
         // In range every hash is an integer in [0, 289), and j = hash mod 49.
         const I j = truncToInt(detail::hashMod49(hash[k]));
-        grad[k] = {detail::gatherGradient49(t.gradient49[0], j), detail::gatherGradient49(t.gradient49[1], j),
-                   detail::gatherGradient49(t.gradient49[2], j)};
+        grad[k] = {gatherGradient49(t.gradient49[0], j), gatherGradient49(t.gradient49[1], j),
+                   gatherGradient49(t.gradient49[2], j)};
       }
     }
     return detail::mixCorners(c.x, grad);

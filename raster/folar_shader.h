@@ -180,29 +180,64 @@ template <class F> struct FolarRaw {
   F tau, L;
 };
 
+// Everything of a fragment but the density at its lit point: tau, the product Q A tau, the
+// density's argument (N_in - C) / R, and whether the fragment sees the laser at all. L is
+// qat * Density(densityAt) where lit, else 0 (folarFragment).
+template <class F> struct FolarBeforeDensity {
+  F tau, qat;
+  Vec3T<F> densityAt;
+  MaskOf<F> lit;
+};
+
+// Steps 1-4: the ray, the world optical thickness tau = sigma R tau_n and the chord
+// half-length r = R r_n.
+template <class F> struct FolarFacets {
+  RayOffset<F> ray;
+  F tau, r;
+};
 template <class F>
-FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                          const Vec3T<F>& centre, F radius, F backgroundDistance) {
+FolarFacets<F> folarFacets(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                           const Vec3T<F>& centre, F radius) {
   const RayOffset<F> ray = rayOffset(eye, fragment, centre);
   const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);
-  const F tau = F(scene.sigma) * radius * s.tau;
-  const F r = s.r * radius;
+  return {ray, F(scene.sigma) * radius * s.tau, s.r * radius};
+}
+
+// Steps 5-10 after folarFacets.
+template <class F>
+FolarBeforeDensity<F> folarLaser(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                                 const Vec3T<F>& centre, F radius, F backgroundDistance, const RayOffset<F>& ray,
+                                 F tau, F r) {
   // Step 5: the chord midpoint, the fragment (thesis) or C + v (exact).
   const Vec3T<F> m = scene.settings.midpoint == MidpointMode::Exact ? centre + ray.v : fragment;
   const F rCam = length(eye - m);
   const F rBg = backgroundDistance - rCam;  // +inf without a background
   const LaserRay<F> laser = laserRay(scene.laser, m, ray.d);
   const RayRange<F> range = clipToHalfLine(chordRange(r, rCam, rBg), laser);
-  const auto empty = range.tMin > range.tMax;
-  if (!anyOf(!empty)) return {tau, F(0)};  // no lane sees the laser: L is exactly 0 below too
+  const auto lit = !(range.tMin > range.tMax);
+  if (!anyOf(lit)) return {tau, F(0), Vec3T<F>{F(0), F(0), F(0)}, lit};  // L is exactly 0 in every lane
   const F x = laserDistance(laser);
   const F tIn = nearestLitOffset(range, laser);
   const Vec3T<F> nIn = m + ray.d * tIn;
   const F q = integratedRadiance(scene, range, laser, x);
   const F a = laserAttenuation(scene, range, laser);
-  const F dens = density(scene.fog, (nIn - centre) / radius);
-  const F L = q * a * tau * dens;
-  return {tau, select(empty, F(0), L)};
+  return {tau, q * a * tau, (nIn - centre) / radius, lit};
+}
+
+template <class F>
+FolarBeforeDensity<F> folarBeforeDensity(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                                         const Vec3T<F>& centre, F radius, F backgroundDistance) {
+  const FolarFacets<F> f = folarFacets(scene, eye, fragment, centre, radius);
+  return folarLaser(scene, eye, fragment, centre, radius, backgroundDistance, f.ray, f.tau, f.r);
+}
+
+template <class F>
+FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                          const Vec3T<F>& centre, F radius, F backgroundDistance) {
+  const FolarBeforeDensity<F> b = folarBeforeDensity(scene, eye, fragment, centre, radius, backgroundDistance);
+  if (!anyOf(b.lit)) return {b.tau, F(0)};
+  const F L = b.qat * density(scene.fog, b.densityAt);  // Q A tau Density(N_in)
+  return {b.tau, select(b.lit, L, F(0))};
 }
 
 }  // namespace folar

@@ -34,8 +34,9 @@ void shadeParticle(const ParticleScene& scene, const Vec3f& centre, float radius
 void colorRealistic(const RealisticParams& params, int count, const float* tau, const float* L, float* r, float* g,
                     float* b, float* a);
 
-// The same for one given set, plus a stage kernel for benchmarks: steps 1-4 alone (facet
-// tracing, the three ray-mapped samples and their blend: normalised tau_n and r_n).
+// The same for one given set, plus stage kernels for benchmarks: steps 1-4 alone (facet
+// tracing, the three ray-mapped samples and their blend: normalised tau_n and r_n), and the laser
+// stages.
 struct ShadeKernels {
   Isa isa;
   int width;
@@ -47,6 +48,10 @@ struct ShadeKernels {
                     float* b, float* a);
   void (*facetSample)(const RaymapSampler& raymap, const Vec3f& eye, const Vec3f& centre, float radius, int count,
                       const float* x, const float* y, const float* z, float* tauN, float* rN);
+  // Steps 1 and 5-10 without the facet sample and the density: the lit range of a chord of
+  // half-length r = R, Q and the attenuation A (for the stage benchmarks).
+  void (*laserStages)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
+                      const float* x, const float* y, const float* z, const float* bg, float* Q, float* A);
 };
 
 // The kernels of the active set, or of a given one (throws std::runtime_error when the CPU

@@ -13,6 +13,10 @@
 #include "lanes.h"
 #include "vec3.h"
 
+// A batch kernel: everything it calls is inlined into it (the per-fragment templates are large,
+// and out of line GCC passes their vector arguments and results through memory).
+#define FOLAR_KERNEL [[gnu::flatten]]
+
 namespace folar {
 namespace {
 

@@ -29,7 +29,7 @@ constexpr std::array<int32_t, 1024> kTestIntTable = [] {
 
 template <class F> F boolLanes(MaskOf<F> m) { return select(m, F(1.0f), F(0.0f)); }
 
-template <class F> void unaryKernel(UnaryOp op, int n, const float* a, float* out) {
+template <class F> FOLAR_KERNEL void unaryKernel(UnaryOp op, int n, const float* a, float* out) {
   using I = IntOf<F>;
   forEachBatch<F>(n, [&](int i) {
     const F x = loadBatch<F>(a, i, n);
@@ -51,7 +51,7 @@ template <class F> void unaryKernel(UnaryOp op, int n, const float* a, float* ou
   });
 }
 
-template <class F> void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
+template <class F> FOLAR_KERNEL void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
   using I = IntOf<F>;
   forEachBatch<F>(n, [&](int i) {
     const F x = loadBatch<F>(a, i, n), y = loadBatch<F>(b, i, n);
@@ -95,16 +95,16 @@ template <class F> void binaryKernel(BinaryOp op, int n, const float* a, const f
   });
 }
 
-template <class F> void snoiseKernel(int n, const float* x, const float* y, const float* z, float* out) {
+template <class F> FOLAR_KERNEL void snoiseKernel(int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) { storeBatch(snoise(loadBatch3<F>(x, y, z, i, n)), out, i, n); });
 }
 
-template <class F> void fbmKernel(int n, const float* x, const float* y, const float* z, float* out) {
+template <class F> FOLAR_KERNEL void fbmKernel(int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) { storeBatch(fbm(loadBatch3<F>(x, y, z, i, n)), out, i, n); });
 }
 
 template <class F>
-void snoiseAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
+FOLAR_KERNEL void snoiseAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> v = loadBatch3<F>(x, y, z, i, n);
     const F r = form == NoiseForm::Table        ? snoiseAs<NoiseForm::Table>(v)
@@ -116,7 +116,7 @@ void snoiseAsKernel(NoiseForm form, int n, const float* x, const float* y, const
 }
 
 template <class F>
-void fbmAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
+FOLAR_KERNEL void fbmAsKernel(NoiseForm form, int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> v = loadBatch3<F>(x, y, z, i, n);
     const F r = form == NoiseForm::Table        ? fbmAs<NoiseForm::Table>(v)
@@ -128,12 +128,12 @@ void fbmAsKernel(NoiseForm form, int n, const float* x, const float* y, const fl
 }
 
 template <class F>
-void densityKernel(const FogParams& fog, int n, const float* x, const float* y, const float* z, float* out) {
+FOLAR_KERNEL void densityKernel(const FogParams& fog, int n, const float* x, const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) { storeBatch(density(fog, loadBatch3<F>(x, y, z, i, n)), out, i, n); });
 }
 
 template <class F>
-void textureDistribKernel(const FogParams& fog, int n, const float* x, const float* y, const float* z, float* tex,
+FOLAR_KERNEL void textureDistribKernel(const FogParams& fog, int n, const float* x, const float* y, const float* z, float* tex,
                           float* dist) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> v = loadBatch3<F>(x, y, z, i, n);
@@ -144,7 +144,7 @@ void textureDistribKernel(const FogParams& fog, int n, const float* x, const flo
 
 // The ray-march's per-sample sum (baseline/raymarch.cpp): sigma_i = sum_j sigma Density((x - C_j) / R_j).
 template <class F>
-void densitySumKernel(const FogParams& fog, float sigma, const ParticleList& particles, int n, const float* x,
+FOLAR_KERNEL void densitySumKernel(const FogParams& fog, float sigma, const ParticleList& particles, int n, const float* x,
                       const float* y, const float* z, float* out) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> p = loadBatch3<F>(x, y, z, i, n);
@@ -158,7 +158,7 @@ void densitySumKernel(const FogParams& fog, float sigma, const ParticleList& par
 }
 
 template <class F>
-void marchSamplesKernel(const FogParams& fog, float sigma, const ParticleList& particles, const LaserFrame& laser,
+FOLAR_KERNEL void marchSamplesKernel(const FogParams& fog, float sigma, const ParticleList& particles, const LaserFrame& laser,
                         const LsmSampler& lsm, int n, const float* x, const float* y, const float* z, float* sigmaOut,
                         float* laserZ, float* radiance) {
   forEachBatch<F>(n, [&](int i) {
@@ -176,7 +176,7 @@ void marchSamplesKernel(const FogParams& fog, float sigma, const ParticleList& p
 }
 
 template <class F>
-void facetsKernel(int n, const float* dx, const float* dy, const float* dz, int32_t* facet, float* weights) {
+FOLAR_KERNEL void facetsKernel(int n, const float* dx, const float* dy, const float* dz, int32_t* facet, float* weights) {
   forEachBatch<F>(n, [&](int i) {
     const Vec3T<F> d = loadBatch3<F>(dx, dy, dz, i, n);
     const IntOf<F> f = traceFacet(d);
@@ -191,7 +191,7 @@ void facetsKernel(int n, const float* dx, const float* dy, const float* dz, int3
 }
 
 template <class F>
-void raymapSampleKernel(const RaymapSampler& sampler, int n, const int32_t* group, const float* a, const float* b,
+FOLAR_KERNEL void raymapSampleKernel(const RaymapSampler& sampler, int n, const int32_t* group, const float* a, const float* b,
                         float* tau, float* r) {
   forEachBatch<F>(n, [&](int i) {
     const RaymapSampler::Sample<F> s =
@@ -201,30 +201,32 @@ void raymapSampleKernel(const RaymapSampler& sampler, int n, const int32_t* grou
   });
 }
 
-template <class F> void lsmRadianceKernel(const LsmSampler& sampler, int n, const float* x, float* out) {
+template <class F> FOLAR_KERNEL void lsmRadianceKernel(const LsmSampler& sampler, int n, const float* x, float* out) {
   forEachBatch<F>(n, [&](int i) { storeBatch(sampler.radiance(loadBatch<F>(x, i, n)), out, i, n); });
 }
 
 template <class F>
-void ilsmIntegratedKernel(const IlsmSampler& sampler, int n, const float* x, const float* mu, float* out) {
+FOLAR_KERNEL void ilsmIntegratedKernel(const IlsmSampler& sampler, int n, const float* x, const float* mu, float* out) {
   forEachBatch<F>(n, [&](int i) {
     storeBatch(sampler.integrated(loadBatch<F>(x, i, n), loadBatch<F>(mu, i, n)), out, i, n);
   });
 }
 
-template <class F> constexpr CoreKernels makeCoreKernels(Isa isa) {
+// F: the set's vector; G: the lane type of the noise-bound kernels (two vectors side by side on
+// AVX-512, core/simd/pair_lanes.h).
+template <class F, class G = F> constexpr CoreKernels makeCoreKernels(Isa isa) {
   return {isa,
           kBatchWidth<F>,
           &unaryKernel<F>,
           &binaryKernel<F>,
-          &snoiseKernel<F>,
-          &fbmKernel<F>,
-          &snoiseAsKernel<F>,
-          &fbmAsKernel<F>,
-          &densityKernel<F>,
-          &textureDistribKernel<F>,
-          &densitySumKernel<F>,
-          &marchSamplesKernel<F>,
+          &snoiseKernel<G>,
+          &fbmKernel<G>,
+          &snoiseAsKernel<G>,
+          &fbmAsKernel<G>,
+          &densityKernel<G>,
+          &textureDistribKernel<G>,
+          &densitySumKernel<G>,
+          &marchSamplesKernel<G>,
           &facetsKernel<F>,
           &raymapSampleKernel<F>,
           &lsmRadianceKernel<F>,
