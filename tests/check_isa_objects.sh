@@ -3,7 +3,8 @@
 # instructions run where the CPU lacks them, or change bits:
 #   1. every global or weak symbol it defines must carry the ISA's namespace (Highway's target
 #      namespace, e.g. N_AVX3) in its mangled name: a lane-typed template instantiation or the
-#      unit's kernel table. Anything else (a float instantiation, a std:: or glm inline function
+#      unit's kernel table (DW.ref.__gxx_personality_v0, a pointer to the C++ exception
+#      personality routine that any object with unwind tables may hold, is data and allowed). Anything else (a float instantiation, a std:: or glm inline function
 #      that was not inlined) is a COMDAT/weak definition the linker may pick for the whole
 #      program, executing this ISA's instructions on a CPU without it;
 #   2. no fused multiply-add and no approximate reciprocal (square root) instruction: the scalar
@@ -30,7 +31,7 @@ for obj in "$@"; do
   # 1. Global and weak definitions (nm types in upper case, 'u' unique, 'i' ifunc).
   bad=$(nm --defined-only "$obj" | awk -v m="$marker" '
     { type = $(NF-1); name = $NF }
-    type ~ /^[A-Zui]$/ && index(name, m) == 0 { print name }')
+    type ~ /^[A-Zui]$/ && index(name, m) == 0 && name != "DW.ref.__gxx_personality_v0" { print name }')
   if [ -n "$bad" ]; then
     echo "FAIL $obj: global or weak symbols not specific to $isa (the linker may use them anywhere):"
     echo "$bad" | c++filt | sed 's/^/    /'
