@@ -4,7 +4,10 @@
 // point / fragment (kIsRate | kInvert; printed with its SI prefix, 61.7ns).
 //   build/benchmarks/folar_isa_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 // Fragments: 4096 fixed random fragments of a Group-1 view of the unit particle (as
-// raster_bench's stage benchmarks), thesis-default tables from build/lut-cache.
+// raster_bench's stage benchmarks: random table reads, mostly cache misses), and "Tile": the
+// 64 x 64 fragments a rasterizer shades together at the centre of a 512^2 Group-1 frame
+// (coherent reads). Thesis-default tables from build/lut-cache. A table of medians with min and
+// max over the repetitions: benchmarks/isa_table.py (benchmarks/RESULTS.md).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -226,34 +229,39 @@ void registerIsa(Isa isa) {
                 w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
-  // The complete fragment over one density evaluation at the same points, alternating.
-  benchmark::RegisterBenchmark(("BM_FragmentOverDensity" + suffix).c_str(), [&k, &sk](benchmark::State& st) {
-    const World& w = world();
-    double dens = 0, frag = 0;
-    for (auto _ : st) {
-      const auto t0 = std::chrono::steady_clock::now();
-      k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
-      const auto t1 = std::chrono::steady_clock::now();
-      sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
-               w.fragments.z.data(), w.bg.data(), scratch(1).data(), scratch(2).data());
-      const auto t2 = std::chrono::steady_clock::now();
-      benchmark::ClobberMemory();
-      dens += std::chrono::duration<double>(t1 - t0).count();
-      frag += std::chrono::duration<double>(t2 - t1).count();
-    }
-    st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
-    st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
-    st.counters["fragment_over_density"] = frag / dens;
-  });
-  // The complete fragment on 2 threads (each shading its half of 16 x 4096 fragments), wall time.
-  benchmark::RegisterBenchmark(("BM_FolarFragment2Threads" + suffix).c_str(), [&sk](benchmark::State& st) {
+  // The complete fragment over one density evaluation at the same points, alternating in every
+  // iteration (so this VM's drift affects both alike): random fragments, and the tile.
+  for (bool tile : {false, true}) {
+    benchmark::RegisterBenchmark(("BM_FragmentOverDensity" + std::string(tile ? "Tile" : "") + suffix).c_str(),
+                                 [&k, &sk, tile](benchmark::State& st) {
+      const World& w = world();
+      const Points& p = tile ? w.tile : w.fragments;
+      double dens = 0, frag = 0;
+      for (auto _ : st) {
+        const auto t0 = std::chrono::steady_clock::now();
+        k.density(w.scene.fog, kCount, p.x.data(), p.y.data(), p.z.data(), scratch(0).data());
+        const auto t1 = std::chrono::steady_clock::now();
+        sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(), w.bg.data(),
+                 scratch(1).data(), scratch(2).data());
+        const auto t2 = std::chrono::steady_clock::now();
+        benchmark::ClobberMemory();
+        dens += std::chrono::duration<double>(t1 - t0).count();
+        frag += std::chrono::duration<double>(t2 - t1).count();
+      }
+      st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
+      st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
+      st.counters["fragment_over_density"] = frag / dens;
+    });
+  }
+  // The complete fragment on 2 threads (each shading its half of 16 x 4096 tile fragments), wall time.
+  benchmark::RegisterBenchmark(("BM_FolarFragmentTile2Threads" + suffix).c_str(), [&sk](benchmark::State& st) {
     const World& w = world();
     constexpr int kRepeat = 16;
     for (auto _ : st) {
       parallelFor(2 * kRepeat, 1, 2, [&](int64_t b, int64_t e) {
         for (int64_t j = b; j < e; ++j)
-          sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
-                   w.fragments.z.data(), w.bg.data(), scratch(4).data(), scratch(5).data());
+          sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
+                   w.bg.data(), scratch(4).data(), scratch(5).data());
       });
       benchmark::ClobberMemory();
     }
