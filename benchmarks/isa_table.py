@@ -26,7 +26,12 @@ order = ["scalar", "sse4", "avx2", "avx512"]
 isas.sort(key=lambda i: order.index(i) if i in order else len(order))
 print("| stage | " + " | ".join(isas) + " |")
 print("| --- |" + " ---: |" * len(isas))
-for stage, per in rows.items():
+stages = ["Noise", "Fbm", "FbmFormTable", "FbmFormArithmetic", "FbmFormGradient49", "FbmFormTableGradient49",
+          "Density", "DensityTile", "FacetTracing", "RaymapSample", "FacetSample", "FacetSampleTile", "IlsmSample",
+          "LaserStagesTile", "Coloring", "FolarFragment", "FolarFragmentTile", "FolarFragmentTile2Threads",
+          "ParticleFragment", "FragmentOverDensity", "FragmentOverDensityTile"]
+for stage in sorted(rows, key=lambda s: stages.index(s) if s in stages else len(stages)):
+    per = rows[stage]
     cells = []
     for isa in isas:
         v = per.get(isa)

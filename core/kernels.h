@@ -34,7 +34,7 @@ struct ParticleList {
 
 struct CoreKernels {
   Isa isa;
-  int width;
+  int width;  // lanes per kernel vector: isaWidth(isa), or twice that (AVX-512 evaluates two side by side)
   void (*unary)(UnaryOp op, int count, const float* a, float* out);
   void (*binary)(BinaryOp op, int count, const float* a, const float* b, float* out);
   // snoise(p), fbm(p)

@@ -1,12 +1,13 @@
 // The fragment stages as dispatched batch kernels, for the rasterizer: one call shades a batch of
 // fragments of one particle seen from one eye, in vectors of the active instruction set's width
-// (core/isa.h: 1 scalar, 4 SSE4, 8 AVX2, 16 AVX-512). The last partial vector is padded by
+// (core/isa.h: 1 scalar, 4 SSE4, 8 AVX2, 16 AVX-512, which evaluates two registers side by side:
+// ShadeKernels::width = 32). The last partial vector is padded by
 // repeating the last fragment; results are written for the `count` fragments only, each the
 // bits of the scalar template (folarFragment<float>, particleFragment<float>,
 // realisticColor<float>) for that fragment (tests/isa_test.cpp, tests/isa_golden_test.cpp).
 // Pure functions of their arguments: callable from any number of threads at once.
 //
-// Batches of any size work; a multiple of isaWidth(activeIsa()) (16 covers every set) avoids
+// Batches of any size work; a multiple of shadeKernels().width (32 covers every set) avoids
 // padded lanes. Arrays are structure-of-arrays, unaligned is fine, inputs and outputs must not
 // overlap.
 #pragma once
@@ -39,7 +40,7 @@ void colorRealistic(const RealisticParams& params, int count, const float* tau, 
 // stages.
 struct ShadeKernels {
   Isa isa;
-  int width;
+  int width;  // lanes per kernel vector: isaWidth(isa), or twice that (AVX-512: two registers side by side)
   void (*folar)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
                 const float* x, const float* y, const float* z, const float* bg, float* tau, float* L);
   void (*particle)(const ParticleScene& scene, const Vec3f& centre, float radius, const Vec3f& right,

@@ -8,17 +8,16 @@
 
 namespace folar::HWY_NAMESPACE {
 
-// The lane types of this set's kernels: the FOLAR stages in vectors of the set, the density (the
-// noise) and the density-bound particle fragment in PairFloat on AVX-512, two vectors side by
-// side (core/simd/pair_lanes.h; measured in benchmarks/RESULTS.md).
-using KernelLanes = SimdFloat;
+// The lane type of this set's kernels: its vector, or on AVX-512 PairFloat, two vectors side by
+// side (core/simd/pair_lanes.h): the dependent chains of two vectors interleave (measured in
+// benchmarks/RESULTS.md: fBm 35 -> 25 ns, the FOLAR fragment 55 -> 51 ns).
 #if HWY_TARGET == HWY_AVX3
-using NoiseLanes = PairFloat<SimdFloat>;
+using KernelLanes = PairFloat<SimdFloat>;
 #else
-using NoiseLanes = SimdFloat;
+using KernelLanes = SimdFloat;
 #endif
 
 extern const ShadeKernels kShadeKernels;
-constinit const ShadeKernels kShadeKernels = makeShadeKernels<KernelLanes, NoiseLanes>(Isa::FOLAR_ISA_ENUM);
+constinit const ShadeKernels kShadeKernels = makeShadeKernels<KernelLanes>(Isa::FOLAR_ISA_ENUM);
 
 }  // namespace folar::HWY_NAMESPACE

@@ -42,8 +42,9 @@ TEST(Isa, AutoIsTheBestSupportedAndTheKernelsSayWhichTheyAre) {
   for (Isa i : s) {
     EXPECT_EQ(coreKernels(i).isa, i);
     EXPECT_EQ(shadeKernels(i).isa, i);
-    EXPECT_EQ(coreKernels(i).width, isaWidth(i));
-    EXPECT_EQ(shadeKernels(i).width, isaWidth(i));
+    // A kernel vector is one register of the set, or two side by side (AVX-512).
+    EXPECT_EQ(coreKernels(i).width % isaWidth(i), 0);
+    EXPECT_EQ(shadeKernels(i).width % isaWidth(i), 0);
   }
 }
 
