@@ -4,9 +4,10 @@
 // scalar reference; F = FloatLanes<W> evaluates W independent fragments at once; F = double is
 // used by tests to evaluate the same algorithm in higher precision. Templated code may only use
 // the operations declared here (+ - * /, comparisons, select, floor, abs, sqrt, min, max,
-// copySign, bit casts, integer + - & | << >>, table lookups): each is exactly rounded or exact, applied lane
-// by lane with no reassociation, so a FloatLanes<W> result (or an instruction set's, core/simd/)
-// is, lane for lane, the bits of the float result. docs/determinism.md explains the choice; tests/lanes_test.cpp checks it.
+// copySign, bit casts, integer + - & | << >>, table lookups): each is exactly rounded or exact,
+// applied lane by lane with no reassociation, so a FloatLanes<W> result (or an instruction set's,
+// core/simd/) is, lane for lane, the bits of the float result. docs/determinism.md explains the
+// choice; tests/lanes_test.cpp and tests/isa_test.cpp check it.
 #pragma once
 
 #include <bit>

@@ -186,5 +186,19 @@ TEST(Snoise, IsDeterministicAndOddFreeAtTheOrigin) {
   EXPECT_EQ(test::bitsOf(snoise(Vec3f{0, 0, 0})), test::bitsOf(keijiroFloat({0, 0, 0})));
 }
 
+// The division-free in-range steps of the noise's faster forms equal the source's formulas on
+// their whole domains (integer permute arguments in [0, 580], hashes in [0, 289)).
+TEST(Noise, DivisionFreeStepsEqualTheSourceFormulasOnTheirWholeDomain) {
+  for (int x = 0; x <= detail::kPermuteMax; ++x) {
+    const float xf = static_cast<float>(x);
+    ASSERT_EQ(test::bitsOf(detail::permuteInRange(xf)), test::bitsOf(detail::permute(xf))) << x;
+  }
+  for (int h = 0; h < 289; ++h) {
+    const float hf = static_cast<float>(h);
+    ASSERT_EQ(test::bitsOf(detail::hashMod49(hf)), test::bitsOf(gradientIndexJ(hf))) << h;
+    ASSERT_EQ(detail::hashMod49(hf), static_cast<float>(h % 49)) << h;
+  }
+}
+
 }  // namespace
 }  // namespace folar
