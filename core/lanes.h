@@ -4,9 +4,10 @@
 // scalar reference; F = FloatLanes<W> evaluates W independent fragments at once; F = double is
 // used by tests to evaluate the same algorithm in higher precision. Templated code may only use
 // the operations declared here (+ - * /, comparisons, select, floor, abs, sqrt, min, max,
-// copySign, bit casts and integer + - & | << >>): each is exactly rounded or exact, applied lane
-// by lane with no reassociation, so a FloatLanes<W> result is, lane for lane, the bits of the
-// float result. docs/determinism.md explains the choice; tests/lanes_test.cpp checks it.
+// copySign, bit casts, integer + - & | << >>, table lookups): each is exactly rounded or exact,
+// applied lane by lane with no reassociation, so a FloatLanes<W> result (or an instruction set's,
+// core/simd/) is, lane for lane, the bits of the float result. docs/determinism.md explains the
+// choice; tests/lanes_test.cpp and tests/isa_test.cpp check it.
 #pragma once
 
 #include <bit>
@@ -261,6 +262,12 @@ template <int W> inline FloatLanes<W> gatherTable(const float* t, IntLanes<W> i)
   for (int k = 0; k < W; ++k) r.v[k] = t[i.v[k]];
   return r;
 }
+
+// lookup32(table, index): table[index] for a table of at most 32 entries stored padded to 32 and
+// 64-byte aligned. A gather unless the lane type has a faster exact form (AVX-512 permutes
+// within two registers, core/simd/hwy_lanes.h).
+template <class I> inline auto lookup32(const float* t, I i) { return gatherTable(t, i); }
+template <class I> inline auto lookup32(const int32_t* t, I i) { return gatherTable(t, i); }
 
 // Generic lane functions, written once for every F
 template <class F> inline F absLane(F x) {
