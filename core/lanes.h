@@ -294,14 +294,4 @@ template <int W> inline FloatLanes<W> floorLane(FloatLanes<W> x) {
 template <class F> inline F minLane(F a, F b) { return select(b < a || a != a, b, a); }
 template <class F> inline F maxLane(F a, F b) { return select(a < b || a != a, b, a); }
 
-// Lanes<W>: the float type of W fragments at once; W = 1 is plain float (the scalar reference).
-template <int W> using Lanes = std::conditional_t<W == 1, float, FloatLanes<W>>;
-// Load W consecutive floats as lanes, and read lane k back.
-template <class F> inline F loadLanes(const float* p) {
-  if constexpr (std::is_same_v<F, float>) return *p;
-  else return F::load(p);
-}
-inline float laneAt(float v, int) { return v; }
-template <int W> inline float laneAt(const FloatLanes<W>& v, int k) { return v[k]; }
-
 }  // namespace folar

@@ -30,25 +30,23 @@ inline void clearTile(ImageF& image, const TileRect& rect, const Projection& pro
       }
 }
 
-// A batch's shaded fragments (lanes 0 .. count-1 of raw) into the image.
-template <int W, class F>
-void blendBatch(ImageF& image, const FragmentBatch<W>& batch, const RawFragment<F>& raw, ColoringMode coloring,
-                const RealisticParams& realistic) {
-  const int width = image.width;
-  if (coloring == ColoringMode::Raw) {
-    for (int k = 0; k < batch.count; ++k) {
-      const int px = batch.pixel[k] % width, py = batch.pixel[k] / width;
-      image.at(0, px, py) += laneAt(raw.tau, k);
-      image.at(1, px, py) += laneAt(raw.L, k);
-    }
-    return;
-  }
-  const Rgba<F> color = realisticColor(realistic, raw.tau, raw.L);
+// Raw coloring: a batch's tau and L added into R and G (blend One One), in batch order.
+template <int W> void blendRaw(ImageF& image, const FragmentBatch<W>& batch, const float* tau, const float* L) {
   for (int k = 0; k < batch.count; ++k) {
-    const int px = batch.pixel[k] % width, py = batch.pixel[k] / width;
-    const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py), image.at(3, px, py)};
-    const Rgba<float> out = blendOver(Rgba<float>{laneAt(color.r, k), laneAt(color.g, k), laneAt(color.b, k), laneAt(color.a, k)}, dst);
-    image.at(0, px, py) = out.r, image.at(1, px, py) = out.g, image.at(2, px, py) = out.b, image.at(3, px, py) = out.a;
+    image.channels[0][batch.pixel[k]] += tau[k];
+    image.channels[1][batch.pixel[k]] += L[k];
+  }
+}
+
+// Realistic coloring: a batch's premultiplied colours blended over the image, in batch order.
+template <int W>
+void blendRealistic(ImageF& image, const FragmentBatch<W>& batch, const float* r, const float* g, const float* b,
+                    const float* a) {
+  for (int k = 0; k < batch.count; ++k) {
+    const int32_t i = batch.pixel[k];
+    const Rgba<float> dst{image.channels[0][i], image.channels[1][i], image.channels[2][i], image.channels[3][i]};
+    const Rgba<float> out = blendOver(Rgba<float>{r[k], g[k], b[k], a[k]}, dst);
+    image.channels[0][i] = out.r, image.channels[1][i] = out.g, image.channels[2][i] = out.b, image.channels[3][i] = out.a;
   }
 }
 

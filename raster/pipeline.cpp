@@ -11,6 +11,7 @@
 #include "parallel.h"
 #include "particle_shader.h"
 #include "rasterize.h"
+#include "shade.h"
 
 namespace folar {
 
@@ -26,13 +27,14 @@ struct ViewJob {
   int64_t firstTile;
 };
 
-// The whole pipeline for any fragment stage: shade(view index, particle, world position lanes,
-// background distance lanes) returns the fragments' RawFragment, colored as the scene says.
-template <int W, class Shade>
+// The whole pipeline for any fragment stage: shade(view index, particle, batch, tau, L) fills the
+// batch's tau and L; they are colored as the scene says and blended.
+template <class Shade>
 std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
                                      const RasterSettings& settings, const Shade& shade) {
-  using F = Lanes<W>;
-  // Vertex stage, clipping, setup and binning, per view.
+  constexpr int B = kFragmentBatch;
+  const ShadeKernels& kernels = settings.isa == Isa::Auto ? shadeKernels() : shadeKernels(settings.isa);
+  // Vertex stage, clipping and setup per view; the work estimate before anything else.
   std::vector<ViewGeometry> geometries;
   int64_t estimate = 0;
   for (const View& v : views) {
@@ -43,6 +45,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
     throw InputError(scene.path + ": this frame would shade about " + std::to_string(estimate) +
                      " fragments, more than the work limit of " + std::to_string(settings.workLimit) +
                      " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
+  // Binning per view.
   std::vector<ViewJob> jobs;
   std::vector<ImageF> images;
   int64_t tiles = 0;
@@ -58,6 +61,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
   std::atomic<int64_t> fragments{0};
   // Rasterize, shade, blend and resolve, one tile per job.
   parallelFor(tiles, 1, threads, [&](int64_t begin, int64_t end) {
+    float tau[B], L[B], r[B], g[B], b[B], a[B];
     for (int64_t job = begin; job < end; ++job) {
       size_t vi = jobs.size() - 1;
       while (jobs[vi].firstTile > job) --vi;
@@ -67,17 +71,15 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
       const int64_t tile = job - vj.firstTile;
       const TileRect rect = vj.grid.rect(tile);
       if (realistic) clearTile(image, rect, proj, scene.background);
-      fragments += rasterizeTile<W>(vj.geometry, vj.bins, tile, rect, proj, scene.background,
-                                    [&](const FragmentBatch<W>& batch) {
-        // Pad the batch's lanes with its last fragment.
-        float x[W], y[W], z[W], bg[W];
-        for (int k = 0; k < W; ++k) {
-          const int src = k < batch.count ? k : batch.count - 1;
-          x[k] = batch.x[src], y[k] = batch.y[src], z[k] = batch.z[src], bg[k] = batch.bg[src];
+      fragments += rasterizeTile<B>(vj.geometry, vj.bins, tile, rect, proj, scene.background,
+                                    [&](const FragmentBatch<B>& batch) {
+        shade(kernels, vi, vj.geometry.particles[batch.particle], batch, tau, L);
+        if (!realistic) {
+          blendRaw(image, batch, tau, L);
+        } else {
+          kernels.realistic(scene.realistic, batch.count, tau, L, r, g, b, a);
+          blendRealistic(image, batch, r, g, b, a);
         }
-        const Vec3T<F> world{loadLanes<F>(x), loadLanes<F>(y), loadLanes<F>(z)};
-        const RawFragment<F> raw = shade(vi, vj.geometry.particles[batch.particle], world, loadLanes<F>(bg));
-        blendBatch(image, batch, raw, scene.coloring, scene.realistic);
       });
       if (!realistic) resolveTile(image, rect);
       if (settings.progress) settings.progress->advance(1);
@@ -85,17 +87,6 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
   });
   if (stats) stats->fragments = fragments.load();
   return images;
-}
-
-// The pipeline at the settings' batch width.
-template <class Shade>
-std::vector<ImageF> renderAtWidth(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
-                                  const RasterSettings& settings, const Shade& shade) {
-  if (settings.batchWidth == 1) return renderBillboards<1>(scene, views, threads, stats, settings, shade);
-  if (settings.batchWidth == kFragmentBatch)
-    return renderBillboards<kFragmentBatch>(scene, views, threads, stats, settings, shade);
-  throw InputError("raster batch width " + std::to_string(settings.batchWidth) + " is not one of 1, " +
-                   std::to_string(kFragmentBatch));
 }
 
 }  // namespace
@@ -126,12 +117,12 @@ std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>
   fs.raymap = tables.raymap;
   fs.lsm = tables.lsm;
   fs.ilsm = tables.ilsm;
-  return renderAtWidth(scene, views, threads, stats, settings,
-                       [&](size_t view, const PreparedParticle& particle, const auto& world, auto bg) {
-                         using F = decltype(bg);
-                         const Vec3T<F> eye(views[view].projection.camera.position);
-                         return folarFragment(fs, eye, world, Vec3T<F>(particle.center), F(particle.radius), bg);
-                       });
+  return renderBillboards(scene, views, threads, stats, settings,
+                          [&](const ShadeKernels& k, size_t view, const PreparedParticle& p, const FragmentBatch<kFragmentBatch>& f,
+                              float* tau, float* L) {
+                            k.folar(fs, views[view].projection.camera.position, p.center, p.radius, f.count, f.x, f.y, f.z,
+                                    f.bg, tau, L);
+                          });
 }
 
 ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, RenderStats* stats,
@@ -147,12 +138,11 @@ std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<Vi
   ps.fog = scene.fog;
   ps.laser = scene.laser;
   ps.lsm = &lsm;
-  return renderAtWidth(scene, views, threads, stats, settings,
-                       [&](size_t, const PreparedParticle& particle, const auto& world, auto) {
-                         using F = decltype(world.x);
-                         return particleFragment(ps, world, Vec3T<F>(particle.center), F(particle.radius),
-                                                 Vec3T<F>(particle.right), Vec3T<F>(particle.up));
-                       });
+  return renderBillboards(scene, views, threads, stats, settings,
+                          [&](const ShadeKernels& k, size_t, const PreparedParticle& p, const FragmentBatch<kFragmentBatch>& f,
+                              float* tau, float* L) {
+                            k.particle(ps, p.center, p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau, L);
+                          });
 }
 
 }  // namespace folar

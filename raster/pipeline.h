@@ -10,12 +10,13 @@
 //   setup         fixed point (8 sub-pixel bits), edge planes, bounding box; particles back to front
 //   binning       per 64 x 64 tile, the triangles that can touch it, in submission order
 //   rasterize     a tile's triangles -> fragment batches (world position, background distance)
-//   shade         the fragment stage on a batch's lanes (folar_shader.h, particle_shader.h)
+//   shade         the fragment stage on a batch, dispatched per instruction set (shade.h:
+//                 folar_shader.h and particle_shader.h compiled once per set)
 //   blend         raw: add tau and L, resolve ln L; realistic: premultiplied over, back to front
 //
 // Each tile is owned by one worker from clear to resolve, so every pixel sees its fragments in
-// the same order for any thread count, and the batch width does not change any bit (each lane is
-// a pure function of its own fragment). No mipmaps, derivatives or 2x2 quads: the tables are read
+// the same order for any thread count, and neither the batch size nor the instruction set changes
+// any bit (each lane is a pure function of its own fragment). No mipmaps, derivatives or 2x2 quads: the tables are read
 // at level 0.
 #pragma once
 
@@ -24,6 +25,7 @@
 
 #include "binning.h"
 #include "image_io.h"
+#include "isa.h"
 #include "lut_sampling.h"
 #include "progress.h"
 #include "raster_limits.h"
@@ -45,13 +47,13 @@ struct RenderStats {
   int64_t fragments = 0;  // fragments shaded (after the background depth test)
 };
 
-// How the rasterizer runs: the fragment batch width (lanes shaded at once). 1 is the scalar path,
-// every fragment through the float reference shader; kFragmentBatch the vector path. Both give
-// the same bits (tested on the golden scenes). workLimit > 0 refuses (InputError, before any
-// shading or binning) a frame whose estimated fragments exceed it; progress, if given, advances
-// by one per tile rendered (its total must be the frame's tile count: frameTiles).
+// How the rasterizer runs: the instruction set of the fragment kernels (raster/shade.h; Auto = the
+// active set, core/isa.h). Scalar runs every fragment through the float reference shader, the
+// "fast path off" switch; every set gives its bits (tested on the golden scenes). workLimit > 0
+// refuses (InputError, before any shading or binning) a frame whose estimated fragments exceed it;
+// progress, if given, advances by one per tile rendered (its total must be frameTiles(views)).
 struct RasterSettings {
-  int batchWidth = kFragmentBatch;  // 1 or kFragmentBatch
+  Isa isa = Isa::Auto;
   int64_t workLimit = 0;
   Progress* progress = nullptr;
   int64_t maxBinEntries = kMaxBinEntries;  // binning.h; smaller only in tests of the fallback

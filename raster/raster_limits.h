@@ -14,8 +14,10 @@ inline constexpr int kTileSize = 64;
 inline constexpr int kSubPixelBits = 8;
 // Guard band: clip x and y to |x|, |y| <= kGuard w, so fixed-point coordinates stay small.
 inline constexpr double kGuard = 1024.0;
-// Fragments shaded together by the vector path (the lane width of the default batch).
-inline constexpr int kFragmentBatch = 8;
+// Fragments of one particle collected before they are shaded together (raster/shade.h): a
+// multiple of every instruction set's kernel width (32 covers them all), so only a particle's last
+// batch in a tile pads lanes.
+inline constexpr int kFragmentBatch = 128;
 
 // A screen coordinate is at most (kGuard + 1) / 2 * kImageSize.hi pixels from the origin, times
 // 2^kSubPixelBits in fixed point: below 2^31, so edge deltas fit in 32 bits and the edge
@@ -23,5 +25,6 @@ inline constexpr int kFragmentBatch = 8;
 static_assert((kGuard + 1) / 2 * limits::kImageSize.hi * (1 << kSubPixelBits) < 2147483648.0,
               "fixed-point screen coordinates must stay below 2^31");
 static_assert(kTileSize > 0 && (kTileSize & (kTileSize - 1)) == 0, "tiles are a power of two");
+static_assert(kFragmentBatch % 32 == 0, "a batch fills whole vectors of every instruction set");
 
 }  // namespace folar

@@ -394,8 +394,9 @@ TEST(Golden, Group1StereoHeadsetEyeFacing) {
   checkGoldenImage("group1-sigma1-stereo-headset-64", sideBySide(img[0], img[1]));
 }
 // The fast path off (llvmpipe's check): every fragment through the scalar float shader, one at a
-// time, gives the vector path's bits for the golden scenes, both colorings and both shaders.
-TEST(Render, BatchWidthOneGivesTheBatchWidthEightBitsOnTheGoldenScenes) {
+// time, gives every vector instruction set's bits for the golden scenes, both colorings and both
+// shaders, with particles overlapping.
+TEST(Render, TheScalarPathGivesEveryInstructionSetsBitsOnTheGoldenScenes) {
   const RaymapSampler raymap(frame().raymap);
   const LsmSampler lsm(frame().lsm, 1.0);
   const IlsmSampler ilsm(frame().ilsm, 1.0);
@@ -410,20 +411,25 @@ TEST(Render, BatchWidthOneGivesTheBatchWidthEightBitsOnTheGoldenScenes) {
       s.coloring = mode;
       s.particles.push_back(Particle{{0.3f, 0.1f, -0.2f}, 1.2f});  // overlapping fragments blend in order
       for (bool classic : {false, true}) {
-        auto renderWidth = [&](int width) {
-          const RasterSettings settings{width};
+        auto renderWith = [&](Isa isa) {
+          RasterSettings settings;
+          settings.isa = isa;
           return classic ? renderParticleViews(s, {monoView(s)}, lsm, 2, nullptr, settings).front()
                          : renderFolar(s, tables, 2, nullptr, settings);
         };
-        const ImageF scalar = renderWidth(1), lanes = renderWidth(kFragmentBatch);
-        for (size_t c = 0; c < 4; ++c)
-          ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(), scalar.channels[c].size() * 4))
-              << "channel " << c << (classic ? " classic" : " FOLAR");
-        ++compared;
+        const ImageF scalar = renderWith(Isa::Scalar);
+        for (Isa isa : supportedIsas()) {
+          if (isa == Isa::Scalar) continue;
+          const ImageF lanes = renderWith(isa);
+          for (size_t c = 0; c < 4; ++c)
+            ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(), scalar.channels[c].size() * 4))
+                << "channel " << c << (classic ? " classic " : " FOLAR ") << isaName(isa);
+          ++compared;
+        }
       }
     }
-  EXPECT_EQ(compared, 12);
-  EXPECT_THROW(renderFolar(thesisScene({0, 0, -1}, {0, 1, 0}), tables, 1, nullptr, RasterSettings{3}), InputError);
+  EXPECT_EQ(compared, 12 * int(supportedIsas().size() - 1));
+  if (supportedIsas().size() < 4) std::printf("[ isa ] this CPU lacks some vector sets; compared %d frames\n", compared);
 }
 
 TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
