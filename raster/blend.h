@@ -6,10 +6,12 @@
 // over it in submission order (back to front): dst = C + (1 - C.a) dst.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "coloring.h"
+#include "kernels.h"
 #include "image_io.h"
 #include "rasterize.h"
 #include "view.h"
@@ -50,13 +52,14 @@ void blendRealistic(ImageF& image, const FragmentBatch<W>& batch, const float* r
   }
 }
 
-// Raw coloring's resolve: B = ln G (-inf where G = 0), A = 1.
-inline void resolveTile(ImageF& image, const TileRect& rect) {
-  for (int py = rect.y0; py <= rect.y1; ++py)
-    for (int px = rect.x0; px <= rect.x1; ++px) {
-      image.at(2, px, py) = logLane(image.at(1, px, py));
-      image.at(3, px, py) = 1.0f;
-    }
+// Raw coloring's resolve: B = ln G (-inf where G = 0) by the set's log kernel, row by row, A = 1.
+inline void resolveTile(ImageF& image, const TileRect& rect, const CoreKernels& kernels) {
+  const int n = rect.x1 - rect.x0 + 1;
+  for (int py = rect.y0; py <= rect.y1; ++py) {
+    const size_t row = size_t(py) * image.width + rect.x0;
+    kernels.unary(UnaryOp::Log, n, image.channels[1].data() + row, image.channels[2].data() + row);
+    std::fill_n(image.channels[3].data() + row, n, 1.0f);
+  }
 }
 
 }  // namespace folar

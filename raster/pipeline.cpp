@@ -34,6 +34,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
                                      const RasterSettings& settings, const Shade& shade) {
   constexpr int B = kFragmentBatch;
   const ShadeKernels& kernels = settings.isa == Isa::Auto ? shadeKernels() : shadeKernels(settings.isa);
+  const CoreKernels& core = coreKernels(kernels.isa);
   // Vertex stage, clipping and setup per view; the work estimate before anything else.
   std::vector<ViewGeometry> geometries;
   int64_t estimate = 0;
@@ -81,7 +82,7 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
           blendRealistic(image, batch, r, g, b, a);
         }
       });
-      if (!realistic) resolveTile(image, rect);
+      if (!realistic) resolveTile(image, rect, core);
       if (settings.progress) settings.progress->advance(1);
     }
   });

@@ -60,10 +60,16 @@ int64_t rasterizeTile(const ViewGeometry& geometry, const TileBins& bins, int64_
         if (covers(t, e)) {
           const int64_t e64[3] = {static_cast<int64_t>(e[0]), static_cast<int64_t>(e[1]), static_cast<int64_t>(e[2])};
           const Vec3d world = interpolateWorld(t, e64);
-          const Vec3d toFrag = world - eye;
-          const double distance = length(toFrag);
-          const double bg = backgroundDistance(background, eye, toFrag / distance);
-          if (distance <= bg) {  // depth test: not behind the opaque background
+          // Depth test against the opaque background (none: every fragment passes, bg = +inf).
+          double bg = INFINITY;
+          bool visible = true;
+          if (background) {
+            const Vec3d toFrag = world - eye;
+            const double distance = length(toFrag);
+            bg = backgroundDistance(background, eye, toFrag / distance);
+            visible = distance <= bg;
+          }
+          if (visible) {
             const int k = batch.count++;
             batch.pixel[k] = py * proj.width + px;
             batch.x[k] = float(world.x), batch.y[k] = float(world.y), batch.z[k] = float(world.z);
