@@ -1,0 +1,89 @@
+// The GLSL port of FOLAR (shaders/) driven through OpenGL 4.5 core: the project's tables as float
+// textures, the scene's billboards set up as raster/pipeline.cpp does, blending as the CPU
+// pipeline does it, the image read back in the project's row order (row 0 at the top).
+//
+// Needs a current context (GlContext). Depends on the raster module only through its public
+// names (Scene, View, billboardQuad, quadTriangles, monoView, stereoViews, backgroundDistance).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "image_io.h"
+#include "lut.h"
+#include "pipeline.h"
+#include "scene.h"
+#include "tables.h"
+
+namespace folar::gl {
+
+// exact: texelFetch and interpolation in the shader in the C++ order (cg::lerp); hardware: the
+// driver's bilinear/trilinear filter (GL_LINEAR) at the texel-centre remapped coordinates.
+enum class Filtering { Exact, Hardware };
+// exact: each CPU set-up triangle (host-side vertex stage, fixed-point snapping, tie rule) drawn as
+// its bounding box, coverage and the world position decided in the fragment shader as the CPU does
+// (double); gl: the billboard vertex stage in GLSL and GL's own rasterization and float varyings,
+// as an engine port renders.
+enum class Raster { Exact, Gl };
+Filtering parseFiltering(const std::string& name);  // "exact" | "hardware"; throws std::invalid_argument
+Raster parseRaster(const std::string& name);        // "exact" | "gl"
+const char* filteringName(Filtering f);
+const char* rasterName(Raster r);
+
+// The tables a scene needs (as folar render builds or reuses them in dir).
+TableSet tablesForScene(const Scene& scene, const std::string& dir, int threads, std::ostream& log);
+
+// The stage checks of the compute shader shaders/stage_check.comp: one function of the port
+// evaluated on each input (a, b), for the tests' comparisons with the C++ functions.
+enum class Stage : int {
+  Exp = 0,         // out.x = expLane(a.x)
+  Log = 1,         // out.x = logLane(a.x)
+  Atan2 = 2,       // out.x = atan2Lane(a.x, a.y)
+  Snoise = 3,      // out.x = snoise(a.xyz)
+  Density = 4,     // out.x = density(a.xyz) with the frame's fog
+  Facets = 5,      // out = facetWeights(-d, facetSlots(traceFacet(d))), d = a.xyz; b = the slots (as floats)
+  SampleFacets = 6,// out.xy = sampleFacets(rayOffset(eye = a.xyz, fragment = b.xyz, centre 0), radius b.w)
+  Fragment = 7,    // out.xy = folarFragment(eye a.xyz, fragment b.xyz, centre 0, radius a.w, background b.w)
+  Realistic = 8,   // out = realisticColor(a.x, a.y)
+  Lsm = 9,         // out.x = lsmRadiance(a.x)
+  Ilsm = 10,       // out.x = ilsmIntegratedAt(ilsmCoordOfX(a.x), a.y)
+};
+struct StageResult {
+  std::vector<std::array<float, 4>> out, aux;
+};
+
+class Renderer {
+ public:
+  // Uploads the tables and compiles the programs for one density sigma (the LSM rows and ILSM
+  // slices around it are chosen as LsmSampler and IlsmSampler do). Throws std::invalid_argument
+  // for a density outside the tables or [0.01, 100], std::runtime_error for a GL failure.
+  Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTable& ilsm, double sigma, Filtering filtering,
+           Raster raster);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders each view (FOLAR with the view's eye), one image per view, channels R, G, B, A.
+  std::vector<ImageF> renderViews(const Scene& scene, const std::vector<View>& views);
+  // What folar render writes: the mono image, or a stereo scene's two eyes side by side.
+  ImageF render(const Scene& scene);
+  // Draws the scene's mono view into the framebuffer and waits for it (glFinish), no read-back:
+  // what a frame costs an engine. For the benchmarks.
+  void drawMono(const Scene& scene);
+
+  StageResult runStage(Stage stage, const Scene& scene, const std::vector<std::array<float, 4>>& a,
+                       const std::vector<std::array<float, 4>>& b);
+
+  Filtering filtering() const;
+  Raster raster() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace folar::gl
