@@ -54,3 +54,12 @@ folar_precompute_test(stereo)
 target_link_libraries(stereo_test PRIVATE folar_baseline)
 folar_precompute_test(particle_shader)
 target_link_libraries(particle_shader_test PRIVATE folar_raster)
+# The GLSL port on llvmpipe (examples/glsl), with llvmpipe's rasterizer on 2 threads: fails, never
+# skips, without an EGL display.
+add_executable(glsl_test glsl_test.cpp)
+target_link_libraries(glsl_test PRIVATE folar_core folar_precompute folar_raster folar_gl glm::glm GTest::gtest_main)
+target_compile_definitions(glsl_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                             FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>"
+                                             FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+add_dependencies(glsl_test folar-gl)
+gtest_discover_tests(glsl_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")

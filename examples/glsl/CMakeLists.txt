@@ -12,7 +12,9 @@ set(FOLAR_GL_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/background.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve.frag
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stage_check.comp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stage_check.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stage_check.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stage_check.frag)
 set(FOLAR_GL_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/folar_gl_shaders.h)
 add_custom_command(
   OUTPUT ${FOLAR_GL_SHADER_HEADER}

@@ -49,6 +49,8 @@ using shaders::kShader_fullscreen_vert;
 using shaders::kShader_resolve_frag;
 using shaders::kShader_setup_triangle_glsl;
 using shaders::kShader_stage_check_comp;
+using shaders::kShader_stage_check_frag;
+using shaders::kShader_stage_check_glsl;
 
 Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
@@ -116,7 +118,7 @@ struct Renderer::Impl {
   int raymapN, lsmN, ilsmN;
   DensityRows lsmRows{}, ilsmRows{};
   GLuint texRaymap = 0, texLsm = 0, texIlsm = 0;
-  GLuint progFolar = 0, progBackground = 0, progResolve = 0, progStage = 0;
+  GLuint progFolar = 0, progBackground = 0, progResolve = 0, progStage = 0, progStageFragment = 0;
   GLuint vao = 0, triangleBuffer = 0, vertexBuffer = 0, stageBuffers[3] = {0, 0, 0};
   GLuint fbo[2] = {0, 0}, target[2] = {0, 0};
   int fbWidth = 0, fbHeight = 0;
@@ -433,8 +435,12 @@ Renderer::Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTab
   m.progResolve = link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
                         compile(GL_FRAGMENT_SHADER, m.header(false) + common + kShader_resolve_frag, "resolve.frag")},
                        "the resolve program");
-  m.progStage = link({compile(GL_COMPUTE_SHADER, m.header(false) + common + kShader_stage_check_comp, "stage_check.comp")},
+  const std::string stage = m.header(false) + common + kShader_stage_check_glsl;
+  m.progStage = link({compile(GL_COMPUTE_SHADER, stage + kShader_stage_check_comp, "stage_check.comp")},
                      "the stage-check program");
+  m.progStageFragment = link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
+                              compile(GL_FRAGMENT_SHADER, stage + kShader_stage_check_frag, "stage_check.frag")},
+                             "the fragment stage-check program");
   const Api& gl = api();
   gl.glGenVertexArrays(1, &m.vao);
   gl.glGenBuffers(1, &m.triangleBuffer);
@@ -447,7 +453,7 @@ Renderer::~Renderer() {
   const Api& gl = api();
   if (!gl.glDeleteProgram) return;  // the context is already gone
   Impl& m = *impl_;
-  for (GLuint p : {m.progFolar, m.progBackground, m.progResolve, m.progStage}) gl.glDeleteProgram(p);
+  for (GLuint p : {m.progFolar, m.progBackground, m.progResolve, m.progStage, m.progStageFragment}) gl.glDeleteProgram(p);
   GLuint textures[] = {m.texRaymap, m.texLsm, m.texIlsm};
   gl.glDeleteTextures(3, textures);
   if (m.fbo[0]) {
@@ -492,7 +498,7 @@ void Renderer::drawMono(const Scene& scene) {
 }
 
 StageResult Renderer::runStage(Stage stage, const Scene& scene, const std::vector<std::array<float, 4>>& a,
-                               const std::vector<std::array<float, 4>>& b) {
+                               const std::vector<std::array<float, 4>>& b, bool inFragmentShader) {
   if (a.size() != b.size()) throw std::invalid_argument("runStage: a and b differ in length");
   const Api& gl = api();
   Impl& m = *impl_;
@@ -503,18 +509,35 @@ StageResult Renderer::runStage(Stage stage, const Scene& scene, const std::vecto
   gl.glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(bytes), n ? a.data() : nullptr, GL_STREAM_DRAW);
   gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, m.stageBuffers[1]);
   gl.glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(bytes), n ? b.data() : nullptr, GL_STREAM_DRAW);
+  for (int i = 0; i < 2; ++i) gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1 + i, m.stageBuffers[i]);
+  StageResult r;
+  const GLuint p = inFragmentShader ? m.progStageFragment : m.progStage;
+  gl.glUseProgram(p);
+  m.setSceneUniforms(p, scene);
+  gl.glUniform1i(m.loc(p, "uStage"), int(stage));
+  gl.glUniform1i(m.loc(p, "uCount"), int(n));
+  if (inFragmentShader) {
+    const int width = 256, height = int((n + width - 1) / width);
+    gl.glUniform1i(m.loc(p, "uStageWidth"), width);
+    m.ensureFramebuffers(width, std::max(1, height));
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, m.fbo[0]);
+    gl.glViewport(0, 0, width, std::max(1, height));
+    gl.glDisable(GL_BLEND);
+    gl.glBindVertexArray(m.vao);
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+    std::vector<std::array<float, 4>> pixels(size_t(width) * std::max(1, height));
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.glReadPixels(0, 0, width, std::max(1, height), GL_RGBA, GL_FLOAT, pixels.data());
+    checkGl("running a stage check in a fragment shader");
+    r.out.assign(pixels.begin(), pixels.begin() + n);
+    return r;
+  }
   gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, m.stageBuffers[2]);
   gl.glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(2 * bytes), nullptr, GL_STREAM_READ);
-  for (int i = 0; i < 3; ++i) gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1 + i, m.stageBuffers[i]);
-  gl.glUseProgram(m.progStage);
-  m.setSceneUniforms(m.progStage, scene);
-  gl.glUniform1i(m.loc(m.progStage, "uStage"), int(stage));
-  gl.glUniform1i(m.loc(m.progStage, "uCount"), int(n));
+  gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, m.stageBuffers[2]);
   gl.glDispatchCompute(GLuint((n + 63) / 64), 1, 1);
   gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  StageResult r;
   std::vector<std::array<float, 4>> both(2 * n);
-  gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, m.stageBuffers[2]);
   gl.glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(2 * n * sizeof(float) * 4), both.data());
   checkGl("running a stage check");
   r.out.assign(both.begin(), both.begin() + n);

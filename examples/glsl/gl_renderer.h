@@ -37,8 +37,8 @@ const char* rasterName(Raster r);
 // The tables a scene needs (as folar render builds or reuses them in dir).
 TableSet tablesForScene(const Scene& scene, const std::string& dir, int threads, std::ostream& log);
 
-// The stage checks of the compute shader shaders/stage_check.comp: one function of the port
-// evaluated on each input (a, b), for the tests' comparisons with the C++ functions.
+// The stage checks of shaders/stage_check.glsl: one function of the port evaluated on each input
+// (a, b), in a compute or a fragment shader, for the tests' comparisons with the C++ functions.
 enum class Stage : int {
   Exp = 0,         // out.x = expLane(a.x)
   Log = 1,         // out.x = logLane(a.x)
@@ -75,8 +75,9 @@ class Renderer {
   // what a frame costs an engine. For the benchmarks.
   void drawMono(const Scene& scene);
 
+  // In a compute shader (out and aux), or a fragment shader (out only; aux stays empty).
   StageResult runStage(Stage stage, const Scene& scene, const std::vector<std::array<float, 4>>& a,
-                       const std::vector<std::array<float, 4>>& b);
+                       const std::vector<std::array<float, 4>>& b, bool inFragmentShader = false);
 
   Filtering filtering() const;
   Raster raster() const;
