@@ -7,3 +7,8 @@ target_link_libraries(folar_precompute_bench PRIVATE folar_precompute benchmark:
 add_executable(folar_raster_bench raster_bench.cpp)
 target_link_libraries(folar_raster_bench PRIVATE folar_raster folar_precompute folar_baseline benchmark::benchmark)
 target_compile_definitions(folar_raster_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+
+# The GLSL port on llvmpipe beside the CPU path (RESULTS.md).
+add_executable(folar_gl_bench gl_bench.cpp)
+target_link_libraries(folar_gl_bench PRIVATE folar_gl folar_raster folar_precompute benchmark::benchmark)
+target_compile_definitions(folar_gl_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
