@@ -1,5 +1,5 @@
 // The GLSL port (examples/glsl) on Mesa llvmpipe against the C++ reference: each stage of the
-// fragment shader bit for bit (compute-shader checks), whole frames bit for bit against the
+// fragment shader bit for bit (compute- and fragment-shader checks), whole frames bit for bit against the
 // golden images and the CPU renderer in exact mode, hardware filtering and GL rasterization
 // within stated bounds, and the tool's error messages. Run with LP_NUM_THREADS=2 (CTest sets it).
 //
@@ -531,6 +531,36 @@ TEST(GlslCli, RenderOfAGoldenSceneFileWritesTheGoldenBits) {
   fs::remove_all(dir);
 }
 
+// llvmpipe's thread count does not change a bit: LP_NUM_THREADS 1, 2 and 3 give the golden image
+// (the stereo one: two views, several tiles each) in both raster modes' exact filtering.
+TEST(GlslCli, AnyLlvmpipeThreadCountGivesTheSameBits) {
+  REQUIRE_GL();
+  const fs::path dir = test::freshDir("glsl_threads");
+  const std::string name = "group1-sigma1-stereo-headset-64";
+  for (const char* raster : {"exact", "gl"}) {
+    ImageF first;
+    for (int threads : {1, 2, 3}) {
+      const std::string out = (dir / ("t" + std::to_string(threads) + ".exr")).string();
+      const CommandResult r = run("LP_NUM_THREADS=" + std::to_string(threads) + " " + FOLAR_GL_EXE + " render " +
+                                  FOLAR_GOLDEN_DIR + "/" + name + ".json --raster " + raster + " --out " + out +
+                                  " --tables-dir " + (dir / "tables").string());
+      ASSERT_EQ(r.exitCode, 0) << r.output;
+      const ImageF img = inRgbaOrder(readExr(out));
+      if (threads == 1) {
+        first = img;
+        if (std::string(raster) == "exact") {
+          const FrameAgreement g = agreement(goldenImage(name), img);
+          EXPECT_EQ(g.identical, g.pixels);
+        }
+        continue;
+      }
+      const FrameAgreement a = agreement(first, img);
+      EXPECT_EQ(a.identical, a.pixels) << raster << " raster, LP_NUM_THREADS=" << threads;
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // Without an EGL display (here: glvnd pointed at no vendor library) folar-gl exits 2 saying which
 // step failed and which packages provide it, and writes nothing.
 TEST(GlslCli, NoEglDisplayFailsSayingWhatIsMissing) {
@@ -556,6 +586,9 @@ TEST(GlslCli, BadModesAndScenesAreRefusedNamingWhatIsAllowed) {
   r = run(exe + " --raster msaa");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--raster"), std::string::npos) << r.output;
+  r = run(exe + " --threads 2");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("LP_NUM_THREADS"), std::string::npos) << r.output;
   std::FILE* f = std::fopen((dir / "bad.json").c_str(), "w");
   std::fputs("{\"camera\": {\"position\": [0, 0, 2], \"direction\": [0, 0, -1], \"up\": [0, 1, 0]}, \"fog\": {\"sigma\": 500}}", f);
   std::fclose(f);

@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
                         "(GL's rasterizer and float varyings, as an engine)")
       ->check(CLI::IsMember({"exact", "gl"}))
       ->capture_default_str();
+  int threads = -1;
+  renderCmd->add_option("--threads", threads, "Not applicable: llvmpipe's threads are the environment's LP_NUM_THREADS");
   CLI::App* infoCmd = app.add_subcommand("info", "Create the headless context and print the GL renderer");
   try {
     app.parse(argc, argv);
@@ -81,7 +83,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*renderCmd) return runRender(render);
+    if (*renderCmd) {
+      if (threads != -1)
+        throw std::invalid_argument("--threads does not apply to folar-gl: llvmpipe's rasterizer threads are set by the "
+                                    "environment variable LP_NUM_THREADS when the context is created (for example "
+                                    "LP_NUM_THREADS=2 folar-gl render ...)");
+      return runRender(render);
+    }
     if (*infoCmd) {
       folar::gl::GlContext context;
       std::printf("%s\n", context.renderer().c_str());
