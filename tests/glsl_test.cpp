@@ -431,9 +431,35 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsForParticlesBackgroundAndBothColorings)
   s.width = 83, s.height = 61;
   s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f},
                  Particle{{0.5f, -0.3f, 0.1f}, 0.9f}};
+  // The plane faces the camera and cuts through the particles: part of their fragments lie behind it.
+  const int64_t open = [&] {
+    const RaymapSampler raymap(goldenTables().raymap);
+    const LsmSampler lsm(goldenTables().lsm, s.sigma);
+    const IlsmSampler ilsm(goldenTables().ilsm, s.sigma);
+    RenderStats stats;
+    renderFolar(s, {&raymap, &lsm, &ilsm}, 2, &stats);
+    return stats.fragments;
+  }();
   s.background = Background{{0.2, -0.3, 0.25}, {-0.577, 0.577, -0.577}, {0.1f, 0.2f, 0.3f}};
+  {
+    const RaymapSampler raymap(goldenTables().raymap);
+    const LsmSampler lsm(goldenTables().lsm, s.sigma);
+    const IlsmSampler ilsm(goldenTables().ilsm, s.sigma);
+    RenderStats stats;
+    renderFolar(s, {&raymap, &lsm, &ilsm}, 2, &stats);
+    std::printf("[ cpu vs port ] %lld fragments without the plane, %lld in front of it\n", (long long)open,
+                (long long)stats.fragments);
+    EXPECT_LT(stats.fragments, open);
+    EXPECT_GT(stats.fragments, open / 4);
+  }
+  // A second plane, edge-on to the view (its normal the camera's right vector), to the right of the
+  // eye: only the rays of the image's right part meet it, so the realistic background colour
+  // covers part of the image and the rest stays transparent.
+  const Background planes[2] = {*s.background, Background{{-0.2, 0, 0.2}, {-0.707, 0, 0.707}, {0.4f, 0.3f, 0.2f}}};
+  for (const Background& plane : planes)
   for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic})
     for (int variant = 0; variant < 2; ++variant) {
+      s.background = plane;
       s.coloring = mode;
       s.folar.midpoint = variant ? MidpointMode::Exact : MidpointMode::Fragment;
       s.folar.attenuation = variant ? AttenuationMode::Thesis : AttenuationMode::Scaled;
@@ -442,8 +468,8 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsForParticlesBackgroundAndBothColorings)
       const FrameAgreement a = agreement(cpu, port);
       int64_t background = 0;
       for (float alpha : cpu.channels[3]) background += alpha == 1.0f;
-      std::printf("[ cpu vs port ] %s, variant %d: %lld of %lld pixels identical (%lld with alpha 1)\n",
-                  mode == ColoringMode::Raw ? "raw" : "realistic", variant, (long long)a.identical, (long long)a.pixels,
+      std::printf("[ cpu vs port ] plane %d, %s, variant %d: %lld of %lld pixels identical (%lld with alpha 1)\n",
+                  int(&plane - planes), mode == ColoringMode::Raw ? "raw" : "realistic", variant, (long long)a.identical, (long long)a.pixels,
                   (long long)background);
       EXPECT_EQ(a.identical, a.pixels);
     }
