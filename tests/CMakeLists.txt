@@ -59,7 +59,7 @@ target_link_libraries(particle_shader_test PRIVATE folar_raster)
 add_executable(glsl_test glsl_test.cpp)
 target_link_libraries(glsl_test PRIVATE folar_core folar_precompute folar_raster folar_gl glm::glm GTest::gtest_main)
 target_compile_definitions(glsl_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-                                             FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>"
+                                             FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>" FOLAR_EXE="$<TARGET_FILE:folar>"
                                              FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
-add_dependencies(glsl_test folar-gl)
+add_dependencies(glsl_test folar-gl folar)
 gtest_discover_tests(glsl_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")

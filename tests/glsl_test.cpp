@@ -388,7 +388,7 @@ void printAccuracy(const char* what, const char* name, const Accuracy& a) {
 }
 
 // Hardware filtering (GL_LINEAR at the texel-centre remap) with the CPU's coverage, against the
-// goldens: the bounds are about 4x the values measured on llvmpipe (docs/porting.md).
+// goldens: the bounds are 4-7 times the values measured on llvmpipe (docs/porting.md).
 TEST(GlslGolden, HardwareFilteringStaysWithinTheStatedSseAndRelativeError) {
   REQUIRE_GL();
   for (const char* name : kGoldens) {
@@ -405,7 +405,7 @@ TEST(GlslGolden, HardwareFilteringStaysWithinTheStatedSseAndRelativeError) {
 
 // GL's own rasterization and float varyings (the engine path), either filtering: the fragment's
 // world position moves by up to the CPU's 1/256-pixel vertex snapping, which the laser's narrow
-// beam amplifies in L. Bounds about 4x the measured values (docs/porting.md).
+// beam amplifies in L. Bounds 4-6 times the measured values (docs/porting.md).
 TEST(GlslGolden, GlRasterizationStaysWithinTheStatedSseAndRelativeError) {
   REQUIRE_GL();
   for (Filtering f : {Filtering::Exact, Filtering::Hardware})
@@ -554,6 +554,21 @@ TEST(GlslCli, RenderOfAGoldenSceneFileWritesTheGoldenBits) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const FrameAgreement a = agreement(goldenImage("group3-sigma1-64"), inRgbaOrder(readExr((dir / "g3.exr").string())));
   EXPECT_EQ(a.identical, a.pixels);
+  fs::remove_all(dir);
+}
+
+// The golden scene files (tests/golden/<name>.json) are what a port renders: build/folar render
+// on each reproduces its golden image bit for bit, with the tables it builds for the file (no GL).
+TEST(GoldenSceneFiles, FolarRenderOfEachReproducesItsGoldenImage) {
+  const fs::path dir = test::freshDir("golden_files");
+  for (const char* name : kGoldens) {
+    const std::string out = (dir / (std::string(name) + ".exr")).string();
+    const CommandResult r = run(std::string(FOLAR_EXE) + " render " + FOLAR_GOLDEN_DIR + "/" + name + ".json --out " +
+                                out + " --tables-dir " + (dir / "tables").string() + " --threads 2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const FrameAgreement a = agreement(goldenImage(name), inRgbaOrder(readExr(out)));
+    EXPECT_EQ(a.identical, a.pixels) << name;
+  }
   fs::remove_all(dir);
 }
 
