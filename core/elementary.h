@@ -1,4 +1,4 @@
-// The project's own elementary functions: expLane, logLane, atanLane, atan2Lane.
+// The project's own elementary functions: expLane, logLane, expm1Lane, atanLane, atan2Lane.
 //
 // Built only from the exactly rounded operations of lanes.h, so their bits do not depend on the
 // C library, the compiler or the lane width. Range reduction follows Cody and Waite and the
@@ -6,6 +6,8 @@
 // (max ulp over the whole domain, plus +-0, denormals, +-inf and NaN) is measured by
 // tests/elementary_test.cpp and listed in docs/determinism.md. Float lane types only.
 #pragma once
+
+#include <numbers>
 
 #include "lanes.h"
 
@@ -79,6 +81,19 @@ template <class F> inline F logLane(F x) {
   return select(x != x, x, r);
 }
 
+// e^x - 1 without the cancellation of expLane(x) - 1 near 0. For |x| < 1/2, Kahan's identity
+// e^x - 1 = (u - 1) x / ln u with u = expLane(x): the rounding errors of u and ln u cancel in the
+// ratio (u - 1) / ln u (where u rounds to 1, |x| < 2^-24, the result is x, off by less than x^2/2);
+// elsewhere u - 1 loses nothing. A few ulp over the whole domain (tests/elementary_test.cpp).
+// expm1(+-0) = +-0, expm1(+inf) = +inf, expm1(-inf) = -1, NaN propagates. The result has the
+// sign of x (or is 0): expLane and logLane are monotone (checked on every float) with
+// expLane(0) = 1 and logLane(1) = 0, so u - 1 and ln u both have the sign of x.
+template <class F> inline F expm1Lane(F x) {
+  const F u = expLane(x);
+  const F near = select(u == F(1), x, (u - F(1)) * (x / logLane(u)));
+  return select(absLane(x) < F(0.5), near, u - F(1));
+}
+
 // Arc tangent, result in [-pi/2, pi/2]. atan(+-0) = +-0, atan(+-inf) = +-pi/2.
 template <class F> inline F atanLane(F x) {
   static_assert(LaneTraits<F>::kMantissaBits == 23, "atanLane is a float function");
@@ -88,8 +103,8 @@ template <class F> inline F atanLane(F x) {
   const auto mid = ax > F(0.4142135623730950);
   F t = select(mid, (ax - F(1)) / (ax + F(1)), ax);
   t = select(far, F(-1) / ax, t);
-  F base = select(mid, F(0.78539816339744830962), F(0));
-  base = select(far, F(1.57079632679489661923), base);
+  F base = select(mid, F(std::numbers::pi / 4), F(0));
+  base = select(far, F(std::numbers::pi / 2), base);
   const F z = t * t;
   constexpr double kAtanPoly[] = {8.05374449538e-2, -1.38776856032e-1, 1.99777106478e-1,
                                   -3.33329491539e-1};
@@ -100,9 +115,9 @@ template <class F> inline F atanLane(F x) {
 // atan2(y, x) with Cg's argument order (y first): the angle of the point (x, y), in [-pi, pi].
 // Signed zeros and infinities follow C99 Annex F; NaN in either argument gives NaN.
 template <class F> inline F atan2Lane(F y, F x) {
-  const F pi(3.14159265358979323846);
-  const F halfPi(1.57079632679489661923);
-  const F quarterPi(0.78539816339744830962);
+  const F pi(std::numbers::pi);
+  const F halfPi(std::numbers::pi / 2);
+  const F quarterPi(std::numbers::pi / 4);
   const F inf(INFINITY);
   const F ax = absLane(x), ay = absLane(y);
   // Main case: the angle of (|x|, |y|) in [0, pi/2], from the smaller over the larger ratio.

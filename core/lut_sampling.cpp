@@ -1,7 +1,10 @@
 #include "lut_sampling.h"
 
+#include "errors.h"
+
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "icosahedron.h"
 
@@ -26,8 +29,7 @@ struct DensityBracket {
   float weight;
 };
 DensityBracket densityBracket(double sigma, int n) {
-  if (!(sigma >= lut::kSigmaMin && sigma <= lut::kSigmaMax))
-    throw std::invalid_argument("fog density sigma " + formatDouble(sigma) + " is outside [0.01, 100]");
+  checkDensity(sigma, "fog density sigma");
   const double t = lut::coordOfSigma(sigma);
   const lut::Bracket b = lut::bracket(n, t);
   return {b.lo, b.hi, static_cast<float>(std::clamp(t, 0.0, 1.0) * (n - 1) - b.lo)};
@@ -50,6 +52,13 @@ IlsmSampler::IlsmSampler(const IlsmTable& table, double sigma) : n_(table.resolu
   lo_.assign(table.lnL.begin() + lo, table.lnL.begin() + lo + slice);
   hi_.assign(table.lnL.begin() + hi, table.lnL.begin() + hi + slice);
   fv_ = b.weight;
+  // integratedIncrease needs every column non-decreasing along lambda (the table is cumulative).
+  for (const std::vector<float>* s : {&lo_, &hi_})
+    for (int w = 1; w < n_; ++w)
+      for (int u = 0; u < n_; ++u)
+        if (!((*s)[size_t(w) * n_ + u] >= (*s)[size_t(w - 1) * n_ + u]))
+          throw InputError("ilsm: ln L decreases along lambda at x sample " + std::to_string(u) +
+                                      ", lambda sample " + std::to_string(w) + " (an integrated model never does)");
 }
 
 }  // namespace folar

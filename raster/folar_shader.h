@@ -10,21 +10,15 @@
 #pragma once
 
 #include "cg.h"
+#include "coloring.h"
 #include "density.h"
 #include "elementary.h"
 #include "frames.h"
 #include "icosahedron.h"
 #include "lut_sampling.h"
+#include "scene.h"
 
 namespace folar {
-
-enum class MidpointMode { Fragment, Exact };      // SPEC 4 step 5: M = fragment, or M = C + v
-enum class AttenuationMode { Scaled, Thesis };    // SPEC 4 step 10: exp(-sigma s lmax) or exp(-sigma lmax)
-
-struct FolarSettings {
-  MidpointMode midpoint = MidpointMode::Fragment;
-  AttenuationMode attenuation = AttenuationMode::Scaled;
-};
 
 // What a frame's FOLAR fragments share.
 struct FolarScene {
@@ -147,16 +141,19 @@ template <class F> F nearestLitOffset(const RayRange<F>& range, const LaserRay<F
 }
 
 // Step 10's Q = (Lx(lmax s) - Lx(lmin s)) / s with lambda s = q + t s, and its s -> 0 limit
-// (tMax - tMin) L_sigma(sqrt(x^2 + q^2)) exp(-sigma |q|).
+// (tMax - tMin) L_sigma(sqrt(x^2 + q^2)) exp(-sigma |q|). Never negative for tMin <= tMax: the
+// difference is the table's increase from lmin s to lmax s, formed so that it cannot change sign
+// (IlsmSampler::integratedIncrease). The plain difference of the two lookups went negative where
+// both ends lie on one side of the laser's nearest point, past the beam core, where Lx has
+// saturated: there the two lookups' rounding (an ulp of ln L each) exceeds the true increase
+// (docs/accuracy.md, "Q and L are never negative").
 template <class F>
 F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray, F x) {
   const F sigma(scene.sigma);
   const auto tiny = ray.s < F(kParallelSine);
   const F s = select(tiny, F(1), ray.s);
-  const F ux = IlsmSampler::coordOfX(x);
-  const F hi = scene.ilsm->integratedAt(ux, ray.q + range.tMax * s);
-  const F lo = scene.ilsm->integratedAt(ux, ray.q + range.tMin * s);
-  const F general = (hi - lo) / s;
+  const F ux = coordOfX(x);
+  const F general = scene.ilsm->integratedIncrease(ux, ray.q + range.tMin * s, ray.q + range.tMax * s) / s;
   const F limit = (range.tMax - range.tMin) * scene.lsm->radiance(sqrtLane(x * x + ray.q * ray.q)) *
                   expLane(-sigma * absLane(ray.q));
   return select(tiny, limit, general);
@@ -170,13 +167,8 @@ template <class F> F laserAttenuation(const FolarScene& scene, const RayRange<F>
   return expLane(-sigma * (ray.q + range.tMax * ray.s));
 }
 
-// A fragment's raw result: world optical thickness tau = sigma R tau_n and the laser radiance.
-template <class F> struct FolarRaw {
-  F tau, L;
-};
-
 template <class F>
-FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+RawFragment<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
                           const Vec3T<F>& centre, F radius, F backgroundDistance) {
   const RayOffset<F> ray = rayOffset(eye, fragment, centre);
   const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);
@@ -196,7 +188,10 @@ FolarRaw<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Ve
   const F q = integratedRadiance(scene, range, laser, x);
   const F a = laserAttenuation(scene, range, laser);
   const F dens = density(scene.fog, (nIn - centre) / radius);
-  const F L = q * a * tau * dens;
+  // A zero factor makes L exactly 0 even where the thesis attenuation overflowed to +inf (its
+  // exponent is unbounded near parallel, SPEC 4 step 10): +inf * 0 would be NaN.
+  const auto dark = q == F(0) || tau == F(0) || dens == F(0);
+  const F L = select(dark, F(0), q * a * tau * dens);
   return {tau, select(empty, F(0), L)};
 }
 

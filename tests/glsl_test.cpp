@@ -258,7 +258,7 @@ TEST(GlslStages, LsmAndIlsmLookupsAreTheCppBitsWithExactFiltering) {
   int64_t lsmDiff = 0, ilsmDiff = 0, ilsmFlushed = 0;
   for (size_t i = 0; i < n; ++i) {
     lsmDiff += bitsOf(lsm.radiance(in[i][0])) != bitsOf(lsmOut[i][0]);
-    const float cpu = ilsm.integratedAt(IlsmSampler::coordOfX(in[i][0]), in[i][1]);
+    const float cpu = ilsm.integratedAt(coordOfX(in[i][0]), in[i][1]);
     if (bitsOf(cpu) != bitsOf(ilsmOut[i][0])) {
       if (isSubnormal(cpu) && ilsmOut[i][0] == 0.0f) ++ilsmFlushed;
       else ++ilsmDiff;
@@ -298,7 +298,7 @@ TEST(GlslStages, FolarFragmentAndRealisticColorAreTheCppBits) {
   fs.raymap = &raymap, fs.lsm = &lsm, fs.ilsm = &ilsm;
   int64_t fragDiff = 0, lit = 0, colorDiff = 0;
   for (size_t i = 0; i < n; ++i) {
-    const FolarRaw<float> cpu = folarFragment(fs, Vec3f{a[i][0], a[i][1], a[i][2]}, Vec3f{b[i][0], b[i][1], b[i][2]},
+    const RawFragment<float> cpu = folarFragment(fs, Vec3f{a[i][0], a[i][1], a[i][2]}, Vec3f{b[i][0], b[i][1], b[i][2]},
                                               Vec3f{0, 0, 0}, a[i][3], b[i][3]);
     lit += cpu.L > 0;
     fragDiff += bitsOf(cpu.tau) != bitsOf(frag[i][0]) || (bitsOf(cpu.L) != bitsOf(frag[i][1]) && !isSubnormal(cpu.L));
@@ -532,18 +532,8 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsOnTheThesisScenes) {
 
 // ---- The tool ----
 
-struct CommandResult {
-  int exitCode;
-  std::string output;
-};
-CommandResult run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using test::CommandResult;
+CommandResult run(const std::string& command) { return test::runCommand(command); }
 
 // folar-gl render on a golden scene file writes the golden image (tables built into a fresh cache).
 TEST(GlslCli, RenderOfAGoldenSceneFileWritesTheGoldenBits) {

@@ -12,12 +12,17 @@
 
 #include "image_compare.h"
 #include "image_preview.h"
-#include "methods.h"
+#include "test_render.h"
 #include "test_tables.h"
 #include "test_util.h"
 
 namespace folar {
 namespace {
+
+using test::Method;
+using test::methodName;
+using test::renderStereo;
+using test::renderViews;
 
 glm::dvec3 g(const Vec3d& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
@@ -41,11 +46,8 @@ const Samplers& samplers() {
 
 // Group 1's particle and laser, seen from `eye` towards the origin.
 Scene groupScene(int size, const Vec3d& eye = {0, 1.472, 0.910}, const Vec3d& up = {0, -0.526, -0.851}) {
-  Scene s;
-  s.width = s.height = size;
+  Scene s = test::group1Scene(size);
   s.camera = makeCameraBasis(eye, eye * -1.0, up);
-  s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-  s.particles = {Particle{{0, 0, 0}, 2.0f}};
   return s;
 }
 

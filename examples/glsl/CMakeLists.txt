@@ -29,6 +29,7 @@ target_include_directories(folar_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE $
 target_link_libraries(folar_gl PUBLIC folar_core folar_raster folar_precompute OpenGL::EGL)
 
 # build/folar-gl: the command-line tool.
-add_executable(folar-gl folar_gl.cpp)
-target_link_libraries(folar-gl PRIVATE folar_gl CLI11::CLI11)
+add_executable(folar-gl folar_gl.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli/cli_util.cpp)
+target_include_directories(folar-gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
+target_link_libraries(folar-gl PRIVATE folar_gl folar_precompute CLI11::CLI11)
 set_target_properties(folar-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

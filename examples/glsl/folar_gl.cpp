@@ -7,13 +7,15 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "cli_util.h"
+#include "errors.h"
 #include "gl_context.h"
 #include "gl_renderer.h"
 #include "image_io.h"
+#include "output_files.h"
 #include "parallel.h"
 #include "scene.h"
 #include "tables.h"
@@ -30,23 +32,27 @@ int runRender(const RenderOptions& o) {
   const folar::Scene scene = folar::loadScene(o.scene);
   const folar::gl::Filtering filtering = folar::gl::parseFiltering(o.filtering);
   const folar::gl::Raster raster = folar::gl::parseRaster(o.raster);
-  const folar::TableSet tables = folar::gl::tablesForScene(scene, o.tablesDir, folar::defaultThreadCount(), std::cout);
+  // The output, checked against the scene before any work (as folar render does).
+  folar::OutputFiles outputs({o.scene});
+  folar::cli::requireExtension("--out", o.out, ".exr");
+  outputs.claim("--out", o.out);
+  const folar::TableSet tables =
+      folar::ensureTables(o.tablesDir, folar::tableRequestFor(scene, folar::defaultThreadCount()), std::cout);
   folar::gl::GlContext context;
   folar::gl::Renderer renderer(tables.raymap, tables.lsm, tables.ilsm, scene.sigma, filtering, raster);
   const auto start = std::chrono::steady_clock::now();
   const folar::ImageF image = renderer.render(scene);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
-  const auto parent = std::filesystem::path(o.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
   const char* threads = std::getenv("LP_NUM_THREADS");
-  folar::writeExr(o.out, image,
-                  {{"folar.kind", "render"}, {"folar.method", "folar-glsl"}, {"folar.scene", o.scene},
-                   {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"},
-                   {"folar.layout", scene.stereo ? "stereo side by side: left eye | right eye" : "mono"},
-                   {"folar.gl.renderer", context.renderer()},
-                   {"folar.gl.filtering", o.filtering},
-                   {"folar.gl.raster", o.raster}});
+  outputs.writeExr(o.out, image,
+                   {{"folar.kind", "render"}, {"folar.method", "folar-glsl"}, {"folar.scene", o.scene},
+                    {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"},
+                    {"folar.layout", scene.stereo ? "stereo side by side: left eye | right eye" : "mono"},
+                    {"folar.gl.renderer", context.renderer()},
+                    {"folar.gl.filtering", o.filtering},
+                    {"folar.gl.raster", o.raster}});
+  outputs.commit();
   std::printf("rendered %s with the GLSL port (%s filtering, %s raster) on %s, LP_NUM_THREADS=%s: %dx%d, %.1f ms "
               "including the first frame's shader JIT (%s coloring)\n",
               o.scene.c_str(), o.filtering.c_str(), o.raster.c_str(), context.renderer().c_str(),
@@ -85,7 +91,7 @@ int main(int argc, char** argv) {
   try {
     if (*renderCmd) {
       if (threads != -1)
-        throw std::invalid_argument("--threads does not apply to folar-gl: llvmpipe's rasterizer threads are set by the "
+        throw folar::InputError("--threads does not apply to folar-gl: llvmpipe's rasterizer threads are set by the "
                                     "environment variable LP_NUM_THREADS when the context is created (for example "
                                     "LP_NUM_THREADS=2 folar-gl render ...)");
       return runRender(render);

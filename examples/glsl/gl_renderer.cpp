@@ -3,40 +3,30 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <numeric>
 #include <stdexcept>
 
+#include "errors.h"
 #include "folar_gl_shaders.h"
 #include "gl_context.h"
+#include "icosahedron.h"
 #include "lut_axes.h"
 #include "lut_sampling.h"
+#include "setup.h"
 
 namespace folar::gl {
 
 Filtering parseFiltering(const std::string& name) {
   if (name == "exact") return Filtering::Exact;
   if (name == "hardware") return Filtering::Hardware;
-  throw std::invalid_argument("--filtering: '" + name + "' is not a filtering mode; allowed: exact, hardware");
+  throw InputError("--filtering: '" + name + "' is not a filtering mode; allowed: exact, hardware");
 }
 Raster parseRaster(const std::string& name) {
   if (name == "exact") return Raster::Exact;
   if (name == "gl") return Raster::Gl;
-  throw std::invalid_argument("--raster: '" + name + "' is not a raster mode; allowed: exact, gl");
+  throw InputError("--raster: '" + name + "' is not a raster mode; allowed: exact, gl");
 }
 const char* filteringName(Filtering f) { return f == Filtering::Exact ? "exact" : "hardware"; }
 const char* rasterName(Raster r) { return r == Raster::Exact ? "exact" : "gl"; }
-
-TableSet tablesForScene(const Scene& scene, const std::string& dir, int threads, std::ostream& log) {
-  TableRequest request;
-  request.raymap.fog = scene.fog;
-  request.raymap.resolution = scene.tables.raymap;
-  request.lsm.resolution = scene.tables.lsm;
-  request.ilsm.resolution = scene.tables.ilsm;
-  request.sigmas = {scene.sigma};
-  request.threads = threads;
-  request.quiet = true;
-  return ensureTables(dir, request, log);
-}
 
 namespace {
 
@@ -51,8 +41,6 @@ using shaders::kShader_setup_triangle_glsl;
 using shaders::kShader_stage_check_comp;
 using shaders::kShader_stage_check_frag;
 using shaders::kShader_stage_check_glsl;
-
-Vec3d toD(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
 // The CPU's SetupTriangle as the shader reads it (shaders/setup_triangle.glsl, std430).
 struct alignas(32) GpuTriangle {
@@ -281,14 +269,9 @@ struct Renderer::Impl {
       gl.glUniform3f(loc(p, "uBgColor"), bg.color.x, bg.color.y, bg.color.z);
       gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    // The particles, back to front as prepareParticles (raster/pipeline.cpp) orders them: by
-    // distance from the point the billboards face, stable for equal distances.
-    const Vec3d from = toD(view.facing.position);
-    std::vector<size_t> order(scene.particles.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-      return length(toD(scene.particles[a].center) - from) > length(toD(scene.particles[b].center) - from);
-    });
+    // The particles back to front and their set-up triangles, from the CPU rasterizer's own set-up
+    // stage (setupView: by distance from the point the billboards face, stable for equal distances).
+    const ViewGeometry geometry = setupView(scene, view);
     gl.glUseProgram(progFolar);
     const GLuint p = progFolar;
     setSceneUniforms(p, scene);
@@ -306,23 +289,22 @@ struct Renderer::Impl {
                        scene.background->normal.z);
       }
       std::vector<GpuTriangle> tris;
-      for (size_t index : order) {
-        const Particle& particle = scene.particles[index];
-        const Billboard quad = billboardQuad(particle, view.facing);
-        for (const SetupTriangle& t : quadTriangles(quad.corners, proj, scene.nearPlane)) {
-          GpuTriangle g{};
-          for (int i = 0; i < 3; ++i) {
-            g.vertex[i][0] = t.v[i].world.x, g.vertex[i][1] = t.v[i].world.y, g.vertex[i][2] = t.v[i].world.z;
-            g.vertex[i][3] = t.v[i].w;
-            g.x[i] = t.x[i], g.y[i] = t.y[i];
-          }
-          g.x[3] = t.area;
-          g.y[3] = (t.includeZero[0] ? 1 : 0) | (t.includeZero[1] ? 2 : 0) | (t.includeZero[2] ? 4 : 0);
-          g.centreRadius[0] = particle.center.x, g.centreRadius[1] = particle.center.y;
-          g.centreRadius[2] = particle.center.z, g.centreRadius[3] = 0.5f * particle.size;
-          g.bounds[0] = t.minX, g.bounds[1] = t.maxX, g.bounds[2] = t.minY, g.bounds[3] = t.maxY;
-          tris.push_back(g);
+      tris.reserve(geometry.triangles.size());
+      for (size_t k = 0; k < geometry.triangles.size(); ++k) {
+        const SetupTriangle& t = geometry.triangles[k];
+        const PreparedParticle& particle = geometry.particles[geometry.triangleParticle[k]];
+        GpuTriangle g{};
+        for (int i = 0; i < 3; ++i) {
+          g.vertex[i][0] = t.v[i].world.x, g.vertex[i][1] = t.v[i].world.y, g.vertex[i][2] = t.v[i].world.z;
+          g.vertex[i][3] = t.v[i].w;
+          g.x[i] = t.x[i], g.y[i] = t.y[i];
         }
+        g.x[3] = t.area;
+        g.y[3] = (t.includeZero[0] ? 1 : 0) | (t.includeZero[1] ? 2 : 0) | (t.includeZero[2] ? 4 : 0);
+        g.centreRadius[0] = particle.center.x, g.centreRadius[1] = particle.center.y;
+        g.centreRadius[2] = particle.center.z, g.centreRadius[3] = particle.radius;
+        g.bounds[0] = t.minX, g.bounds[1] = t.maxX, g.bounds[2] = t.minY, g.bounds[3] = t.maxY;
+        tris.push_back(g);
       }
       gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, triangleBuffer);
       gl.glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(std::max<size_t>(1, tris.size()) * sizeof(GpuTriangle)),
@@ -344,25 +326,29 @@ struct Renderer::Impl {
         gl.glUniform3f(loc(p, "uBgPoint"), float(bg.point.x), float(bg.point.y), float(bg.point.z));
         gl.glUniform3f(loc(p, "uBgNormal"), float(bg.normal.x), float(bg.normal.y), float(bg.normal.z));
       }
-      std::vector<float> data;
+      // Per vertex: the corner's signs along the quad's right and up axes (billboardQuad's corner
+      // order, triangles 0 1 2 and 0 2 3), the particle's centre and radius, and the axes.
+      constexpr int kFloats = 12;
+      const float sign[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
       const int corner[6] = {0, 1, 2, 0, 2, 3};
-      for (size_t index : order) {
-        const Particle& particle = scene.particles[index];
-        const Billboard quad = billboardQuad(particle, view.facing);
+      std::vector<float> data;
+      data.reserve(geometry.particles.size() * 6 * kFloats);
+      for (const PreparedParticle& particle : geometry.particles)
         for (int c : corner) {
-          const Vec3d& v = quad.corners[c];
-          data.insert(data.end(), {float(v.x), float(v.y), float(v.z), particle.center.x, particle.center.y,
-                                   particle.center.z, 0.5f * particle.size});
+          const Vec3f& o = particle.center;
+          data.insert(data.end(), {sign[c][0], sign[c][1], o.x, o.y, o.z, particle.radius, particle.right.x,
+                                   particle.right.y, particle.right.z, particle.up.x, particle.up.y, particle.up.z});
         }
-      }
       gl.glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer);
       gl.glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(std::max<size_t>(1, data.size()) * sizeof(float)),
                       data.empty() ? nullptr : data.data(), GL_STREAM_DRAW);
-      gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
-      gl.glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-      gl.glEnableVertexAttribArray(0);
-      gl.glEnableVertexAttribArray(1);
-      vertices = GLsizei(data.size() / 7);
+      const GLsizei stride = kFloats * sizeof(float);
+      gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+      gl.glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+      gl.glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+      gl.glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(9 * sizeof(float)));
+      for (GLuint a = 0; a < 4; ++a) gl.glEnableVertexAttribArray(a);
+      vertices = GLsizei(data.size() / kFloats);
     }
     // Raw: additive R, G (B, A stay 0 until the resolve); realistic: premultiplied over.
     gl.glEnable(GL_BLEND);
@@ -470,7 +456,7 @@ Raster Renderer::raster() const { return impl_->raster; }
 
 std::vector<ImageF> Renderer::renderViews(const Scene& scene, const std::vector<View>& views) {
   if (scene.sigma != impl_->sigma)
-    throw std::invalid_argument(scene.path + ": the scene's fog density " + std::to_string(scene.sigma) +
+    throw InputError(scene.path + ": the scene's fog density " + std::to_string(scene.sigma) +
                                 " is not the one the renderer's tables were set up for");
   impl_->bindTables();
   std::vector<ImageF> images;

@@ -1,23 +1,22 @@
 // The GLSL port of FOLAR (shaders/) driven through OpenGL 4.5 core: the project's tables as float
-// textures, the scene's billboards set up as raster/pipeline.cpp does, blending as the CPU
-// pipeline does it, the image read back in the project's row order (row 0 at the top).
+// textures, the scene's billboards set up by the CPU rasterizer's own set-up stage, blending as
+// the CPU blends, the image read back in the project's row order (row 0 at the top).
 //
-// Needs a current context (GlContext). Depends on the raster module only through its public
-// names (Scene, View, billboardQuad, quadTriangles, monoView, stereoViews, backgroundDistance).
+// Needs a current context (GlContext). Uses the raster module through one function, setupView
+// (raster/setup.h: particles back to front, their billboards' axes and set-up triangles), and
+// core's scene, views and tables.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "image_io.h"
 #include "lut.h"
-#include "pipeline.h"
 #include "scene.h"
-#include "tables.h"
+#include "view.h"
 
 namespace folar::gl {
 
@@ -29,13 +28,10 @@ enum class Filtering { Exact, Hardware };
 // (double); gl: the billboard vertex stage in GLSL and GL's own rasterization and float varyings,
 // as an engine port renders.
 enum class Raster { Exact, Gl };
-Filtering parseFiltering(const std::string& name);  // "exact" | "hardware"; throws std::invalid_argument
+Filtering parseFiltering(const std::string& name);  // "exact" | "hardware"; throws InputError
 Raster parseRaster(const std::string& name);        // "exact" | "gl"
 const char* filteringName(Filtering f);
 const char* rasterName(Raster r);
-
-// The tables a scene needs (as folar render builds or reuses them in dir).
-TableSet tablesForScene(const Scene& scene, const std::string& dir, int threads, std::ostream& log);
 
 // The stage checks of shaders/stage_check.glsl: one function of the port evaluated on each input
 // (a, b), in a compute or a fragment shader, for the tests' comparisons with the C++ functions.
@@ -59,7 +55,7 @@ struct StageResult {
 class Renderer {
  public:
   // Uploads the tables and compiles the programs for one density sigma (the LSM rows and ILSM
-  // slices around it are chosen as LsmSampler and IlsmSampler do). Throws std::invalid_argument
+  // slices around it are chosen as LsmSampler and IlsmSampler do). Throws InputError
   // for a density outside the tables or [0.01, 100], std::runtime_error for a GL failure.
   Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTable& ilsm, double sigma, Filtering filtering,
            Raster raster);

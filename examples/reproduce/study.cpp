@@ -1,0 +1,136 @@
+#include "study.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "errors.h"
+#include "study_context.h"
+#include "study_util.h"
+
+namespace folar {
+
+namespace study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::pair<std::string, Scene>> loadThesisScenes(const std::string& dir, int size) {
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().stem().string();
+    if (e.path().extension() == ".json" && name.rfind("group", 0) == 0) scenes.emplace_back(name, loadScene(e.path().string()));
+  }
+  std::sort(scenes.begin(), scenes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (scenes.empty()) throw std::runtime_error(dir + ": no group*.json scenes");
+  for (auto& entry : scenes) entry.second.width = entry.second.height = size;
+  return scenes;
+}
+
+// The tables for every density the scenes and the benchmark scenes use.
+TableRequest requestFor(const StudyOptions& o, const std::vector<std::pair<std::string, Scene>>& scenes, const Scene& benchA) {
+  std::set<double> sigmas{benchA.sigma};
+  for (const auto& entry : scenes) sigmas.insert(entry.second.sigma);
+  TableRequest request;
+  request.raymap.fog = scenes.front().second.fog;
+  request.raymap.resolution = o.tables.raymap;
+  request.lsm.resolution = o.tables.lsm;
+  request.ilsm.resolution = o.tables.ilsm;
+  request.sigmas.assign(sigmas.begin(), sigmas.end());
+  request.threads = o.threads;
+  request.quiet = true;
+  return request;
+}
+
+}  // namespace
+
+namespace {
+
+// Before any rendering: the chart script exists and python3 can import matplotlib.
+const StudyOptions& checkPlotting(const StudyOptions& o) {
+  if (o.plotScript.empty()) return o;
+  if (!fs::is_regular_file(o.plotScript))
+    throw InputError("--plot-script " + o.plotScript + ": no such file (the report's charts need it; give "
+                     "--plot-script \"\" to write the report without charts)");
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
+    throw InputError("python3 cannot import matplotlib, which draws the report's charts: install Debian's "
+                     "python3-matplotlib, or give --plot-script \"\" to write the report without charts");
+  return o;
+}
+
+}  // namespace
+
+StudyContext::StudyContext(const StudyOptions& o, std::ostream& l)
+    : options(checkPlotting(o)),
+      log(l),
+      start(std::chrono::steady_clock::now()),
+      size(o.full ? 512 : o.size),
+      scenes(loadThesisScenes(o.scenesDir, size)),
+      benchA(loadScene(o.scenesDir + "/bench-a.json")),
+      benchB(loadScene(o.scenesDir + "/bench-b.json")),
+      request(requestFor(o, scenes, benchA)),
+      tables(ensureTables(o.tablesDir, request, l)),
+      raymap(tables.raymap),
+      samplers{&raymap, {}, {}} {
+  for (double s : request.sigmas) {
+    samplers.lsm.emplace(s, LsmSampler(tables.lsm, s));
+    samplers.ilsm.emplace(s, IlsmSampler(tables.ilsm, s));
+  }
+  fs::create_directories(fs::path(o.out) / "images");
+}
+
+ImageF StudyContext::render(const Scene& scene, const Samplers& s, Method method, double step) const {
+  std::vector<ImageF> images = renderViews(scene, {monoView(scene)}, method, s.at(scene.sigma), step, options.threads);
+  return std::move(images.front());
+}
+
+ImageF StudyContext::render(const Scene& scene, Method method, double step) const {
+  return render(scene, samplers, method, step);
+}
+
+const Scene* StudyContext::scene(const std::string& name) const {
+  for (const auto& entry : scenes)
+    if (entry.first == name) return &entry.second;
+  return nullptr;
+}
+
+std::string StudyContext::path(const std::string& file) const { return (fs::path(options.out) / file).string(); }
+std::string StudyContext::imagePath(const std::string& file) const {
+  return (fs::path(options.out) / "images" / file).string();
+}
+double StudyContext::elapsed() const { return secondsSince(start); }
+
+}  // namespace study
+
+void runStudy(const StudyOptions& o, std::ostream& log) {
+  study::StudyContext c(o, log);
+  const study::Section parts[] = {study::sseSection(c), study::timingSection(c), study::speedAccuracySection(c),
+                                  study::failureMapSection(c), study::headMotionSection(c)};
+  std::ostringstream report;
+  report << "# FOLAR against the ray-march: the thesis's study\n\n"
+         << "Made by `folar reproduce` in " << study::fmt(c.elapsed(), "%.0f") << " s with " << o.threads
+         << " thread(s). Renders " << c.size << " x " << c.size << " of the thesis's groups 1-5 (docs/method.md section "
+         << "6); tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm << "^2, ILSM " << o.tables.ilsm
+         << "^3; converged reference: ray-march step " << o.convergedStep << ". Numbers are also in the CSV files beside "
+         << "this report; images (OpenEXR and PNG previews) in `images/`.\n\n";
+  std::string chartFailures;
+  for (const study::Section& s : parts) {
+    report << s.markdown << "\n";
+    for (const study::CsvFile& f : s.csv) study::writeText(c.path(f.name), f.text);
+    for (const study::Chart& chart : s.charts) {
+      if (o.plotScript.empty()) continue;  // charts switched off (--plot-script "")
+      const std::string note = study::drawChart(o.plotScript, chart.kind.c_str(), c.path(chart.csv), c.path(chart.png));
+      if (!note.empty()) chartFailures += "\n  " + note;
+    }
+  }
+  // A chart that cannot be drawn is an error, not a gap in the report (the CSV files stay).
+  if (!chartFailures.empty()) throw std::runtime_error("folar reproduce: the report's charts failed:" + chartFailures);
+  study::writeText(c.path("report.md"), report.str());
+  log << "wrote " << c.path("report.md") << " in " << study::fmt(c.elapsed(), "%.1f") << " s\n";
+}
+
+}  // namespace folar
