@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Module dependencies run one way: core <- {precompute, raster, baseline} <- {examples, benchmarks};
-tests may use every library but not the application (examples/). Reads the quoted includes of every
+"""Module dependencies run one way: core <- {precompute, raster, baseline} <- {examples, benchmarks},
+and the GLSL port's library glsl (core and raster only) <- {examples, benchmarks}; tests may use
+every library but not the application (examples/). Reads the quoted includes of every
 source file and the target_link_libraries of every CMakeLists.txt; prints each arrow that runs
 back and exits 1 if there is one."""
 import os
@@ -8,16 +9,18 @@ import re
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-MODULES = ["core", "precompute", "raster", "baseline", "examples", "benchmarks", "tests"]
-LIBS = {"folar_core": "core", "folar_precompute": "precompute", "folar_raster": "raster", "folar_baseline": "baseline"}
+MODULES = ["core", "precompute", "raster", "baseline", "glsl", "examples", "benchmarks", "tests"]
+LIBS = {"folar_core": "core", "folar_precompute": "precompute", "folar_raster": "raster", "folar_baseline": "baseline",
+        "folar_gl": "glsl"}
 ALLOWED = {
     "core": {"core"},
     "precompute": {"core", "precompute"},
     "raster": {"core", "raster"},
     "baseline": {"core", "baseline"},
-    "examples": {"core", "precompute", "raster", "baseline", "examples"},
-    "benchmarks": {"core", "precompute", "raster", "baseline", "benchmarks"},
-    "tests": {"core", "precompute", "raster", "baseline", "tests"},
+    "glsl": {"core", "raster", "glsl"},
+    "examples": {"core", "precompute", "raster", "baseline", "glsl", "examples"},
+    "benchmarks": {"core", "precompute", "raster", "baseline", "glsl", "benchmarks"},
+    "tests": {"core", "precompute", "raster", "baseline", "glsl", "tests"},
 }
 
 

@@ -51,7 +51,7 @@ folar_cli_test(cli folar_precompute)
 add_executable(noise_golden_gen gen_golden.cpp)
 target_link_libraries(noise_golden_gen PRIVATE folar_core)
 
-# The GLSL port on llvmpipe (examples/glsl): the stage checks, whole frames, and the folar and
+# The GLSL port on llvmpipe (glsl/, its tool examples/glsl/): the stage checks, whole frames, and the folar and
 # folar-gl binaries on the golden scene files, with llvmpipe's rasterizer on 2 threads. Fails,
 # never skips, without an EGL display.
 function(folar_gl_test name)

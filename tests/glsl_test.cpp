@@ -1,4 +1,4 @@
-// The GLSL port (examples/glsl) on Mesa llvmpipe against the C++ reference: each stage of the
+// The GLSL port (glsl/, its tool examples/glsl) on Mesa llvmpipe against the C++ reference: each stage of the
 // fragment shader bit for bit (compute- and fragment-shader checks), whole frames bit for bit against the
 // golden images and the CPU renderer in exact mode, hardware filtering and GL rasterization
 // within stated bounds, and the tool's error messages. Run with LP_NUM_THREADS=2 (CTest sets it).

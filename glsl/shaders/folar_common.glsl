@@ -14,7 +14,7 @@
 //  - constants are written as the float the C++ code rounds them to (9 significant digits), not
 //    as the double literal the C++ source spells.
 //
-// The host (examples/glsl/gl_renderer.cpp) prepends "#version 430 core" and the #defines of the
+// The host (glsl/gl_renderer.cpp) prepends "#version 430 core" and the #defines of the
 // filtering mode (FOLAR_FILTER_EXACT or FOLAR_FILTER_HARDWARE); the uniforms below are the
 // frame's FolarScene.
 
