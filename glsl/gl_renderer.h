@@ -46,7 +46,9 @@ enum class Stage : int {
   Fragment = 7,    // out.xy = folarFragment(eye a.xyz, fragment b.xyz, centre 0, radius a.w, background b.w)
   Realistic = 8,   // out = realisticColor(a.x, a.y)
   Lsm = 9,         // out.x = lsmRadiance(a.x)
-  Ilsm = 10,       // out.x = ilsmIntegratedAt(ilsmCoordOfX(a.x), a.y)
+  Ilsm = 10,       // out.x = ilsmIntegratedAt(coordOfX(a.x), a.y)
+  IlsmIncrease = 11,  // out.x = ilsmIntegratedIncrease(coordOfX(a.x), a.y, a.z)
+  Expm1 = 12,      // out.x = expm1Lane(a.x)
 };
 struct StageResult {
   std::vector<std::array<float, 4>> out, aux;

@@ -270,6 +270,80 @@ TEST(GlslStages, LsmAndIlsmLookupsAreTheCppBitsWithExactFiltering) {
   EXPECT_EQ(ilsmDiff, 0);
 }
 
+// expm1Lane over its range (arguments near 0 and subnormal included), bit for bit in a compute
+// shader; in a fragment shader the only differences allowed are subnormal arguments or results
+// (flushed, as for expLane).
+TEST(GlslStages, Expm1IsTheCppBitsExceptFlushedSubnormalsInFragmentShaders) {
+  REQUIRE_GL();
+  test::Random rng(55);
+  std::vector<Vec4> in;
+  for (int i = 0; i < 100000; ++i) in.push_back({rng.uniform(-110.0f, 89.0f), 0, 0, 0});
+  for (int i = 0; i < 100000; ++i)  // |x| from 2^-140 to 1: Kahan's branch, u = 1 and subnormals
+    in.push_back({std::ldexp(rng.uniform(1.0f, 2.0f), -int(rng.bits() % 141)) * (rng.unit() < 0.5f ? -1.0f : 1.0f), 0, 0, 0});
+  for (float s : {0.0f, -0.0f, INFINITY, -INFINITY, 0.5f, -0.5f, 0.49999997f, -0.49999997f, 1e-40f, -1e-40f, NAN})
+    in.push_back({s, 0, 0, 0});
+  gl::Renderer& r = renderer(Filtering::Exact, Raster::Exact);
+  const Scene scene = goldenScene("group1-sigma1-64");
+  for (bool fragment : {false, true}) {
+    const auto out = r.runStage(gl::Stage::Expm1, scene, in, zeros(in.size()), fragment).out;
+    int64_t diff = 0, flushed = 0;
+    for (size_t i = 0; i < in.size(); ++i) {
+      const float cpu = expm1Lane(in[i][0]);
+      if (bitsOf(cpu) == bitsOf(out[i][0]) || (std::isnan(cpu) && std::isnan(out[i][0]))) continue;
+      if (fragment && (isSubnormal(in[i][0]) || isSubnormal(cpu))) ++flushed;
+      else if (++diff < 4) ADD_FAILURE() << "expm1Lane(" << in[i][0] << ") = " << cpu << ", GLSL " << out[i][0];
+    }
+    std::printf("[ expm1, %s shader ] %zu inputs: %lld differ (+%lld with a subnormal argument or result)\n",
+                fragment ? "fragment" : "compute", in.size(), (long long)diff, (long long)flushed);
+    EXPECT_EQ(diff, 0);
+  }
+}
+
+// The ILSM's increase between two offsets (integratedIncrease, issue 14) with exact filtering, bit
+// for bit, on pairs of every kind: across 0, on either side, nearly equal (where the difference of
+// two lookups goes negative), below X(0), equal. With hardware filtering it is never negative or NaN
+// either.
+TEST(GlslStages, IlsmIncreaseIsTheCppBitsAndNeverNegative) {
+  REQUIRE_GL();
+  test::Random rng(66);
+  const size_t n = 60000;
+  std::vector<Vec4> in;
+  auto logUniform = [&](float lo, float hi) { return std::exp(rng.uniform(lo, hi)); };
+  for (size_t i = 0; i < n; ++i) {
+    const float x = i % 101 == 0 ? 0.0f : logUniform(-12.0f, 11.0f);
+    float lo, hi;
+    switch (i % 5) {
+      case 0: lo = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1), hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1); break;
+      case 1: lo = logUniform(-12, 11), hi = lo * (1 + logUniform(-14, -1)); break;  // one side, nearly equal
+      case 2: hi = -logUniform(-12, 11), lo = hi * (1 + logUniform(-14, -1)); break;  // negative side
+      case 3: lo = logUniform(-16, -10), hi = logUniform(-16, -9); break;  // at or below X(0)
+      default: lo = hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1); break;
+    }
+    if (lo > hi) std::swap(lo, hi);
+    in.push_back({x, lo, hi, 0});
+  }
+  const Scene scene = goldenScene("group1-sigma1-64");
+  const IlsmSampler ilsm(goldenTables().ilsm, 1.0);
+  const auto exact = renderer(Filtering::Exact, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
+  const auto hardware = renderer(Filtering::Hardware, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
+  int64_t diff = 0, oldNegative = 0, hardwareBad = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float ux = coordOfX(in[i][0]);
+    const float cpu = ilsm.integratedIncrease(ux, in[i][1], in[i][2]);
+    oldNegative += ilsm.integratedAt(ux, in[i][2]) - ilsm.integratedAt(ux, in[i][1]) < 0;
+    if (bitsOf(cpu) != bitsOf(exact[i][0]) && ++diff < 4)
+      ADD_FAILURE() << "integratedIncrease(x " << in[i][0] << ", " << in[i][1] << ", " << in[i][2] << ") = " << cpu
+                    << ", GLSL " << exact[i][0];
+    hardwareBad += !(hardware[i][0] >= 0);
+  }
+  std::printf("[ ILSM increase ] %zu pairs (%lld where the difference of two lookups is negative): %lld differ; "
+              "hardware filtering: %lld negative or NaN\n",
+              n, (long long)oldNegative, (long long)diff, (long long)hardwareBad);
+  EXPECT_EQ(diff, 0);
+  EXPECT_EQ(hardwareBad, 0);
+  EXPECT_GT(oldNegative, 0);  // the inputs reach the case the increase exists for
+}
+
 // The whole fragment stage and the realistic coloring at random fragments, with and without a
 // background distance, bit for bit (except subnormal L, flushed).
 TEST(GlslStages, FolarFragmentAndRealisticColorAreTheCppBits) {

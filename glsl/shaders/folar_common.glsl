@@ -1,6 +1,6 @@
 // The FOLAR fragment stage in GLSL 4.30 core: a line-by-line port of raster/folar_shader.h and
 // the functions it calls (core/lanes.h, core/cg.h, core/vec3.h, core/elementary.h, core/noise.h,
-// core/density.h, core/icosahedron.h, core/frames.h, core/lut_sampling.h, raster/coloring.h).
+// core/density.h, core/icosahedron.h, core/frames.h, core/lut_sampling.h, core/coloring.h).
 // Each function has the name of the C++ function it mirrors and keeps its order of operations,
 // so that on an IEEE-exact implementation (Mesa llvmpipe) it returns the C++ float bits.
 //
@@ -125,6 +125,17 @@ float logLane(float x) {
   r = (x == 0.0) ? -kInf : r;
   r = (x < 0.0) ? kNaN : r;
   return isNaN(x) ? x : r;
+}
+
+// e^x - 1 without the cancellation of expLane(x) - 1 near 0 (Kahan: (u - 1) x / ln u for
+// |x| < 1/2, u = expLane(x); x itself where u rounds to 1), else u - 1.
+float expm1Lane(float x) {
+  float u = expLane(x);
+  precise float ratio = x / logLane(u);
+  precise float kahan = (u - 1.0) * ratio;
+  float nearZero = (u == 1.0) ? x : kahan;
+  precise float far = u - 1.0;
+  return (absLane(x) < 0.5) ? nearZero : far;
 }
 
 float atanLane(float x) {
@@ -357,13 +368,21 @@ float texelCentre(float t, int n) {
   return s;
 }
 
+// coordOfX: the table coordinate u = (ln x - ln X(0)) / 20 of a distance or ray offset x
+// (ln 0 = -inf gives u = -inf, which every lookup clamps to sample 0).
+const float kXLogMin = -10.0, kXLogSpan = 20.0;  // lut::kXLogMin, lut::kXLogSpan
+float coordOfX(float x) {
+  precise float r = (logLane(x) - kXLogMin) / kXLogSpan;
+  return r;
+}
+
 // LsmSampler::radiance: L_sigma(x), linear in u, then between the two density rows.
 float lsmRow(int slot, float u) {
   AxisIndex a = axisIndex(isNaN(u) ? 0.0 : u, uLsmN);
   return cgLerp(texelFetch(uLsm, ivec2(a.i0, slot), 0).r, texelFetch(uLsm, ivec2(a.i1, slot), 0).r, a.f);
 }
 float lsmRadiance(float x) {
-  precise float u = (logLane(x) + 10.0) / 20.0;  // log(0) = -inf: u = -inf samples 0
+  float u = coordOfX(x);  // log(0) = -inf: u = -inf samples 0
 #ifdef FOLAR_FILTER_HARDWARE
   float su = texelCentre(isNaN(u) ? 0.0 : u, uLsmN);
   precise float sv = (float(uLsmSlotLo) + uLsmWeight + 0.5) / float(uLsmSlots);
@@ -374,31 +393,93 @@ float lsmRadiance(float x) {
 }
 
 // IlsmSampler: ln L trilinear, then exp; linear below X(0), odd for mu < 0.
-float ilsmCoordOfX(float x) {
-  precise float r = (logLane(x) + 10.0) / 20.0;
-  return r;
-}
-float ilsmLnSlice(int slot, float ux, float uw) {
-  AxisIndex x = axisIndex(ux, uIlsmN), w = axisIndex(uw, uIlsmN);
-  float nearL = cgLerp(texelFetch(uIlsm, ivec3(x.i0, w.i0, slot), 0).r, texelFetch(uIlsm, ivec3(x.i1, w.i0, slot), 0).r, x.f);
-  float farL = cgLerp(texelFetch(uIlsm, ivec3(x.i0, w.i1, slot), 0).r, texelFetch(uIlsm, ivec3(x.i1, w.i1, slot), 0).r, x.f);
-  return cgLerp(nearL, farL, w.f);
-}
-float ilsmIntegratedAt(float ux, float mu) {
-  const float x0 = 4.5399931e-05;  // float(X(0)) = float(exp(-10))
-  float am = absLane(mu);
-  float ux0 = isNaN(ux) ? 0.0 : ux;
-  bool below = am < x0;
-  precise float uw = below ? 0.0 : (logLane(am) + 10.0) / 20.0;
+const float kX0 = 4.5399931e-05;  // float(X(0)) = float(exp(-10))
+
+// IlsmSampler::Reading: what one lookup at (ux, |mu|) reads: the lambda sample index w0 and weight
+// fw, the eight table values t[4 slice + 2 (lambda sample - w0) + (x sample - x0)], and L at
+// max(|mu|, X(0)).
+struct IlsmReading {
+  int w0;
+  float fw;
+  float t[8];
+  float value;
+};
+// IlsmSampler::read. With hardware filtering, value is the driver's trilinear filter (as an engine
+// reads the table); the texels and the lambda weight, which integratedIncrease needs for the
+// table's own differences (a filter cannot return them), are fetched in both modes.
+IlsmReading ilsmRead(float ux, float am) {
+  float ux0 = isNaN(ux) ? 0.0 : ux;  // x = NaN never reaches here; keep the fetch in range
+  // lambda < X(0) reads the X(0) sample, w = 0.
+  float uw = (am < kX0) ? 0.0 : coordOfX(am);
+  AxisIndex x = axisIndex(ux0, uIlsmN), w = axisIndex(uw, uIlsmN);
+  IlsmReading r;
+  r.w0 = w.i0;
+  r.fw = w.f;
+  float lnL[2];
+  for (int s = 0; s < 2; ++s) {
+    int slot = s == 0 ? uIlsmSlotLo : uIlsmSlotHi;
+    r.t[4 * s + 0] = texelFetch(uIlsm, ivec3(x.i0, w.i0, slot), 0).r;
+    r.t[4 * s + 1] = texelFetch(uIlsm, ivec3(x.i1, w.i0, slot), 0).r;
+    r.t[4 * s + 2] = texelFetch(uIlsm, ivec3(x.i0, w.i1, slot), 0).r;
+    r.t[4 * s + 3] = texelFetch(uIlsm, ivec3(x.i1, w.i1, slot), 0).r;
+    float nearL = cgLerp(r.t[4 * s + 0], r.t[4 * s + 1], x.f);
+    float farL = cgLerp(r.t[4 * s + 2], r.t[4 * s + 3], x.f);
+    lnL[s] = cgLerp(nearL, farL, w.f);
+  }
 #ifdef FOLAR_FILTER_HARDWARE
   precise float sd = (float(uIlsmSlotLo) + uIlsmWeight + 0.5) / float(uIlsmSlots);
-  float lnL = textureLod(uIlsm, vec3(texelCentre(ux0, uIlsmN), texelCentre(uw, uIlsmN), sd), 0.0).r;
+  r.value = expLane(textureLod(uIlsm, vec3(texelCentre(ux0, uIlsmN), texelCentre(uw, uIlsmN), sd), 0.0).r);
 #else
-  float lnL = cgLerp(ilsmLnSlice(uIlsmSlotLo, ux0, uw), ilsmLnSlice(uIlsmSlotHi, ux0, uw), uIlsmWeight);
+  r.value = expLane(cgLerp(lnL[0], lnL[1], uIlsmWeight));
 #endif
-  float value = expLane(lnL);
-  precise float magnitude = below ? value * (am / x0) : value;
+  return r;
+}
+
+// IlsmSampler::integratedAt
+float ilsmIntegratedAt(float ux, float mu) {
+  float am = absLane(mu);
+  float value = ilsmRead(ux, am).value;
+  // lambda < X(0): L(X(0)) * lambda / X(0).
+  precise float magnitude = (am < kX0) ? value * (am / kX0) : value;
   return copySign(magnitude, mu);
+}
+
+// IlsmSampler::integratedIncrease: L(muHi) - L(muLo) for muLo <= muHi, never negative. Across 0
+// the two magnitudes add; on one side L(b) (1 - e^-increase) (plus the linear part below X(0)),
+// with the increase of ln L from a to b summed from non-negative pieces of the table's own
+// differences, per column (f_b - f_a)(T[w0 + 1] - T[w0]) within one interval, else
+// (1 - f_a)(T_a[w0 + 1] - T_a[w0]) + (T_b[w0] - T_a[w0 + 1]) + f_b (T_b[w0 + 1] - T_b[w0]).
+float ilsmIntegratedIncrease(float ux, float muLo, float muHi) {
+  float aLo = absLane(muLo), aHi = absLane(muHi);
+  bool across = muLo < 0.0 && muHi > 0.0;
+  bool negative = muHi <= 0.0;
+  float a = negative ? aHi : aLo, b = negative ? aLo : aHi;
+  IlsmReading ra = ilsmRead(ux, a), rb = ilsmRead(ux, b);
+  // Across 0: L(muHi) + L(-muLo), as integratedAt(muHi) - integratedAt(muLo) gives exactly.
+  precise float magA = (a < kX0) ? ra.value * (a / kX0) : ra.value;
+  precise float magB = (b < kX0) ? rb.value * (b / kX0) : rb.value;
+  precise float sum = magB + magA;
+  // One side: the increase of ln L from a to b (0 where both lie below X(0)).
+  float ux0 = isNaN(ux) ? 0.0 : ux;
+  float fx = axisIndex(ux0, uIlsmN).f;
+  bool oneInterval = ra.w0 == rb.w0;
+  float dLn[2];
+  for (int s = 0; s < 2; ++s) {
+    float perX[2];
+    for (int k = 0; k < 2; ++k) {
+      precise float slopeA = ra.t[4 * s + 2 + k] - ra.t[4 * s + k];
+      precise float slopeB = rb.t[4 * s + 2 + k] - rb.t[4 * s + k];
+      precise float within = (rb.fw - ra.fw) * slopeA;
+      precise float spanning = (1.0 - ra.fw) * slopeA + (rb.t[4 * s + k] - ra.t[4 * s + 2 + k]) + rb.fw * slopeB;
+      perX[k] = oneInterval ? within : spanning;
+    }
+    dLn[s] = cgLerp(perX[0], perX[1], fx);
+  }
+  float increase = cgLerp(dLn[0], dLn[1], uIlsmWeight);
+  // L(b) - L(a) = L(b) (1 - e^-increase) above X(0); below it L is linear from L(X(0)) = ra.value.
+  precise float linear = ra.value * ((minLane(b, kX0) - minLane(a, kX0)) / kX0);
+  precise float oneSide = rb.value * -expm1Lane(-increase) + linear;
+  return across ? sum : oneSide;
 }
 
 // ---- raster/folar_shader.h: SPEC section 4, one function per step ----
@@ -501,16 +582,15 @@ float laserDistance(LaserRay ray) {
 // Step 9: the lit point nearest the laser, as an offset from M.
 float nearestLitOffset(RayRange range, LaserRay ray) { return cgClamp(ray.negC, range.tMin, range.tMax); }
 
-// Step 10's Q and its s -> 0 limit.
+// Step 10's Q = (Lx(lmax s) - Lx(lmin s)) / s, with lambda s = q + t s, as the table's increase
+// (never negative, ilsmIntegratedIncrease), and its s -> 0 limit.
 float integratedRadiance(RayRange range, LaserRay ray, float x) {
   bool tiny = ray.s < kParallelSine;
   float s = tiny ? 1.0 : ray.s;
-  float ux = ilsmCoordOfX(x);
-  precise float muHi = ray.q + range.tMax * s;
+  float ux = coordOfX(x);
   precise float muLo = ray.q + range.tMin * s;
-  float hi = ilsmIntegratedAt(ux, muHi);
-  float lo = ilsmIntegratedAt(ux, muLo);
-  precise float general = (hi - lo) / s;
+  precise float muHi = ray.q + range.tMax * s;
+  precise float general = ilsmIntegratedIncrease(ux, muLo, muHi) / s;
   precise float radial = sqrt(x * x + ray.q * ray.q);
   precise float limit = (range.tMax - range.tMin) * lsmRadiance(radial) * expLane(-uSigma * absLane(ray.q));
   return tiny ? limit : general;
@@ -548,11 +628,14 @@ vec2 folarFragment(vec3 eye, vec3 fragment, vec3 centre, float radius, float bac
   float a = laserAttenuation(range, laser);
   precise vec3 rel = vec3((nIn.x - centre.x) / radius, (nIn.y - centre.y) / radius, (nIn.z - centre.z) / radius);
   float dens = density(rel);
+  // A zero factor makes L exactly 0 even where the thesis attenuation overflowed to +inf: +inf * 0
+  // would be NaN.
+  bool dark = q == 0.0 || tau == 0.0 || dens == 0.0;
   precise float L = q * a * tau * dens;
-  return vec2(tau, L);
+  return vec2(tau, dark ? 0.0 : L);
 }
 
-// ---- raster/coloring.h: realistic coloring (eqs. 41-46), premultiplied for "over" blending ----
+// ---- core/coloring.h: realistic coloring (eqs. 41-46), premultiplied for "over" blending ----
 uniform vec3 uFogColor, uLaserColor;
 uniform float uFogOpacity, uRealisticA, uRealisticB;
 vec4 realisticColor(float tau, float L) {

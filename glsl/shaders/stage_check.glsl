@@ -25,5 +25,7 @@ void stageCheck(int i, out vec4 r, out vec4 aux) {
   } else if (uStage == 7) r.xy = folarFragment(a.xyz, b.xyz, vec3(0.0), a.w, b.w);
   else if (uStage == 8) r = realisticColor(a.x, a.y);
   else if (uStage == 9) r.x = lsmRadiance(a.x);
-  else if (uStage == 10) r.x = ilsmIntegratedAt(ilsmCoordOfX(a.x), a.y);
+  else if (uStage == 10) r.x = ilsmIntegratedAt(coordOfX(a.x), a.y);
+  else if (uStage == 11) r.x = ilsmIntegratedIncrease(coordOfX(a.x), a.y, a.z);
+  else if (uStage == 12) r.x = expm1Lane(a.x);
 }
