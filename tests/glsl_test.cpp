@@ -462,18 +462,19 @@ void printAccuracy(const char* what, const char* name, const Accuracy& a) {
 }
 
 // Hardware filtering (GL_LINEAR at the texel-centre remap) with the CPU's coverage, against the
-// goldens: the bounds are 4-7 times the values measured on llvmpipe (docs/porting.md).
+// goldens (docs/porting.md): the bounds of L and ln L are 5-7 times the largest values measured on
+// llvmpipe since Q is the ILSM's increase (issue 14); tau's are those set before it (tau did not move).
 TEST(GlslGolden, HardwareFilteringStaysWithinTheStatedSseAndRelativeError) {
   REQUIRE_GL();
   for (const char* name : kGoldens) {
     const Accuracy a = accuracy(goldenImage(name), renderer(Filtering::Hardware, Raster::Exact).render(goldenScene(name)));
     printAccuracy("hardware", name, a);
     EXPECT_LT(a.sse[0], 1e-12) << name;
-    EXPECT_LT(a.sse[1], 1e-12) << name;
-    EXPECT_LT(a.sse[2], 2e-6) << name;
+    EXPECT_LT(a.sse[1], 2e-13) << name;
+    EXPECT_LT(a.sse[2], 5e-11) << name;
     EXPECT_LT(a.maxRelTau, 5e-5) << name;
-    EXPECT_LT(a.maxRelL, 0.3) << name;
-    EXPECT_LT(a.p99RelL, 2e-3) << name;
+    EXPECT_LT(a.maxRelL, 2e-3) << name;
+    EXPECT_LT(a.p99RelL, 2e-5) << name;
   }
 }
 
@@ -602,6 +603,44 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsOnTheThesisScenes) {
   std::printf("[ thesis scenes ] %lld scenes: %lld of %lld pixels identical, %lld differ at a subnormal\n",
               (long long)scenes, (long long)identical, (long long)total, (long long)subnormal);
   EXPECT_GE(scenes, 20);
+}
+
+// Where the difference of two ILSM lookups made L negative (issue 14, docs/accuracy.md: high
+// densities, both ends of the lit range on one side of the laser), the port in exact mode gives
+// the CPU renderer's bits with both midpoints, and no pixel has L < 0 or NaN (B = ln L is -inf
+// exactly where L = 0). With that difference put back into the shader's integratedRadiance by
+// hand, these frames had 20 / 54 (Group 1, midpoint fragment / exact) and 182 / 151 (Group 3)
+// pixels with L < 0 or NaN, and 30-64% of their pixels differed from the CPU's.
+TEST(GlslRender, ExactModeGivesTheCpuBitsAndNoNegativeLAtHighDensities) {
+  REQUIRE_GL();
+  const std::pair<const char*, double> cases[] = {{"group1-sigma1", 10.0}, {"group3-sigma1", 20.0}};
+  for (const auto& [file, sigma] : cases) {
+    Scene s = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + file + ".json");
+    s.width = s.height = 128;
+    s.sigma = sigma;
+    const test::TestTables tables = test::buildTestTables(64, 64, s.fog.alpha, s.sigma);
+    const RaymapSampler raymap(tables.raymap);
+    const LsmSampler lsm(tables.lsm, s.sigma);
+    const IlsmSampler ilsm(tables.ilsm, s.sigma);
+    gl::Renderer port(tables.raymap, tables.lsm, tables.ilsm, s.sigma, Filtering::Exact, Raster::Exact);
+    for (MidpointMode midpoint : {MidpointMode::Fragment, MidpointMode::Exact}) {
+      s.folar.midpoint = midpoint;
+      const ImageF cpu = renderFolar(s, {&raymap, &lsm, &ilsm}, 2);
+      const ImageF gpu = port.render(s);
+      const FrameAgreement a = agreement(cpu, gpu);
+      int64_t lit = 0, bad = 0;
+      for (int64_t i = 0; i < a.pixels; ++i) {
+        const float L = gpu.channels[1][i], lnL = gpu.channels[2][i];
+        lit += L > 0;
+        bad += !(L >= 0) || std::isnan(lnL) || ((L == 0) != (lnL == -INFINITY));
+      }
+      const char* m = midpoint == MidpointMode::Exact ? "exact" : "fragment";
+      std::printf("[ high density ] %s at sigma %g, midpoint %s: %lld of %lld pixels identical, %lld lit, %lld with L < 0 or NaN\n",
+                  file, sigma, m, (long long)a.identical, (long long)a.pixels, (long long)lit, (long long)bad);
+      EXPECT_EQ(a.identical, a.pixels) << file << " midpoint " << m;
+      EXPECT_EQ(bad, 0) << file << " midpoint " << m;
+    }
+  }
 }
 
 // ---- The tool ----

@@ -1,5 +1,5 @@
 // Realistic coloring's first pass: the background plane's colour (alpha 1) where the pixel
-// centre's ray meets it, nothing elsewhere (raster/pipeline.cpp: Projection::pixelDirection and
+// centre's ray meets it, nothing elsewhere (core/view.cpp: Projection::pixelDirection and
 // backgroundDistance, in double, so the same pixels are painted).
 uniform dvec3 uEyeD, uForwardD, uRightD, uUpD, uBgPoint, uBgNormal;
 uniform double uFocalD, uAspectD, uShiftXD, uShiftYD;

@@ -14,7 +14,7 @@ uniform dvec3 uBgPoint, uBgNormal;
 uniform int uHeight;
 flat in int vTriangle;
 
-// raster/pipeline.cpp backgroundDistance, double: false for +inf (no plane, parallel, or behind).
+// core/view.cpp backgroundDistance, double: false for +inf (no plane, parallel, or behind).
 bool backgroundDistanceD(dvec3 eye, dvec3 dir, out double t) {
   precise double denom = dir.x * uBgNormal.x + dir.y * uBgNormal.y + dir.z * uBgNormal.z;
   if (!uHasBackground || denom == 0.0LF) return false;
@@ -26,7 +26,7 @@ bool backgroundDistanceD(dvec3 eye, dvec3 dir, out double t) {
 
 void main() {
   SetupTriangle tri = triangles[vTriangle];
-  // coverage(): edge functions at the pixel centre, fixed point, with the CPU's tie rule.
+  // raster/setup.h coverage(): edge functions at the pixel centre, fixed point, with the CPU's tie rule.
   int px = int(gl_FragCoord.x), py = uHeight - 1 - int(gl_FragCoord.y);
   int64_t cx = (int64_t(px) << 8) + 128l, cy = (int64_t(py) << 8) + 128l;
   int64_t e[3];
@@ -36,7 +36,7 @@ void main() {
     bool includeZero = ((tri.y.w >> i) & 1l) != 0l;
     if (e[i] < 0l || (e[i] == 0l && !includeZero)) discard;
   }
-  // interpolateWorld(): sum b_i P_i / w_i over sum b_i / w_i, b_i = e_i / area, in double.
+  // raster/setup.h interpolateWorld(): sum b_i P_i / w_i over sum b_i / w_i, b_i = e_i / area, in double.
   precise dvec3 num = dvec3(0.0LF);
   precise double den = 0.0LF;
   for (int i = 0; i < 3; ++i) {

@@ -2,7 +2,7 @@
 // (two GL triangles, six vertices, no vertex attributes); the fragment stage decides coverage with
 // the CPU's fixed-point edge functions and tie rule, so GL's own rasterization rule never decides
 // which pixels a billboard covers. The vertex stage proper (toClip, snapping, near-plane and
-// guard-band clipping) ran on the host in double, as in raster/pipeline.cpp.
+// guard-band clipping) ran on the host in double: raster/setup.h setupView, the CPU's own set-up.
 uniform int uWidth, uHeight;
 flat out int vTriangle;
 void main() {

@@ -1,4 +1,4 @@
-// The CPU rasterizer's set-up triangles (raster/pipeline.h SetupTriangle), one per entry, in the
+// The CPU rasterizer's set-up triangles (raster/setup.h SetupTriangle), one per entry, in the
 // order the CPU shades them (particles back to front, then each particle's triangles). Layout
 // std430, 192 bytes; the host's GpuTriangle (gl_renderer.cpp) mirrors it.
 #extension GL_ARB_gpu_shader_int64 : require
