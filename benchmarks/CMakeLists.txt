@@ -11,3 +11,7 @@ target_compile_definitions(folar_raster_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_
 # Per-instruction-set stage and fragment costs through the dispatched kernels.
 add_executable(folar_isa_bench isa_bench.cpp)
 target_link_libraries(folar_isa_bench PRIVATE folar_raster folar_precompute benchmark::benchmark)
+# The GLSL port on llvmpipe beside the CPU path (RESULTS.md).
+add_executable(folar_gl_bench gl_bench.cpp)
+target_link_libraries(folar_gl_bench PRIVATE folar_gl folar_raster folar_precompute benchmark::benchmark)
+target_compile_definitions(folar_gl_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")

@@ -95,3 +95,16 @@ endforeach()
 if(FOLAR_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The GLSL port on llvmpipe (glsl/, its tool examples/glsl/): the stage checks, whole frames, and the folar and
+# folar-gl binaries on the golden scene files, with llvmpipe's rasterizer on 2 threads. Fails,
+# never skips, without an EGL display.
+function(folar_gl_test name)
+  add_executable(${name}_test ${name}_test.cpp)
+  target_link_libraries(${name}_test PRIVATE folar_core glm::glm GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name}_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                  FOLAR_EXE="$<TARGET_FILE:folar>" FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>"
+                                                  FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+  add_dependencies(${name}_test folar folar-gl)
+  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+endfunction()
+folar_gl_test(glsl folar_precompute folar_raster folar_gl)
