@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Module dependencies run one way: core <- {precompute, raster, baseline} <- {examples, benchmarks},
-and the GLSL port's library glsl (core and raster only) <- {examples, benchmarks}; tests may use
-every library but not the application (examples/). Reads the quoted includes of every
+"""Module dependencies run one way: core <- {precompute, raster, baseline} <- {examples, benchmarks};
+tests may use every library but not the application (examples/). raster/gl (folar_gl, the GLSL
+port's host) is part of the raster module. Reads the quoted includes of every
 source file and the target_link_libraries of every CMakeLists.txt; prints each arrow that runs
 back and exits 1 if there is one."""
 import os
@@ -9,18 +9,17 @@ import re
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-MODULES = ["core", "precompute", "raster", "baseline", "glsl", "examples", "benchmarks", "tests"]
+MODULES = ["core", "precompute", "raster", "baseline", "examples", "benchmarks", "tests"]
 LIBS = {"folar_core": "core", "folar_precompute": "precompute", "folar_raster": "raster", "folar_baseline": "baseline",
-        "folar_gl": "glsl"}
+        "folar_gl": "raster"}
 ALLOWED = {
     "core": {"core"},
     "precompute": {"core", "precompute"},
     "raster": {"core", "raster"},
     "baseline": {"core", "baseline"},
-    "glsl": {"core", "raster", "glsl"},
-    "examples": {"core", "precompute", "raster", "baseline", "glsl", "examples"},
-    "benchmarks": {"core", "precompute", "raster", "baseline", "glsl", "benchmarks"},
-    "tests": {"core", "precompute", "raster", "baseline", "glsl", "tests"},
+    "examples": {"core", "precompute", "raster", "baseline", "examples"},
+    "benchmarks": {"core", "precompute", "raster", "baseline", "benchmarks"},
+    "tests": {"core", "precompute", "raster", "baseline", "tests"},
 }
 
 
@@ -47,13 +46,12 @@ for m in MODULES:
             targets = owner.get(os.path.basename(inc.group(1)), set())
             if targets and m not in targets and not targets & ALLOWED[m]:
                 bad.append(f"{os.path.relpath(p, ROOT)}:{i} includes {inc.group(1)} ({', '.join(sorted(targets))})")
-    cmake = os.path.join(ROOT, m, "CMakeLists.txt")
-    if os.path.exists(cmake):
+    for cmake in files(m, ("CMakeLists.txt",)):
         text = open(cmake).read()
         for call in re.findall(r"target_link_libraries\(([^)]*)\)", text):
             for lib, lm in LIBS.items():
                 if re.search(r"\b%s\b" % lib, call) and lm not in ALLOWED[m]:
-                    bad.append(f"{m}/CMakeLists.txt links {lib} ({lm})")
+                    bad.append(f"{os.path.relpath(cmake, ROOT)} links {lib} ({lm})")
 for b in bad:
     print(b)
 print(f"dependency arrows back: {len(bad)}")

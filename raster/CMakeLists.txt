@@ -16,3 +16,6 @@ folar_isa_objects(folar_shade_kernels shade_kernels.cpp)
 foreach(isa IN LISTS FOLAR_ISAS)
   target_sources(folar_raster PRIVATE $<TARGET_OBJECTS:folar_shade_kernels_${isa}>)
 endforeach()
+
+# The GLSL port of the same pipeline on OpenGL (raster/gl/: shaders and their EGL host, folar_gl).
+add_subdirectory(gl)
