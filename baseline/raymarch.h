@@ -1,4 +1,4 @@
-// The thesis's ray-casting baseline (SPEC section 5, thesis 3.5).
+// The thesis's ray-casting baseline (docs/method.md section 5, thesis 3.5).
 //
 // Per pixel: samples at t_i = i * step along the ray from the eye, i = 0 .. floor(distance / step)
 // (render distance 5, or the opaque background if nearer), accumulated in order of i:

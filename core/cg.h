@@ -1,4 +1,4 @@
-// Cg semantics (thesis 3.2, SPEC section 0) for every lane type.
+// Cg semantics (thesis 3.2, docs/method.md section 0) for every lane type.
 //
 // clamp(x, a, b) = max(a, min(b, x)), so swapped bounds return a; lerp(a, b, f) = (1-f)a + f b,
 // exact at f = 0 and f = 1 (the form a + f(b - a) is not); saturate(x) = clamp(x, 0, 1);

@@ -1,4 +1,4 @@
-// Fog spheroid density (SPEC section 1, thesis 3.3.1).
+// Fog spheroid density (docs/method.md section 1, thesis 3.3.1).
 //
 // Density(v) = Texture(v) * Distrib(v), v = position relative to the particle centre in units
 // of the spheroid radius R. FogParams is the one description of a spheroid's density that the

@@ -1,4 +1,4 @@
-// Coordinate frames: the camera basis and laser space (SPEC sections 0 and 4 step 5).
+// Coordinate frames: the camera basis and laser space (docs/method.md sections 0 and 4 step 5).
 //
 // Both are set up once per frame in double and stored as float for the per-fragment path.
 #pragma once

@@ -1,4 +1,4 @@
-// Icosahedron, parallel groups and facet tracing (SPEC section 2, thesis 3.3.2, tables 1-3).
+// Icosahedron, parallel groups and facet tracing (docs/method.md section 2, thesis 3.3.2, tables 1-3).
 //
 // The 12 vertices are the directions n_k of the 12 ray-mapped textures ("parallel groups").
 // A view ray w = -d hits one of the 20 facets; its three vertices, each in a fixed one of four
@@ -51,7 +51,7 @@ extern const Vec3f kConditionNormals[3];
 
 // Facet hit by the ray from the centre along w = -d (d: unit vector toward the eye).
 // The octant is the sign pattern of d (a zero component counts as positive); the conditions
-// are tested on |d| (SPEC section 2's resolution).
+// are tested on |d| (docs/method.md section 2's resolution).
 template <class F> IntOf<F> traceFacet(const Vec3T<F>& d) {
   using I = IntOf<F>;
   const I octant = select(d.x < F(0), I(1), I(0)) + select(d.y < F(0), I(2), I(0)) +

@@ -1,5 +1,5 @@
 // Image comparison (folar compare), in the spirit of OpenImageIO's idiff, with the thesis's
-// normalised SSE (SPEC section 6, eqs. 47-48).
+// normalised SSE (docs/method.md section 6, eqs. 47-48).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,7 @@
 
 namespace folar {
 
-// SPEC 6: I' = (I - mean) / sqrt(sum (I - mean)^2), SSE = sum (I'_a - I'_b)^2 = 2 - 2 corr, in
+// docs/method.md section 6: I' = (I - mean) / sqrt(sum (I - mean)^2), SSE = sum (I'_a - I'_b)^2 = 2 - 2 corr, in
 // [0, 4], over the pixels where mask is 1 (all if mask is empty). defined = false for a constant
 // channel (no SSE exists), never NaN.
 struct NormalisedSse {

@@ -1,4 +1,4 @@
-// The three lookup tables (SPEC section 3) as value types, their OpenEXR files and lookups.
+// The three lookup tables (docs/method.md section 3) as value types, their OpenEXR files and lookups.
 //
 // RaymapTable: 12 ray-mapped textures (tau, r) of the fog spheroid, one per icosahedron vertex.
 // LsmTable: the Light Scattering Model L_sigma(x) and its iterates L_0..L_H.

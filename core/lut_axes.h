@@ -1,4 +1,4 @@
-// Axis mappings and the sample convention of the lookup tables (SPEC sections 3.2 and 3.3).
+// Axis mappings and the sample convention of the lookup tables (docs/method.md sections 3.2 and 3.3).
 //
 // x = X(u) = exp(20u - 10) (distance to the laser and ray offset lambda), sigma = D(v) =
 // 10^(4v - 2). Sample n of N sits at t_n = n / (N - 1): the first and last samples are the range
@@ -25,7 +25,7 @@ inline double axisSigma(double v) { return std::pow(10.0, 4.0 * v - 2.0); }
 inline double coordOfX(double x) { return (std::log(x) - kXLogMin) / kXLogSpan; }
 inline double coordOfSigma(double sigma) { return (std::log10(sigma) + 2.0) / 4.0; }
 
-// Cell width of the 2D model at density coordinate v: l(v) = 0.5 exp(-4 v^2) / 256 (SPEC 3.2).
+// Cell width of the 2D model at density coordinate v: l(v) = 0.5 exp(-4 v^2) / 256 (docs/method.md section 3.2).
 inline double cellWidth(double v) { return 0.5 * std::exp(-4.0 * v * v) / 256.0; }
 
 // Linear interpolation of a sampled function at a continuous sample index (clamped to the ends).

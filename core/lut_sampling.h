@@ -20,7 +20,7 @@ template <class F> inline F coordOfX(F x) {
   return (logLane(x) - F(static_cast<float>(lut::kXLogMin))) / F(static_cast<float>(lut::kXLogSpan));
 }
 
-// Ray-mapped textures, bilinear with clamp to edge at continuous (a, b) of SPEC 3.1.
+// Ray-mapped textures, bilinear with clamp to edge at continuous (a, b) of docs/method.md section 3.1.
 class RaymapSampler {
  public:
   explicit RaymapSampler(const RaymapTable& table);
@@ -78,7 +78,7 @@ class LsmSampler {
 };
 
 // The Integrated Light Scattering Model at the scene's density: L_{sigma,x}(mu), trilinear in
-// ln L then exp; linear below X(0) and odd for mu < 0 (SPEC 3.3).
+// ln L then exp; linear below X(0) and odd for mu < 0 (docs/method.md section 3.3).
 class IlsmSampler {
  public:
   // Throws InputError if a column of the two density slices decreases along lambda

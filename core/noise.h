@@ -1,11 +1,11 @@
-// Simplex noise snoise(v) and its fBm (SPEC section 1).
+// Simplex noise snoise(v) and its fBm (docs/method.md section 1).
 //
 // A port of the 3D simplex noise of Ashima Arts' webgl-noise in the HLSL form of
 // K. Takahashi's NoiseShader (SimplexNoise3D): mod289 / permute / taylorInvSqrt, gradients from
 // a 7x7 grid folded onto an octahedron, kernel max(0.6 - |x|^2, 0)^4, result 42 * dot(m, px).
 // Every operation keeps that source's order (x/289, p/49, j/7, (x_*2+0.5)/7-1, left-to-right
 // dot products). One change: the octahedron fold h <= 0 is decided exactly with the integer
-// test 14 - |4x_-13| - |4y_-13| <= 0 (SPEC section 1, docs/noise-ties.md), which equals the
+// test 14 - |4x_-13| - |4y_-13| <= 0 (docs/method.md section 1, docs/noise-ties.md), which equals the
 // exact-arithmetic branch and keijiro's float result, and makes the double evaluation agree.
 #pragma once
 
@@ -241,7 +241,7 @@ template <class F> MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
   return any;
 }
 
-// fBm(p) = sum_{i=1..5} 0.5^i snoise(2^i p) (SPEC section 1: amplitude halves, frequency doubles).
+// fBm(p) = sum_{i=1..5} 0.5^i snoise(2^i p) (docs/method.md section 1: amplitude halves, frequency doubles).
 inline constexpr int kFbmOctaves = 5;
 template <NoiseForm Form, class F> F fbmAs(const Vec3T<F>& p) {
   F sum(0);

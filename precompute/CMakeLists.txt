@@ -1,4 +1,4 @@
-# folar_precompute: the lookup tables of SPEC section 3 and their cache.
+# folar_precompute: the lookup tables of docs/method.md section 3 and their cache.
 add_library(folar_precompute
   ilsm.cpp
   lsm.cpp

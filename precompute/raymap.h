@@ -1,4 +1,4 @@
-// Ray-mapped textures (SPEC 3.1, thesis eqs. 10-12): for each of the 12 icosahedron directions
+// Ray-mapped textures (docs/method.md section 3.1, thesis eqs. 10-12): for each of the 12 icosahedron directions
 // n_k and each texel, the optical thickness tau of the chord through the unit fog spheroid along
 // n_k at the texel's offset, and the chord's half-length r.
 #pragma once

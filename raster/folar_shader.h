@@ -1,11 +1,11 @@
-// The FOLAR fragment stage (SPEC section 4, thesis 3.4): one function per step, each templated
+// The FOLAR fragment stage (docs/method.md section 4, thesis 3.4): one function per step, each templated
 // on the lane type, composed by folarFragment.
 //
 // Inputs per fragment are the thesis's v2f quantities (eye, fragment position, particle centre,
 // radius) and the distance to the opaque background along the ray. World space throughout, except
 // for the laser stages, which work in laser space (the laser on +z from its origin). Ray
 // parameters t are offsets from the chord midpoint M along d (positive toward the eye), so
-// nothing divides by s = sin(angle to the laser) except where SPEC's formulas need it, and there
+// nothing divides by s = sin(angle to the laser) except where the method's formulas need it, and there
 // only for s >= 1e-6.
 #pragma once
 
@@ -31,8 +31,8 @@ struct FolarScene {
   const IlsmSampler* ilsm = nullptr;
 };
 
-// Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (SPEC 4 step 10).
-// SPEC says 1e-6; in float the difference Lx(q + tMax s) - Lx(q + tMin s) cancels: measured at
+// Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (docs/method.md section 4 step 10).
+// The limit itself suggests 1e-6 (docs/method.md section 7.5); in float the difference Lx(q + tMax s) - Lx(q + tMin s) cancels: measured at
 // the default table resolution, the general form errs by 0.1% at s = 1e-4, 1.7% at 3e-5, 27% at
 // 3e-6 and is 0 at 1e-6, while the limit agrees with the converged general form within 0.34%
 // for every s <= 1e-2. So the switch is at 1e-4 (docs/spec-resolutions.md).
@@ -86,7 +86,7 @@ template <class F> RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& ra
 }
 
 // Steps 5-6: the lit range along the ray, as offsets from M: the chord [-r, r] clamped to the
-// part between the background (-r_bg) and the eye (r_cam). SPEC's resolution of eq. 33's
+// part between the background (-r_bg) and the eye (r_cam). docs/method.md section 4 step 6's reading of eq. 33's
 // swapped bounds: tMin = clamp(-r, -r_bg, r_cam), tMax = clamp(r, -r_bg, r_cam).
 template <class F> struct RayRange {
   F tMin, tMax;  // empty when tMin > tMax
@@ -135,7 +135,7 @@ template <class F> F laserDistance(const LaserRay<F>& ray) {
 }
 
 // Step 9: the lit point nearest the laser, as an offset from M: lin = clamp(0, lmin, lmax) in
-// lambda is clamp(-c, tMin, tMax) in t; the point is M + t_in d (SPEC's resolution of eq. 35).
+// lambda is clamp(-c, tMin, tMax) in t; the point is M + t_in d (docs/method.md section 4 step 9's reading of eq. 35).
 template <class F> F nearestLitOffset(const RayRange<F>& range, const LaserRay<F>& ray) {
   return cg::clamp(ray.negC, range.tMin, range.tMax);
 }
@@ -214,7 +214,7 @@ FolarBeforeDensity<F> folarLaser(const FolarScene& scene, const Vec3T<F>& eye, c
   const F q = integratedRadiance(scene, range, laser, x);
   const F a = laserAttenuation(scene, range, laser);
   // A zero factor makes L exactly 0 even where the thesis attenuation overflowed to +inf (its
-  // exponent is unbounded near parallel, SPEC 4 step 10): +inf * 0 would be NaN.
+  // exponent is unbounded near parallel, docs/method.md section 4 step 10): +inf * 0 would be NaN.
   const F qat = select(q == F(0) || tau == F(0), F(0), q * a * tau);
   return {tau, qat, (nIn - centre) / radius, lit};
 }

@@ -21,7 +21,7 @@
 
 namespace folar {
 
-// FOLAR (SPEC section 4): fragment i at world position (x[i], y[i], z[i]) on the billboard of
+// FOLAR (docs/method.md section 4): fragment i at world position (x[i], y[i], z[i]) on the billboard of
 // the particle (centre, radius), seen from eye, with the opaque background at distance bg[i]
 // along the eye ray (+inf for none) -> world optical thickness tau[i] and laser radiance L[i].
 void shadeFolar(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,

@@ -54,7 +54,7 @@ TEST(Density, TextureIsClampedToZeroTwoAndAveragesOne) {
   EXPECT_NEAR(sum / n, 1.0, 0.01);
 }
 
-// SPEC section 1's reading of the fBm: amplitude 0.5^i, frequency 2^i, i = 1..5 (Quilez).
+// docs/method.md section 1's reading of the fBm: amplitude 0.5^i, frequency 2^i, i = 1..5 (Quilez).
 // The other reading of "s^-i v" (frequency 2^-i) gives a different function: tested apart.
 TEST(Density, FbmHalvesAmplitudeAndDoublesFrequency) {
   test::Random rng(3);

@@ -1,4 +1,4 @@
-// The FOLAR fragment stage, step by step (SPEC section 4), and SPEC section 6's exact tests of
+// The FOLAR fragment stage, step by step (docs/method.md section 4), and docs/method.md section 6's exact tests of
 // the lookup chain.
 #include "folar_shader.h"
 #include "coloring.h"
@@ -65,7 +65,7 @@ TEST(GroupCoords, AlongAGroupDirectionAreTheGroupsRightAndUpComponents) {
   }
 }
 
-// SPEC 6 (a): with alpha = 0 every fragment's tau_n is (4/3) h^3 of its own ray, h = sqrt(1 -
+// docs/method.md section 6 (a): with alpha = 0 every fragment's tau_n is (4/3) h^3 of its own ray, h = sqrt(1 -
 // |v/R|^2), within the bilinear error: bilinear values lie between the texel corners', each
 // (4/3) h_corner^3 within the midpoint bound h step^2 / 6 (tested in raymap_test).
 TEST(LookupChain, AlphaZeroTauIsTheChordIntegralOfTheFragmentsOwnRay) {
@@ -97,7 +97,7 @@ TEST(LookupChain, AlphaZeroTauIsTheChordIntegralOfTheFragmentsOwnRay) {
   EXPECT_GT(checked, 10000);
 }
 
-// SPEC 6 (b): with noise, w exactly a group direction and v at a texel centre: steps 2-4 return
+// docs/method.md section 6 (b): with noise, w exactly a group direction and v at a texel centre: steps 2-4 return
 // that texel (the other vertices are 1.05 > 0.99 away, so their weights are 0). A mirrored ju
 // (iu x w) reads the mirrored texel and fails by 0.1 or more somewhere in every group.
 TEST(LookupChain, AlongAGroupDirectionATexelCentreReturnsThatTexel) {
@@ -121,8 +121,8 @@ TEST(LookupChain, AlongAGroupDirectionATexelCentreReturnsThatTexel) {
   }
 }
 
-// SPEC 6 (c): with noise and a view within 1 degree of a group direction, tau_n matches a fine
-// integral of the fragment's own ray (Density<double>, 4000 steps) within "about 0.02" (SPEC):
+// docs/method.md section 6 (c): with noise and a view within 1 degree of a group direction, tau_n matches a fine
+// integral of the fragment's own ray (Density<double>, 4000 steps) within "about 0.02" (an independent implementation):
 // the ray leaves the texel's line by up to h sin(1 degree) = 0.017 R; measured worst 0.0199 and
 // 0.0266 on two different draws of 600 fragments, so the test allows 0.03 plus the chord's own
 // midpoint error.
@@ -171,7 +171,7 @@ TEST(ChordRange, SwappedBoundsClampBetweenBackgroundAndEye) {
   const RayRange<float> wall = chordRange(0.5f, 3.0f, 0.1f);
   EXPECT_EQ(wall.tMin, -0.1f);
   // The literal reading clamp(x, r_cam, -r_bg) with Cg's clamp returns r_cam for both ends:
-  // an empty range whatever the chord, which is why SPEC swaps the bounds.
+  // an empty range whatever the chord, which is why the bounds are swapped (docs/method.md section 4 step 6).
   EXPECT_EQ(cg::clamp(-0.5f, 3.0f, -INFINITY), cg::clamp(0.5f, 3.0f, -INFINITY));
 }
 
@@ -208,7 +208,7 @@ TEST(LaserDistance, EqualsTheSkewLineDistance) {
   EXPECT_EQ(parallel.q, 0.0f);
 }
 
-// SPEC's resolution of eq. 35: the point is p + (lin - c) d, the lit point nearest the laser.
+// docs/method.md section 4 step 9's reading of eq. 35: the point is p + (lin - c) d, the lit point nearest the laser.
 TEST(NearestLitPoint, IsTheLitPointClosestToTheLaserLine) {
   test::Random rng(5);
   const LaserFrame laser = makeLaserFrame({0, 0, 0}, {0, 0, 1});
@@ -334,7 +334,7 @@ TEST(Attenuation, ThesisFormIsUnboundedNearParallelScaledFormIsNot) {
   EXPECT_GT(thesis, 1e30f);  // exp(+sigma * 510): overflows
 }
 
-// SPEC 4 step 10: the thesis attenuation exp(-sigma lmax) may overflow to +inf (reported, never
+// docs/method.md section 4 step 10: the thesis attenuation exp(-sigma lmax) may overflow to +inf (reported, never
 // hidden), but a fragment with Q = 0, tau = 0 or Density(N_in) = 0 has no light: L is 0 there,
 // not +inf * 0 = NaN. Eyes near the laser axis at sigma 100, where both happen often.
 TEST(FolarFragment, ThesisAttenuationOverflowTimesZeroLightIsZeroNotNaN) {
@@ -459,7 +459,7 @@ TEST(Coloring, OverBlendingIsPremultiplied) {
 namespace folar {
 namespace {
 
-// SPEC 4 step 5: with midpoint = exact, M = C + v is the chord's midpoint, so M +- r d are on the
+// docs/method.md section 4 step 5: with midpoint = exact, M = C + v is the chord's midpoint, so M +- r d are on the
 // spheroid's surface (alpha = 0: r_n = h); the fragment (the thesis's M) is not, in general.
 TEST(Midpoint, ExactMidpointCentresTheChordTheFragmentDoesNot) {
   const RaymapSampler sampler(tables().smooth);

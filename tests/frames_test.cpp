@@ -19,7 +19,7 @@ glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
 TEST(CameraBasis, ThesisGroupOneUpHintOrthogonalises) {
   const CameraBasis cam = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
   // The exact answer: the unit vector of the yz-plane perpendicular to (0, -0.851, -0.526) on the
-  // hint's side, (0, 0.526, -0.851) / |.| = (0, 0.52577, -0.85063). SPEC rounds it to
+  // hint's side, (0, 0.526, -0.851) / |.| = (0, 0.52577, -0.85063). An independent implementation rounds it to
   // "about (0, 0.527, -0.850)".
   const double n = std::sqrt(0.526 * 0.526 + 0.851 * 0.851);
   EXPECT_EQ(cam.up.x, 0.0f);

@@ -171,7 +171,7 @@ TEST(FacetTracing, EqualsBruteForceOnAndNearEveryVertexAndEdge) {
   EXPECT_GT(checked, 5000);
 }
 
-// SPEC's 4-digit condition normals, the reading the code rejects for phi exactly.
+// The thesis's 4-digit condition normals (docs/method.md section 2), the reading the code rejects for phi exactly.
 int traceWithFourDigitNormals(const Vec3f& d) {
   const Vec3f normals[3] = {{-1.618f, 2.618f, 1.0f}, {1.0f, -1.618f, 2.618f}, {2.618f, 1.0f, -1.618f}};
   const int octant = (d.x < 0) + 2 * (d.y < 0) + 4 * (d.z < 0);

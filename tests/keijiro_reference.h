@@ -1,7 +1,7 @@
 // keijiro/NoiseShader's SimplexNoise3D transcribed literally, as an independent reference for
 // core/noise.h. It keeps the source's float4 expressions and its fold test sh = -step(h, 0)
 // on the computed h (no exact tie decision). Templated so that it can also run in double,
-// which is the reading SPEC section 1 rejects: the double h picks the other gradient at ties.
+// which is the reading docs/method.md section 1 rejects: the double h picks the other gradient at ties.
 #pragma once
 
 #include <cmath>

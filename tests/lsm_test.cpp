@@ -105,7 +105,7 @@ TEST(Lsm, TotalIsTheSumOfTheIteratesAndEverythingIsFiniteNonNegative) {
   }
 }
 
-// SPEC 3.2's test vector at N = 32: L_1 at (sigma = D(0), x = X(0)) is about 3.61e4 when
+// docs/method.md section 3.2's test vector at N = 32: L_1 at (sigma = D(0), x = X(0)) is about 3.61e4 when
 // L_e(X1) is interpolated in u (X1 = 0 reads the first sample), and about 227 if X1 were floored
 // at l/2 instead: the three on-axis cells dominate.
 TEST(Lsm, RegularisationTestVectorTellsTheRuleFromTheOtherFloor) {
@@ -114,14 +114,14 @@ TEST(Lsm, RegularisationTestVectorTellsTheRuleFromTheOtherFloor) {
   const LsmRow row = computeLsmRow(p, 0.0, 2);
   const double ours = row.iterates[1][0];
   const double otherFloor = naiveIterates(p, 0.0, /*floorX1AtHalfCell=*/true)[1][0];
-  std::printf("[ lsm      ] L_1(sigma=0.01, x=X(0)) = %.4g (SPEC ~3.61e4); with X1 floored at l/2: %.4g (SPEC ~227)\n",
+  std::printf("[ lsm      ] L_1(sigma=0.01, x=X(0)) = %.4g (independent ~3.61e4); with X1 floored at l/2: %.4g (independent ~227)\n",
               ours, otherFloor);
   EXPECT_NEAR(ours, 3.61e4, 0.01 * 3.61e4);
   EXPECT_NEAR(otherFloor, 227, 0.01 * 227);
 }
 
-TEST(Lsm, MagnitudesMatchSpecNearSigmaOne) {
-  // SPEC 3.2: near sigma = 1 the series has converged by e = 2 and L is 1.016-1.022 times L_0.
+TEST(Lsm, MagnitudesMatchTheIndependentFiguresNearSigmaOne) {
+  // docs/method.md section 3.2: near sigma = 1 the series has converged by e = 2 and L is 1.016-1.022 times L_0.
   const LsmParams p = smallParams(32);
   const LsmRow row = computeLsmRow(p, 0.5, 2);  // sigma = 1
   double lo = 1e9, hi = 0;

@@ -42,7 +42,7 @@ TEST(Snoise, MatchesKeijiroFloatOrderBitForBit) {
   }
   std::printf("[ ties     ] %lld of %d points have a contributing corner with a gradient tie\n",
               static_cast<long long>(ties), kPoints);
-  // SPEC section 1: about 42% of random points.
+  // docs/method.md section 1: about 42% of random points.
   EXPECT_GT(ties, kPoints * 0.35);
   EXPECT_LT(ties, kPoints * 0.50);
 }
@@ -85,7 +85,7 @@ TEST(Snoise, ExactTieDecisionMakesDoubleAgreeWithFloat) {
   EXPECT_LE(over3e5, 10);
   EXPECT_LE(otherSimplex, 10);
   EXPECT_LE(maxDiffOtherSimplex, 7.2e-3);
-  // SPEC section 1 measured about 15% for the double formula: far from a handful.
+  // docs/method.md section 1 measured about 15% for the double formula: far from a handful.
   EXPECT_GT(literalDoubleFlips, kPoints / 10);
 }
 

@@ -24,7 +24,7 @@ RaymapParams smallParams(float alpha, int resolution = 48) {
   return p;
 }
 
-TEST(Raymap, TexelCoordinatesFollowSpecAndAreExactlyOdd) {
+TEST(Raymap, TexelCoordinatesFollowTheMethodAndAreExactlyOdd) {
   for (int n : {1, 2, 7, 48, 512})
     for (int c = 0; c < n; ++c) {
       EXPECT_NEAR(raymapTexelCoord(c, n), ((c + 0.5) / n - 0.5) * 2.5, 1e-6);

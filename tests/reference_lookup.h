@@ -1,4 +1,4 @@
-// Reference lookups of the light scattering tables in double precision, straight from SPEC's
+// Reference lookups of the light scattering tables in double precision, straight from docs/method.md's
 // formulas (sections 3.2 and 3.3): the samplers of core/lut_sampling.h (float, per fragment) are
 // tested against these.
 #pragma once
@@ -17,7 +17,7 @@ inline void checkSigma(double sigma, const std::string& what) {
     throw std::runtime_error(what + ": lookup at sigma " + formatDouble(sigma) + " outside [0.01, 100]");
 }
 
-// L_sigma(x), bilinear in (u, v) (SPEC 3.2). Throws outside the densities built.
+// L_sigma(x), bilinear in (u, v) (docs/method.md section 3.2). Throws outside the densities built.
 inline double lookup(const LsmTable& t, double s, double x) {
   checkSigma(s, t.source.empty() ? "lsm" : t.source);
   const int n = t.resolution();
@@ -31,7 +31,7 @@ inline double lookup(const LsmTable& t, double s, double x) {
 }
 
 // L_{sigma,x}(lambda): trilinear in ln L, then exp; linear below X(0) and odd for lambda < 0
-// (SPEC 3.3). Throws outside the densities built.
+// (docs/method.md section 3.3). Throws outside the densities built.
 inline double lookup(const IlsmTable& t, double s, double x, double lambda) {
   const std::string what = t.source.empty() ? "ilsm" : t.source;
   checkSigma(s, what);

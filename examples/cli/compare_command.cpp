@@ -1,4 +1,4 @@
-// folar compare: two OpenEXR images against each other (SPEC section 6's SSE and idiff-style
+// folar compare: two OpenEXR images against each other (docs/method.md section 6's SSE and idiff-style
 // thresholds).
 #include <cstdio>
 #include <sstream>

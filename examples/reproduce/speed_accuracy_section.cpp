@@ -1,5 +1,5 @@
 // Report section: speed against accuracy. FOLAR with ray-mapped textures of several resolutions
-// and with each of its two SPEC choices, the ray-march at several steps; SSE against the converged
+// and with each of its two settings (docs/method.md section 4 steps 5 and 10), the ray-march at several steps; SSE against the converged
 // march of groups 1-3 at sigma 1, against the time of a frame.
 #include <functional>
 #include <sstream>

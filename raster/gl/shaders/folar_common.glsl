@@ -482,7 +482,7 @@ float ilsmIntegratedIncrease(float ux, float muLo, float muHi) {
   return across ? sum : oneSide;
 }
 
-// ---- raster/folar_shader.h: SPEC section 4, one function per step ----
+// ---- raster/folar_shader.h: docs/method.md section 4, one function per step ----
 const float kParallelSine = 9.99999975e-05;  // 1e-4f
 
 // Step 1: d = unit vector toward the eye, w = -d, v = offset from the centre to the ray's nearest point.
