@@ -97,6 +97,34 @@ TEST(LookupChain, AlphaZeroTauIsTheChordIntegralOfTheFragmentsOwnRay) {
   EXPECT_GT(checked, 10000);
 }
 
+// Step 4's world optical thickness is sigma R tau_n: the normalised chord integral scaled by the
+// particle's radius (and the density). With alpha = 0 and R = 1.5 the fragment's tau is
+// sigma R (4/3) h^3; dropping R (or using R^2) is off by 1.5x (2.25x), far outside the bound.
+TEST(LookupChain, TauScalesWithTheParticlesRadius) {
+  const RaymapSampler raymap(tables().smooth);
+  const LsmSampler lsm(tables().lsm, 1.0);
+  const IlsmSampler ilsm(tables().ilsm, 1.0);
+  FolarScene scene;
+  scene.sigma = 0.7f;
+  scene.fog.alpha = 0;
+  scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+  scene.raymap = &raymap, scene.lsm = &lsm, scene.ilsm = &ilsm;
+  test::Random rng(3);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const float radius = 1.5f;
+    const Vec3f eye = rng.direction() * 5.0f, fragment = rng.vec3(-1.2f, 1.2f);
+    const RayOffset<float> ray = rayOffset(eye, fragment, Vec3f{0, 0, 0});
+    const double b2 = dot(ray.v, ray.v) / (radius * radius);
+    if (b2 >= 0.9) continue;
+    const double h = std::sqrt(1 - b2), exact = 0.7 * radius * 4.0 / 3.0 * h * h * h;
+    const RawFragment<float> f = folarFragment(scene, eye, fragment, Vec3f{0, 0, 0}, radius, INFINITY);
+    ASSERT_NEAR(f.tau, exact, 0.02 * exact + 1e-3) << "b^2 " << b2;
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+}
+
 // docs/method.md section 6 (b): with noise, w exactly a group direction and v at a texel centre: steps 2-4 return
 // that texel (the other vertices are 1.05 > 0.99 away, so their weights are 0). A mirrored ju
 // (iu x w) reads the mirrored texel and fails by 0.1 or more somewhere in every group.
@@ -189,6 +217,40 @@ TEST(HalfLine, ClipsTheRangeToLaserSpaceZAtLeastZero) {
   ray.p.z = -0.1f;
   r = clipToHalfLine(RayRange<float>{-1.0f, 1.0f}, ray);
   EXPECT_GT(r.tMin, r.tMax);  // entirely behind the laser's origin: empty
+}
+
+// Step 7 before steps 8-10: the half-line clips the lit range first, and the nearest lit point,
+// Q and A use the clipped range. Here the ray passes the laser's line behind its origin (z < 0)
+// while its chord reaches into z > 0: with the clip first the nearest lit point is the clipped
+// end (z = 0), L is positive, and it differs from the range used unclipped in steps 8-10.
+TEST(HalfLine, TheClippedRangeFeedsTheNearestPointAndTheIntegral) {
+  const RaymapSampler raymap(tables().noisy);
+  const LsmSampler lsm(tables().lsm, 1.0);
+  const IlsmSampler ilsm(tables().ilsm, 1.0);
+  FolarScene scene;
+  scene.sigma = 1.0f;
+  scene.laser = makeLaserFrame({0, 0, 0.3}, {0, 0, 1});  // origin inside the particle
+  scene.raymap = &raymap, scene.lsm = &lsm, scene.ilsm = &ilsm;
+  // The eye looks along +z tilted, so the chord runs from z < 0.3 (behind the origin) to beyond.
+  const Vec3f eye{0.05f, 0.02f, -3.0f}, fragment{0.0f, 0.0f, 0.0f}, centre{0, 0, 0};
+  const RawFragment<float> f = folarFragment(scene, eye, fragment, centre, 1.0f, INFINITY);
+  // The same steps with the range left unclipped for steps 8-10.
+  const RayOffset<float> ray = rayOffset(eye, fragment, centre);
+  const auto facets = sampleFacets(raymap, ray, 1.0f);
+  const float tau = scene.sigma * facets.tau, r = facets.r;
+  const LaserRay<float> lr = laserRay(scene.laser, fragment, ray.d);
+  const RayRange<float> full = chordRange(r, length(eye - fragment), INFINITY);
+  const RayRange<float> clipped = clipToHalfLine(full, lr);
+  ASSERT_TRUE(clipped.tMin > full.tMin || clipped.tMax < full.tMax);  // the clip removes part of the chord
+  ASSERT_LT(clipped.tMin, clipped.tMax);
+  const float x = laserDistance(lr);
+  auto lightWith = [&](const RayRange<float>& range) {
+    const Vec3f nIn = fragment + ray.d * nearestLitOffset(range, lr);
+    return integratedRadiance(scene, range, lr, x) * laserAttenuation(scene, range, lr) * tau * density(scene.fog, nIn - centre);
+  };
+  EXPECT_GT(f.L, 0.0f);
+  EXPECT_EQ(test::bitsOf(f.L), test::bitsOf(lightWith(clipped)));
+  EXPECT_GT(std::fabs(lightWith(full) - f.L), 0.05f * f.L) << "the two readings must differ here for the test to tell them apart";
 }
 
 TEST(LaserDistance, EqualsTheSkewLineDistance) {

@@ -294,6 +294,32 @@ TEST(Render, FragmentEstimateBoundsTheFragmentsShadedAndTheLimitRefuses) {
   }
 }
 
+// Raw coloring adds the particles' tau and L in submission order (back to front) and writes
+// B = ln of the summed G at resolve: B is exactly logLane(G) at every pixel, and G is the two
+// single-particle images added back then front. Summing per-particle ln L (or blending B) fails.
+TEST(Render, RawResolveWritesTheLogOfTheSummedRadiance) {
+  const RaymapSampler raymap(frame().raymap);
+  const LsmSampler lsm(frame().lsm, 1.0);
+  const IlsmSampler ilsm(frame().ilsm, 1.0);
+  Scene both = baseScene(64), back = both, front = both;
+  const Particle near{{0.2f, 0.4f, 0.2f}, 1.4f}, far{{0, 0, 0}, 2.0f};  // near is closer to the eye
+  both.particles = {near, far};
+  back.particles = {far};
+  front.particles = {near};
+  const ImageF b = renderFolar(both, {&raymap, &lsm, &ilsm}, 2), f = renderFolar(front, {&raymap, &lsm, &ilsm}, 2),
+               k = renderFolar(back, {&raymap, &lsm, &ilsm}, 2);
+  int overlapping = 0;
+  for (size_t i = 0; i < b.channels[1].size(); ++i) {
+    ASSERT_EQ(test::bitsOf(b.channels[1][i]), test::bitsOf(k.channels[1][i] + f.channels[1][i])) << i;
+    ASSERT_EQ(test::bitsOf(b.channels[2][i]), test::bitsOf(logLane(b.channels[1][i]))) << i;
+    if (k.channels[1][i] > 0 && f.channels[1][i] > 0) {
+      ++overlapping;
+      EXPECT_NE(b.channels[2][i], k.channels[2][i] + f.channels[2][i]);
+    }
+  }
+  EXPECT_GT(overlapping, 50);
+}
+
 TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
   Scene s = baseScene(150);  // not a multiple of the tile size
   s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
