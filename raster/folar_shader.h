@@ -187,22 +187,45 @@ template <class F> struct FolarFacets {
   RayOffset<F> ray;
   F tau, r;
 };
-template <class F>
-FolarFacets<F> folarFacets(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                           const Vec3T<F>& centre, F radius) {
-  const RayOffset<F> ray = rayOffset(eye, fragment, centre);
-  const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);
-  return {ray, F(scene.sigma) * radius * s.tau, s.r * radius};
+// An eye inside the particle (docs/method.md section 7.10) sees only the part of each chord in
+// front of it: the fraction of the radial profile's integral from the chord's far end (-h) to the
+// eye's offset a along it (both in units of R, a clamped to [-h, h]):
+// F = (3 h^2 (a + h) - (a^3 + h^3)) / (4 h^3), 1 for an eye beyond the chord's near end, 1/2 at its
+// midpoint, 0 where the chord vanishes (h = 0).
+template <class F> F frontFraction(F h, F a) {
+  const F ac = cg::clamp(a, -h, h);
+  const F h2 = h * h, h3 = h2 * h;
+  const F front = F(3) * h2 * (ac + h) - (ac * ac * ac + h3);
+  return select(h > F(0), front / select(h > F(0), F(4) * h3, F(1)), F(0));
 }
 
-// Steps 5-10 after folarFacets.
+// The eye's offset along the ray from the chord's midpoint C + v, positive toward the eye: the
+// upper end of the lit range for an eye inside the particle (the thesis's r_cam = |eye - M| is its
+// magnitude when M lies in front of the eye).
+template <class F> F eyeOffset(const Vec3T<F>& eye, const Vec3T<F>& m, const Vec3T<F>& d) { return dot(eye - m, d); }
+
+template <class F>
+FolarFacets<F> folarFacets(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                           const Vec3T<F>& centre, F radius, bool enclosing = false) {
+  const RayOffset<F> ray = rayOffset(eye, fragment, centre);
+  const RaymapSampler::Sample<F> s = sampleFacets(*scene.raymap, ray, radius);
+  const F tau = F(scene.sigma) * radius * s.tau;
+  if (!enclosing) return {ray, tau, s.r * radius};
+  // The eye inside the particle: the chord's part in front of it.
+  const F a = eyeOffset(eye, centre + ray.v, ray.d) / radius;
+  return {ray, tau * frontFraction(s.r, a), s.r * radius};
+}
+
+// Steps 5-10 after folarFacets. enclosing: the eye is inside the particle, whose fragments lie on
+// a quad at the near plane (raster/setup.h); M is then the exact midpoint C + v and the lit range
+// ends at the eye's own offset (possibly behind M), whatever the scene's midpoint setting.
 template <class F>
 FolarBeforeDensity<F> folarLaser(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
                                  const Vec3T<F>& centre, F radius, F backgroundDistance, const RayOffset<F>& ray,
-                                 F tau, F r) {
+                                 F tau, F r, bool enclosing = false) {
   // Step 5: the chord midpoint, the fragment (thesis) or C + v (exact).
-  const Vec3T<F> m = scene.settings.midpoint == MidpointMode::Exact ? centre + ray.v : fragment;
-  const F rCam = length(eye - m);
+  const Vec3T<F> m = enclosing || scene.settings.midpoint == MidpointMode::Exact ? centre + ray.v : fragment;
+  const F rCam = enclosing ? eyeOffset(eye, m, ray.d) : length(eye - m);
   const F rBg = backgroundDistance - rCam;  // +inf without a background
   const LaserRay<F> laser = laserRay(scene.laser, m, ray.d);
   const RayRange<F> range = clipToHalfLine(chordRange(r, rCam, rBg), laser);
@@ -224,15 +247,18 @@ template <class F> inline F lightFromDensity(F qat, F dens) { return select(dens
 
 template <class F>
 FolarBeforeDensity<F> folarBeforeDensity(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                         const Vec3T<F>& centre, F radius, F backgroundDistance) {
-  const FolarFacets<F> f = folarFacets(scene, eye, fragment, centre, radius);
-  return folarLaser(scene, eye, fragment, centre, radius, backgroundDistance, f.ray, f.tau, f.r);
+                                         const Vec3T<F>& centre, F radius, F backgroundDistance, bool enclosing = false) {
+  const FolarFacets<F> f = folarFacets(scene, eye, fragment, centre, radius, enclosing);
+  return folarLaser(scene, eye, fragment, centre, radius, backgroundDistance, f.ray, f.tau, f.r, enclosing);
 }
 
+// The FOLAR fragment: world optical thickness and laser radiance. enclosing: the eye is inside
+// the particle (folarLaser).
 template <class F>
 RawFragment<F> folarFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                             const Vec3T<F>& centre, F radius, F backgroundDistance) {
-  const FolarBeforeDensity<F> b = folarBeforeDensity(scene, eye, fragment, centre, radius, backgroundDistance);
+                             const Vec3T<F>& centre, F radius, F backgroundDistance, bool enclosing = false) {
+  const FolarBeforeDensity<F> b =
+      folarBeforeDensity(scene, eye, fragment, centre, radius, backgroundDistance, enclosing);
   if (!anyOf(b.lit)) return {b.tau, F(0)};
   const F L = lightFromDensity(b.qat, density(scene.fog, b.densityAt));
   return {b.tau, select(b.lit, L, F(0))};

@@ -48,4 +48,29 @@ RawFragment<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& frag
   return {tau, L};
 }
 
+// The card of a particle that encloses the eye (docs/method.md section 7.10): a quad at the near
+// plane, textured like any card at its fragment's (u, v) on the card's axes (the eye's camera
+// axes), with the optical depth of the particle's chord along the fragment's ray in front of the
+// eye: sigma d(u, v) max(0, h - s), h the chord's half-length and s the eye's offset along the ray
+// from the chord's midpoint (world units). L as for any card.
+template <class F>
+RawFragment<F> particleFragmentEnclosing(const ParticleScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
+                                         const Vec3T<F>& centre, F radius, const Vec3T<F>& right, const Vec3T<F>& up) {
+  const Vec3T<F> rel = fragment - centre;
+  const F u = dot(rel, right) / radius, v = dot(rel, up) / radius;
+  const Vec3T<F> w = normalize(fragment - eye);
+  const Vec3T<F> e = eye - centre;
+  const F along = dot(e, w);                // the eye's offset from the ray's point nearest C
+  const F miss2 = dot(e, e) - along * along;  // squared distance of the ray from C
+  const F h = sqrtLane(cg::max(radius * radius - miss2, F(0)));
+  const F front = cg::clamp(h - along, F(0), F(2) * h);
+  const F d = density(scene.fog, Vec3T<F>{u, v, F(0)});
+  const F tau = F(scene.sigma) * d * front;
+  const Vec3T<F> q = scene.laser.pointToLaser(fragment);
+  const F x = sqrtLane(q.x * q.x + q.y * q.y);
+  const F lit = select(q.z >= F(0), scene.lsm->radiance(x), F(0));
+  const F L = select(tau > F(0), lit * (F(1) - expLane(-tau)), F(0));
+  return {tau, L};
+}
+
 }  // namespace folar

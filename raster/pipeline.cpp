@@ -121,8 +121,9 @@ std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>
   return renderBillboards(scene, views, threads, stats, settings,
                           [&](const ShadeKernels& k, size_t view, const PreparedParticle& p, const FragmentBatch<kFragmentBatch>& f,
                               float* tau, float* L) {
-                            k.folar(fs, views[view].projection.camera.position, p.center, p.radius, f.count, f.x, f.y, f.z,
-                                    f.bg, tau, L);
+                            (p.enclosesEye ? k.folarEnclosing : k.folar)(fs, views[view].projection.camera.position,
+                                                                         p.center, p.radius, f.count, f.x, f.y, f.z,
+                                                                         f.bg, tau, L);
                           });
 }
 
@@ -140,9 +141,13 @@ std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<Vi
   ps.laser = scene.laser;
   ps.lsm = &lsm;
   return renderBillboards(scene, views, threads, stats, settings,
-                          [&](const ShadeKernels& k, size_t, const PreparedParticle& p, const FragmentBatch<kFragmentBatch>& f,
-                              float* tau, float* L) {
-                            k.particle(ps, p.center, p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau, L);
+                          [&](const ShadeKernels& k, size_t view, const PreparedParticle& p,
+                              const FragmentBatch<kFragmentBatch>& f, float* tau, float* L) {
+                            if (p.enclosesEye)
+                              k.particleEnclosing(ps, views[view].projection.camera.position, p.center, p.radius, p.right,
+                                                  p.up, f.count, f.x, f.y, f.z, tau, L);
+                            else
+                              k.particle(ps, p.center, p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau, L);
                           });
 }
 

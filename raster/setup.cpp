@@ -100,6 +100,21 @@ std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Pr
   return quadTriangles(billboardCorners(particle, proj.camera), proj, nearPlane);
 }
 
+bool enclosesEye(const Particle& particle, const Vec3f& eye) {
+  return length(Vec3d(eye) - Vec3d(particle.center)) < 0.5 * double(particle.size);
+}
+
+Billboard enclosingQuad(const Projection& proj, double nearPlane) {
+  const double depth = 2 * nearPlane, margin = 1.25;
+  const Vec3d eye(proj.camera.position), forward(proj.camera.forward), right(proj.camera.right), up(proj.camera.up);
+  // The inverse of Projection::toClip at NDC (nx, ny) and this depth.
+  auto corner = [&](double nx, double ny) {
+    return eye + forward * depth + right * (depth * (nx * proj.aspect + proj.shiftX) / proj.focal) +
+           up * (depth * (ny + proj.shiftY) / proj.focal);
+  };
+  return {{corner(-margin, -margin), corner(margin, -margin), corner(margin, margin), corner(-margin, margin)}, right, up};
+}
+
 ViewGeometry setupView(const Scene& scene, const View& view) {
   const Vec3d from(view.facing.position);
   const size_t n = scene.particles.size();
@@ -112,9 +127,10 @@ ViewGeometry setupView(const Scene& scene, const View& view) {
   g.particles.reserve(n);
   for (size_t index : order) {
     const Particle& p = scene.particles[index];
-    const Billboard quad = billboardQuad(p, view.facing);
+    const bool encloses = enclosesEye(p, view.projection.camera.position);
+    const Billboard quad = encloses ? enclosingQuad(view.projection, scene.nearPlane) : billboardQuad(p, view.facing);
     const int32_t id = static_cast<int32_t>(g.particles.size());
-    g.particles.push_back({p.center, 0.5f * p.size, Vec3f(quad.right), Vec3f(quad.up)});
+    g.particles.push_back({p.center, 0.5f * p.size, Vec3f(quad.right), Vec3f(quad.up), encloses});
     setupQuad(quad.corners, view.projection, scene.nearPlane, [&](const SetupTriangle& t) {
       g.triangles.push_back(t);
       g.triangleParticle.push_back(id);

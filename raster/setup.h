@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "clip.h"
+#include "vertex_stage.h"
 #include "raster_limits.h"
 #include "scene.h"
 #include "view.h"
@@ -66,7 +67,18 @@ struct PreparedParticle {
   Vec3f center;
   float radius;
   Vec3f right, up;  // the quad's axes (the classic particle shader's u, v)
+  // The view's eye is inside the particle: its quad is the enclosing quad at the near plane and
+  // its fragments run the enclosing forms of the shaders (docs/method.md section 7.10).
+  bool enclosesEye = false;
 };
+
+// Whether a particle's sphere contains the eye (distance to the centre below R).
+bool enclosesEye(const Particle& particle, const Vec3f& eye);
+
+// The quad a particle that encloses the eye is drawn with: in the plane at twice the near distance
+// in front of the eye, covering the view's whole frustum (NDC [-1.25, 1.25]^2), counter-clockwise
+// as seen from the eye, with the eye's right and up as its axes.
+Billboard enclosingQuad(const Projection& proj, double nearPlane);
 
 // A view's geometry after setup: its particles back to front as seen from the point the
 // billboards face (a stable sort: equal distances keep the scene's order; engines sort once for

@@ -53,6 +53,14 @@ struct ShadeKernels {
   // half-length r = R, Q and the attenuation A (for the stage benchmarks).
   void (*laserStages)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
                       const float* x, const float* y, const float* z, const float* bg, float* Q, float* A);
+  // The same two shaders for a particle that encloses the eye (its fragments on a quad at the
+  // near plane; docs/method.md section 7.10): folarFragment(..., enclosing = true) and
+  // particleFragmentEnclosing.
+  void (*folarEnclosing)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
+                         const float* x, const float* y, const float* z, const float* bg, float* tau, float* L);
+  void (*particleEnclosing)(const ParticleScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
+                            const Vec3f& right, const Vec3f& up, int count, const float* x, const float* y,
+                            const float* z, float* tau, float* L);
 };
 
 // The kernels of the active set, or of a given one (throws std::runtime_error when the CPU

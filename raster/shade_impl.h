@@ -18,14 +18,14 @@ namespace {
 // recomputed) in vectors of F, then the density at the lit fragments only, gathered into vectors
 // of G. L = Q A tau Density per fragment as in folarFragment, so the bits are the same; unlit
 // fragments get L = +0 and cost no noise.
-template <class F, class G>
+template <class F, class G, bool Enclosing = false>
 FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int n,
                               const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
   if constexpr (std::is_same_v<F, float>) {
     for (int i = 0; i < n; ++i) {
-      const RawFragment<float> raw = folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i]);
+      const RawFragment<float> raw = folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);
       tau[i] = raw.tau, L[i] = raw.L;
     }
   } else {
@@ -36,7 +36,7 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
       const int m = n - c0 < kChunk ? n - c0 : kChunk;
       const float *xc = x + c0, *yc = y + c0, *zc = z + c0;
       forEachBatch<F>(m, [&](int i) {
-        const FolarFacets<F> f = folarFacets(scene, e, loadBatch3<F>(xc, yc, zc, i, m), c, rad);
+        const FolarFacets<F> f = folarFacets(scene, e, loadBatch3<F>(xc, yc, zc, i, m), c, rad, Enclosing);
         storeBatch(f.tau, tau + c0, i, m);
         storeBatch(f.r, r, i, m);
       });
@@ -45,7 +45,7 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
         const Vec3T<F> fragment = loadBatch3<F>(xc, yc, zc, i, m);
         const FolarBeforeDensity<F> b = folarLaser(scene, e, fragment, c, rad, loadBatch<F>(bg + c0, i, m),
                                                    rayOffset(e, fragment, c), loadBatch<F>(tau + c0, i, m),
-                                                   loadBatch<F>(r, i, m));
+                                                   loadBatch<F>(r, i, m), Enclosing);
         alignas(64) float tq[W], tx[W], ty[W], tz[W], tl[W];
         b.qat.store(tq), b.densityAt.x.store(tx), b.densityAt.y.store(ty), b.densityAt.z.store(tz);
         select(b.lit, F(1.0f), F(0.0f)).store(tl);
@@ -71,6 +71,19 @@ FOLAR_KERNEL void particleKernel(const ParticleScene& scene, const Vec3f& centre
   const F rad(radius);
   forEachBatch<F>(n, [&](int i) {
     const RawFragment<F> raw = particleFragment(scene, loadBatch3<F>(x, y, z, i, n), c, rad, r, u);
+    storeBatch(raw.tau, tau, i, n);
+    storeBatch(raw.L, L, i, n);
+  });
+}
+
+template <class F>
+FOLAR_KERNEL void particleEnclosingKernel(const ParticleScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
+                                          const Vec3f& right, const Vec3f& up, int n, const float* x, const float* y,
+                                          const float* z, float* tau, float* L) {
+  const Vec3T<F> e(eye), c(centre), r(right), u(up);
+  const F rad(radius);
+  forEachBatch<F>(n, [&](int i) {
+    const RawFragment<F> raw = particleFragmentEnclosing(scene, e, loadBatch3<F>(x, y, z, i, n), c, rad, r, u);
     storeBatch(raw.tau, tau, i, n);
     storeBatch(raw.L, L, i, n);
   });
@@ -120,7 +133,7 @@ FOLAR_KERNEL void laserStagesKernel(const FolarScene& scene, const Vec3f& eye, c
 
 template <class F, class G = F> constexpr ShadeKernels makeShadeKernels(Isa isa) {
   return {isa, kBatchWidth<F>, &folarKernel<F, G>, &particleKernel<G>, &realisticKernel<F>, &facetSampleKernel<F>,
-          &laserStagesKernel<F>};
+          &laserStagesKernel<F>, &folarKernel<F, G, true>, &particleEnclosingKernel<G>};
 }
 
 }  // namespace

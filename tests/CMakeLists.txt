@@ -45,6 +45,7 @@ target_compile_definitions(pipeline_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRE
 # baseline, and both methods side by side
 folar_test(baseline folar_precompute folar_baseline)
 folar_test(stereo folar_precompute folar_raster folar_baseline)
+folar_test(eye_inside folar_precompute folar_raster folar_baseline)
 # the command-line tool
 folar_cli_test(cli folar_precompute)
 
