@@ -424,6 +424,20 @@ TEST_P(IsaBits, FolarFragmentEveryStageAndSettings) {
         lit += one.L > 0;
       }
       total += n;
+      // The enclosing form (an eye inside the particle), from an eye moved into it.
+      const Vec3f inside = f.centre + (f.eye - f.centre) * (0.5f * f.radius / length(f.eye - f.centre));
+      sk().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(),
+                          L.data());
+      ss().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tauS.data(),
+                          LS.data());
+      expectSameBits("folar enclosing tau", tau, tauS, where);
+      expectSameBits("folar enclosing L", L, LS, where);
+      for (int i = 0; i < n; ++i) {
+        const RawFragment<float> one =
+            folarFragment(scene, inside, Vec3f{f.x[i], f.y[i], f.z[i]}, f.centre, f.radius, f.bg[i], true);
+        ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i]));
+        ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i]));
+      }
       sk().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tau.data(), L.data());
       ss().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(), LS.data());
       expectSameBits("facet sample tau", tau, tauS, where);
@@ -457,6 +471,13 @@ TEST_P(IsaBits, ParticleFragmentAndRealisticColoring) {
       ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i]));
       ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i]));
     }
+    const Vec3f inside = f.centre + (f.eye - f.centre) * (0.5f * f.radius / length(f.eye - f.centre));
+    sk().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tau.data(),
+                           L.data());
+    ss().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(),
+                           LS.data());
+    expectSameBits("particle enclosing tau", tau, tauS, where);
+    expectSameBits("particle enclosing L", L, LS, where);
   }
   // Coloring on random and edge (tau, L).
   const Pairs p = mixedPairs(43, 20000);
