@@ -90,7 +90,9 @@ template <class F> inline F logLane(F x) {
 // expLane(0) = 1 and logLane(1) = 0, so u - 1 and ln u both have the sign of x.
 template <class F> inline F expm1Lane(F x) {
   const F u = expLane(x);
-  const F near = select(u == F(1), x, (u - F(1)) * (x / logLane(u)));
+  // Both branches are evaluated in every lane: the divisor is kept non-zero where u == 1 (the
+  // result is x there), so no lane divides by zero (exact elsewhere: the same division).
+  const F near = select(u == F(1), x, (u - F(1)) * (x / select(u == F(1), F(1), logLane(u))));
   return select(absLane(x) < F(0.5), near, u - F(1));
 }
 
@@ -102,7 +104,7 @@ template <class F> inline F atanLane(F x) {
   const auto far = ax > F(2.414213562373095);
   const auto mid = ax > F(0.4142135623730950);
   F t = select(mid, (ax - F(1)) / (ax + F(1)), ax);
-  t = select(far, F(-1) / ax, t);
+  t = select(far, F(-1) / select(far, ax, F(1)), t);  // no lane divides by zero (far implies ax > 2.4)
   F base = select(mid, F(std::numbers::pi / 4), F(0));
   base = select(far, F(std::numbers::pi / 2), base);
   const F z = t * t;
@@ -122,7 +124,9 @@ template <class F> inline F atan2Lane(F y, F x) {
   const F ax = absLane(x), ay = absLane(y);
   // Main case: the angle of (|x|, |y|) in [0, pi/2], from the smaller over the larger ratio.
   const auto steep = ay > ax;
-  const F ratio = select(steep, ax / ay, ay / ax);
+  // One division of the smaller by the larger; 0 / 0 (both zero, replaced below) is taken as 0 / 1.
+  const F larger = select(steep, ay, ax);
+  const F ratio = select(steep, ax, ay) / select(larger == F(0), F(1), larger);
   F a = atanLane(select(ratio != ratio, F(1), ratio));
   a = select(steep, halfPi - a, a);
   // Infinite and zero arguments (C99 Annex F).

@@ -15,6 +15,14 @@
 #include <cstdint>
 #include <type_traits>
 
+// For code that divides by zero on purpose (tests of IEEE semantics): UndefinedBehaviorSanitizer's
+// float-divide-by-zero check (CI's sanitizer build) is off there, and only there.
+#if defined(__clang__)
+#define FOLAR_NO_SANITIZE_FLOAT_DIVIDE __attribute__((no_sanitize("float-divide-by-zero")))
+#else
+#define FOLAR_NO_SANITIZE_FLOAT_DIVIDE
+#endif
+
 namespace folar {
 
 // Lane types Definition

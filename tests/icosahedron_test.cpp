@@ -43,6 +43,7 @@ std::vector<int> facetsHit(const glm::dvec3& w, double tolerance) {
     const glm::dvec3 a = exactVertex(v[0]), b = exactVertex(v[1]), c = exactVertex(v[2]);
     // Barycentric test with a tolerance (glm's intersectRayTriangle for the strict test).
     const glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::dot(w, n) == 0) continue;  // parallel to the facet
     const double t = glm::dot(a, n) / glm::dot(w, n);
     if (t <= 0) continue;
     const glm::dvec3 p = w * t;

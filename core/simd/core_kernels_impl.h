@@ -51,7 +51,10 @@ template <class F> FOLAR_KERNEL void unaryKernel(UnaryOp op, int n, const float*
   });
 }
 
-template <class F> FOLAR_KERNEL void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
+// The lane tests' element-wise kernel divides by zero on purpose (IEEE's +-inf and NaN are what it
+// checks), so the sanitizer's float-divide-by-zero check is off for it alone.
+template <class F>
+FOLAR_KERNEL FOLAR_NO_SANITIZE_FLOAT_DIVIDE void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
   using I = IntOf<F>;
   forEachBatch<F>(n, [&](int i) {
     const F x = loadBatch<F>(a, i, n), y = loadBatch<F>(b, i, n);
