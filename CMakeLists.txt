@@ -38,12 +38,22 @@ if(FOLAR_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(folar_flags INTERFACE -march=${FOLAR_ARCH})
 endif()
 
-# -DFOLAR_FUZZ=ON (clang): every library built with coverage and sanitizers for the libFuzzer
-# targets of tests/fuzz (docs/reliability.md).
-option(FOLAR_FUZZ "Build the libFuzzer targets (clang)" OFF)
-if(FOLAR_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-divide-by-zero -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined,float-divide-by-zero)
+# -DFOLAR_SANITIZE=ON (clang): everything built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (float-divide-by-zero included), any report fatal; -DFOLAR_FUZZ=ON adds libFuzzer's coverage to
+# the libraries and builds the fuzz targets of tests/fuzz (docs/reliability.md). CI builds both in
+# one tree (build-sanitize) and runs the tests and a short fuzz run there.
+option(FOLAR_SANITIZE "Build with ASan and UBSan (clang)" OFF)
+option(FOLAR_FUZZ "Build the libFuzzer targets (clang; implies FOLAR_SANITIZE)" OFF)
+if(FOLAR_SANITIZE OR FOLAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FOLAR_SANITIZE and FOLAR_FUZZ need clang++")
+  endif()
+  set(folar_sanitizers -fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all)
+  add_compile_options(${folar_sanitizers} -fno-omit-frame-pointer)
+  add_link_options(${folar_sanitizers})
+  if(FOLAR_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 # Per-ISA kernel units (docs/determinism.md, "Instruction sets"). folar_isa_objects(<name>

@@ -3,6 +3,7 @@
 add_executable(folar
   main.cpp
   cli/cli_util.cpp
+  cli/data_files.cpp
   cli/compare_command.cpp
   cli/density_slice_command.cpp
   cli/precompute_command.cpp
@@ -18,6 +19,12 @@ add_executable(folar
 target_include_directories(folar PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
 target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11)
 set_target_properties(folar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Data found from any working directory (cli/data_files.h): the source tree's examples/ for a build
+# tree, share/folar next to an installed binary.
+target_compile_definitions(folar PRIVATE FOLAR_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+install(TARGETS folar RUNTIME DESTINATION bin)
+install(DIRECTORY scenes DESTINATION share/folar)
+install(FILES reproduce/plot_study.py DESTINATION share/folar)
 
 # The GLSL port's tool on Mesa llvmpipe (EGL surfaceless, OpenGL 4.5 core): build/folar-gl.
 add_subdirectory(glsl)

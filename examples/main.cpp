@@ -4,12 +4,21 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.h"
+#include "isa.h"
+#include "version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"folar: reference implementation of FOLAR (foggy-laser rendering on billboard particles)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::string sets;
+    for (folar::Isa isa : folar::supportedIsas()) sets += std::string(sets.empty() ? "" : ", ") + folar::isaName(isa);
+    return std::string("folar ") + folar::kFolarVersion + " (" + folar::kFolarCommit + ")\ninstruction sets: " + sets +
+           " (auto: " + folar::isaName(folar::bestIsa()) + ")";
+  });
   folar::cli::DensitySliceCommand slice;
   folar::cli::PrecomputeCommand precompute;
   folar::cli::RenderCommand render;
@@ -22,6 +31,20 @@ int main(int argc, char** argv) {
   CLI::App* compareCmd = compare.add(app);
   CLI::App* reproduceCmd = reproduce.add(app);
   CLI::App* lutInfoCmd = lutInfo.add(app);
+  // A mistyped command gets the list of commands, not CLI11's "argument was not expected".
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "folar: unknown command '%s'; the commands are %s (folar COMMAND --help)\n", argv[1],
+                   names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "tables.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -38,7 +39,16 @@ TableRequest tableRequestFor(const Scene& scene, int threads) {
   return request;
 }
 
-std::string defaultCacheDir() { return "build/lut-cache"; }
+std::string defaultCacheDir() {
+  auto env = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v ? std::string(v) : std::string();
+  };
+  if (const std::string dir = env("FOLAR_CACHE_DIR"); !dir.empty()) return dir;
+  if (const std::string xdg = env("XDG_CACHE_HOME"); !xdg.empty()) return xdg + "/folar/lut-cache";
+  if (const std::string home = env("HOME"); !home.empty()) return home + "/.cache/folar/lut-cache";
+  return std::filesystem::temp_directory_path().string() + "/folar-lut-cache";
+}
 
 namespace {
 

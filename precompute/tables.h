@@ -37,7 +37,11 @@ struct TableSet {
 TableRequest tableRequestFor(const Scene& scene, int threads);
 
 std::string cacheKey(const Attributes& identity);
-std::string defaultCacheDir();  // build/lut-cache
+// The table cache used when no folder is given: $FOLAR_CACHE_DIR if set, else
+// $XDG_CACHE_HOME/folar/lut-cache, else $HOME/.cache/folar/lut-cache (never a path relative to
+// the working directory). Every command and benchmark takes --tables-dir (benchmarks:
+// FOLAR_CACHE_DIR) to use another.
+std::string defaultCacheDir();
 
 // Builds or reuses every table of the request in dir (created if missing); reports each step on log.
 TableSet ensureTables(const std::string& dir, const TableRequest& request, std::ostream& log);

@@ -64,7 +64,7 @@ TEST(Cli, UnwritableOutputIsAnErrorNamingTheFile) {
 
 TEST(Cli, PrecomputeBuildsThenReusesAndLutInfoSummarises) {
   const fs::path dir = freshDir("pre");
-  const std::string args = "precompute --out " + dir.string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1 --quiet";
+  const std::string args = "precompute --out " + dir.string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1";
   const CommandResult first = run(args);
   ASSERT_EQ(first.exitCode, 0) << first.output;
   EXPECT_NE(first.output.find("built ray-mapped textures"), std::string::npos) << first.output;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.h"
 #include "input_limits.h"
 #include "scene.h"
 #include "study.h"
@@ -15,6 +16,7 @@
 namespace folar::cli {
 
 struct DensitySliceCommand {
+  CommonOptions common;
   std::string out = "build/out/density-slice.exr";
   std::string png = "build/out/density-slice.png";
   int resolution = 512;
@@ -28,17 +30,18 @@ struct DensitySliceCommand {
 };
 
 struct PrecomputeCommand {
+  CommonOptions common;
   std::string out = defaultCacheDir();
   int raymapRes = 512, lsmRes = 256, ilsmRes = 256;
   std::vector<double> sigmas;
   double alpha = 1.0, s0 = 1.0;
   int threads = 0;
-  bool quiet = false;
   CLI::App* add(CLI::App& app);
   int run() const;
 };
 
 struct RenderCommand {
+  CommonOptions common;
   std::string scene;
   std::string out, png;
   std::string eyesOut, anaglyph;  // stereo scenes only
@@ -55,6 +58,7 @@ struct RenderCommand {
 
 // Exit codes: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error.
 struct CompareCommand {
+  CommonOptions common;
   std::string a, b;
   std::string channels;  // comma-separated; empty = all of A's
   double fail = 1e-6, failPercent = 0, hardFail = INFINITY;
@@ -64,14 +68,17 @@ struct CompareCommand {
 };
 
 struct ReproduceCommand {
+  CommonOptions common;
   StudyOptions study;
   int threads = 0;
+  CLI::Option* plotScriptOption = nullptr;
   ReproduceCommand();
   CLI::App* add(CLI::App& app);
   int run();
 };
 
 struct LutInfoCommand {
+  CommonOptions common;
   std::string path;
   CLI::App* add(CLI::App& app);
   int run() const;

@@ -26,6 +26,7 @@ CLI::App* CompareCommand::add(CLI::App& app) {
   cmd->add_option("--hardfail", hardFail, "Any difference above this fails")->check(finiteIn(0, 1e30));
   cmd->add_option("--diff", diff, "Write |A - B| per channel as OpenEXR");
   cmd->add_option("--heatmap", heatmap, "Write a PNG heat map of the largest difference");
+  addCommonOptions(*cmd, common, false);
   return cmd;
 }
 

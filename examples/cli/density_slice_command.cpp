@@ -29,6 +29,7 @@ CLI::App* DensitySliceCommand::add(CLI::App& app) {
   cmd->add_option("--v0", v0, "Noise offset x y z")->expected(3)->check(finiteIn(limits::kNoiseOffset));
   cmd->add_option("--intensity", intensity, "Peak density at the centre")->check(finiteIn(limits::kIntensity))->capture_default_str();
   addThreadsOption(*cmd, threads);
+  addCommonOptions(*cmd, common, true);
   return cmd;
 }
 
@@ -39,6 +40,7 @@ int DensitySliceCommand::run() const {
   fog.intensity = static_cast<float>(intensity);
   fog.v0 = {static_cast<float>(v0[0]), static_cast<float>(v0[1]), static_cast<float>(v0[2])};
   const SlicePlane slicePlane = parseSlicePlane(plane);
+  const std::string isa = common.applyIsa();
   OutputFiles outputs({});
   requireExtension("--out", out, ".exr");
   outputs.claim("--out", out);
@@ -73,11 +75,12 @@ int DensitySliceCommand::run() const {
     outputs.writePng(png, image.width, image.height, 1, gray);
   }
   outputs.commit();
-  std::printf("density slice %dx%d (%s), %d thread(s), %.1f ms\n", resolution, resolution, params.str().c_str(), workers,
-              seconds * 1e3);
-  std::printf("  density: max %.6g, mean %.6g\n", maxDensity, sum / static_cast<double>(density.size()));
-  std::printf("  wrote %s (R=Density G=Texture B=Distrib)\n", out.c_str());
-  if (!noPng) std::printf("  wrote %s (density / max, linear gray)\n", png.c_str());
+  std::ostream& log = common.info();
+  log << "density slice " << resolution << "x" << resolution << " (" << params.str() << "), " << workers
+      << " thread(s), isa " << isa << ", " << formatMs(seconds) << " ms\n";
+  log << "  density: max " << maxDensity << ", mean " << sum / static_cast<double>(density.size()) << "\n";
+  log << "  wrote " << out << " (R=Density G=Texture B=Distrib)\n";
+  if (!noPng) log << "  wrote " << png << " (density / max, linear gray)\n";
   return 0;
 }
 

@@ -12,10 +12,10 @@ namespace folar::cli {
 
 namespace {
 
-void printTableSummary(const char* what, const std::string& path) {
+void printTableSummary(std::ostream& log, const char* what, const std::string& path) {
   const ImageF img = readExr(path);
-  std::printf("%s: %s (%dx%d, %zu channels)\n", what, path.c_str(), img.width, img.height, img.channels.size());
-  printChannelSummary(img);
+  log << what << ": " << path << " (" << img.width << "x" << img.height << ", " << img.channels.size() << " channels)\n";
+  printChannelSummary(log, img);
 }
 
 }  // namespace
@@ -37,7 +37,7 @@ CLI::App* PrecomputeCommand::add(CLI::App& app) {
   cmd->add_option("--alpha", alpha, "Noise amplitude of the fog spheroid")->check(finiteIn(limits::kNoiseAlpha))->capture_default_str();
   cmd->add_option("--s0", s0, "Noise frequency scale")->check(finiteIn(limits::kNoiseScale))->capture_default_str();
   addThreadsOption(*cmd, threads);
-  cmd->add_flag("--quiet", quiet, "No progress lines on stderr");
+  addCommonOptions(*cmd, common, true);
   return cmd;
 }
 
@@ -50,30 +50,36 @@ int PrecomputeCommand::run() const {
   request.ilsm.resolution = ilsmRes;
   request.sigmas = sigmas;
   request.threads = resolveThreads(threads);
-  request.quiet = quiet;
+  request.quiet = common.verbosity == 0;
+  const std::string isa = common.applyIsa();
+  std::ostream& log = common.info();
   const auto start = std::chrono::steady_clock::now();
-  const TableSet set = ensureTables(out, request, std::cout);
+  const TableSet set = ensureTables(out, request, log);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("tables ready in %.2f s with %d thread(s)%s\n", seconds, request.threads,
-              sigmas.empty() ? " (every density)" : "");
-  printTableSummary("raymap", set.raymapPath);
-  printTableSummary("lsm", set.lsmPath);
-  printTableSummary("ilsm", set.ilsmPath);
+  char line[160];
+  std::snprintf(line, sizeof line, "tables ready in %.2f s with %d thread(s), isa %s%s\n", seconds, request.threads,
+                isa.c_str(), sigmas.empty() ? " (every density)" : "");
+  log << line;
+  printTableSummary(log, "raymap", set.raymapPath);
+  printTableSummary(log, "lsm", set.lsmPath);
+  printTableSummary(log, "ilsm", set.ilsmPath);
   return 0;
 }
 
 CLI::App* LutInfoCommand::add(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("lut-info", "Print a table file's header and per-channel statistics");
   cmd->add_option("FILE", path, "An OpenEXR table file")->required();
+  addCommonOptions(*cmd, common, false);
   return cmd;
 }
 
 int LutInfoCommand::run() const {
   Attributes attrs;
   const ImageF img = readExr(path, &attrs);
-  std::printf("%s: %dx%d, %zu channels\n", path.c_str(), img.width, img.height, img.channels.size());
-  for (const auto& [k, v] : attrs) std::printf("  %s = %s\n", k.c_str(), attributeText(v).c_str());
-  printChannelSummary(img);
+  std::ostream& log = common.info();
+  log << path << ": " << img.width << "x" << img.height << ", " << img.channels.size() << " channels\n";
+  for (const auto& [k, v] : attrs) log << "  " << k << " = " << attributeText(v) << "\n";
+  printChannelSummary(log, img);
   return 0;
 }
 

@@ -47,6 +47,7 @@ CLI::App* RenderCommand::add(CLI::App& app) {
                   "Refuse a frame estimated to shade more fragments (ray-march: density evaluations); 0 = no limit")
       ->check(CLI::Range(int64_t(0), int64_t(1) << 62))
       ->capture_default_str();
+  addCommonOptions(*cmd, common, true);
   return cmd;
 }
 
@@ -77,6 +78,7 @@ int RenderCommand::run() const {
   if (coloring == "realistic") s.coloring = ColoringMode::Realistic;
   const Method m = parseMethod(method);
   const int workers = resolveThreads(threads);
+  const std::string isa = common.applyIsa();
   std::vector<View> views;
   if (stereo) {
     const auto eyes = stereoViews(s);
@@ -91,7 +93,7 @@ int RenderCommand::run() const {
                      " about " + std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
                      ", more than the work limit of " + std::to_string(workLimit) +
                      " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
-  const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), std::cout);
+  const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), common.info());
   const RaymapSampler raymap(set.raymap);
   const LsmSampler lsm(set.lsm, s.sigma);
   const IlsmSampler ilsm(set.ilsm, s.sigma);
@@ -99,7 +101,7 @@ int RenderCommand::run() const {
   const char* workName = m == Method::Raymarch ? "density samples" : "fragments";
   const auto start = std::chrono::steady_clock::now();
   std::vector<ImageF> images =
-      renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work, RenderControl{workLimit, true});
+      renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work, RenderControl{workLimit, common.verbosity > 0});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The pair side by side, or the one mono image moved (not copied) out.
   const ImageF image = stereo ? sideBySide(images[0], images[1]) : std::move(images[0]);
@@ -124,10 +126,11 @@ int RenderCommand::run() const {
   }
   if (stereo && !anaglyph.empty()) outputs.writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
   outputs.commit();
-  std::printf("rendered %s with %s: %s%s, %lld %s, %d thread(s), %.1f ms per frame (%s coloring)\n", scene.c_str(),
-              method.c_str(), stereo ? "two eyes of " : "", eyeSize.c_str(), static_cast<long long>(work), workName,
-              workers, seconds * 1e3, realistic ? "realistic" : "raw");
-  for (const std::string& w : outputs.paths()) std::printf("  wrote %s\n", w.c_str());
+  std::ostream& log = common.info();
+  log << "rendered " << scene << " with " << method << ": " << (stereo ? "two eyes of " : "") << eyeSize << ", " << work
+      << " " << workName << ", " << workers << " thread(s), isa " << isa << ", " << formatMs(seconds) << " ms per frame ("
+      << (realistic ? "realistic" : "raw") << " coloring)\n";
+  for (const std::string& w : outputs.paths()) log << "  wrote " << w << "\n";
   return 0;
 }
 
