@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace folar {
@@ -107,6 +108,69 @@ Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std
       c.psnr = c.rmse > 0 ? 20 * std::log10((peak > 0 ? peak : 1.0) / c.rmse) : INFINITY;
     }
     c.ssim = blockSsim(va, vb, mask, a.width, a.height);
+    result.channels.push_back(c);
+  }
+  return result;
+}
+
+const ChannelThresholds& Tolerance::of(const std::string& channel) const {
+  for (const auto& [name, t] : byChannel)
+    if (name == channel) return t;
+  return all;
+}
+
+const char* verdictName(Verdict v) {
+  return v == Verdict::Pass ? "PASS" : v == Verdict::Warning ? "WARNING" : "FAILURE";
+}
+
+ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, const Tolerance& tol) {
+  if (a.width != b.width || a.height != b.height)
+    throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
+                     std::to_string(b.width) + "x" + std::to_string(b.height));
+  ToleranceResult result;
+  const size_t n = size_t(a.width) * a.height;
+  result.pixels = static_cast<int64_t>(n);
+  const int ga = a.channelIndex("G"), gb = b.channelIndex("G");
+  const double allowedByPercentFail = tol.failPercent / 100.0 * double(n), allowedByPercentWarn = tol.warnPercent / 100.0 * double(n);
+  for (const std::string& name : channels) {
+    const int ca = a.channelIndex(name), cb = b.channelIndex(name);
+    if (ca < 0 || cb < 0)
+      throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") + " image");
+    const ChannelThresholds& t = tol.of(name);
+    const bool lnL = name == "B" && ga >= 0 && gb >= 0;
+    ChannelVerdict c;
+    c.name = name;
+    for (size_t i = 0; i < n; ++i) {
+      const float va = a.channels[ca][i], vb = b.channels[cb][i];
+      // ln L may be -inf exactly where its image's L is 0.
+      const bool okA = std::isfinite(va) || (lnL && va == -INFINITY && a.channels[ga][i] == 0.0f);
+      const bool okB = std::isfinite(vb) || (lnL && vb == -INFINITY && b.channels[gb][i] == 0.0f);
+      if (!okA || !okB) {
+        if (c.nonFinite++ == 0) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "%s image, pixel (%d, %d): %g", okA ? "second" : "first", int(i % a.width),
+                        int(i / a.width), double(okA ? vb : va));
+          c.firstNonFinite = buf;
+        }
+        continue;
+      }
+      if (va == vb) continue;  // also both -inf
+      const double d = std::fabs(double(va) - double(vb));  // +inf when only one is -inf
+      const double m = std::max(std::fabs(double(va)), std::fabs(double(vb)));
+      const double rel = m > 0 ? d / m : 0;
+      if (d > c.maxError) c.maxError = d, c.maxX = int(i % a.width), c.maxY = int(i / a.width);
+      c.failing += d > t.fail && rel > t.failRelative;
+      c.warning += d > t.warn && rel > t.warnRelative;
+      c.overHardFail += d > t.hardFail;
+      c.overHardWarn += d > t.hardWarn;
+    }
+    const double allowedFail = std::max(double(tol.allowFailures), allowedByPercentFail);
+    const double allowedWarn = std::max(double(tol.allowFailures), allowedByPercentWarn);
+    if (c.nonFinite > 0 || double(c.failing) > allowedFail || c.overHardFail > tol.allowFailures)
+      c.verdict = Verdict::Failure;
+    else if (double(c.warning) > allowedWarn || c.overHardWarn > tol.allowFailures)
+      c.verdict = Verdict::Warning;
+    result.verdict = std::max(result.verdict, c.verdict);
     result.channels.push_back(c);
   }
   return result;

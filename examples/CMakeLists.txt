@@ -17,7 +17,8 @@ add_executable(folar
   reproduce/study.cpp
   reproduce/timing_section.cpp)
 target_include_directories(folar PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
-target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11)
+target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)
 set_target_properties(folar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Data found from any working directory (cli/data_files.h): the source tree's examples/ for a build
 # tree, share/folar next to an installed binary.

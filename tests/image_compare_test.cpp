@@ -109,5 +109,84 @@ TEST(CompareCli, ExitCodesForEveryOutcome) {
   fs::remove_all(dir);
 }
 
+// The tiers count a pixel as failing only past both the absolute and the relative threshold, allow
+// failPercent of the pixels (or allowFailures), and hardfail overrides the percent; warnings are the
+// same with their own thresholds; the verdict is the worst channel's.
+TEST(Tolerance, TiersFollowIdiffsRules) {
+  ImageF a = pattern(20, 10, 1, 0), b = a;  // 200 pixels
+  for (int i = 0; i < 6; ++i) b.channels[0][i * 17] += 0.01f;  // 3% of R moved by 0.01
+  Tolerance t;
+  t.all.fail = 0.004;
+  t.all.warn = 0.004;
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Failure);  // no percent allowed
+  t.failPercent = 10;
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Warning);  // within the failures, over the warnings
+  t.warnPercent = 3;
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Pass);  // idiff -fail 0.004 -failpercent 10 -warn 0.004 -warnpercent 3
+  t.all.hardFail = 0.005;
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Failure);
+  t.allowFailures = 6;
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Pass);  // six may fail by any amount
+  // Relative: 0.01 on values around 0.5 is a 2% change.
+  Tolerance r;
+  r.all.fail = r.all.warn = 1e-6;
+  r.all.failRelative = r.all.warnRelative = 0.5;
+  EXPECT_EQ(judge(a, b, {"R"}, r).verdict, Verdict::Pass);
+  // Per channel: G's own threshold, R's the default.
+  ImageF c = a;
+  for (float& v : c.channels[1]) v *= 1.001f;
+  Tolerance p;
+  p.byChannel.push_back({"G", ChannelThresholds{0.01, 0, 0.01, 0}});
+  const ToleranceResult pr = judge(a, c, {"R", "G"}, p);
+  EXPECT_EQ(pr.channels[0].verdict, Verdict::Pass);
+  EXPECT_EQ(pr.channels[1].verdict, Verdict::Pass);
+  EXPECT_EQ(judge(a, c, {"R", "G"}, Tolerance{}).verdict, Verdict::Failure);
+}
+
+// A NaN is named in its own channel, and ln L's -inf is allowed only where L is 0.
+TEST(Tolerance, NonFiniteValuesFailInTheirOwnChannel) {
+  const ImageF a = pattern(16, 8, 1, 0);
+  ImageF b = a;
+  b.channels[1][9] = NAN;  // G
+  const ToleranceResult r = judge(a, b, {"R", "G", "B"}, Tolerance{});
+  EXPECT_EQ(r.channels[1].verdict, Verdict::Failure);
+  EXPECT_EQ(r.channels[1].nonFinite, 1);
+  EXPECT_NE(r.channels[1].firstNonFinite.find("second image, pixel (9, 0): nan"), std::string::npos) << r.channels[1].firstNonFinite;
+  EXPECT_EQ(r.channels[0].nonFinite, 0);
+  EXPECT_EQ(judge(a, a, {"B"}, Tolerance{}).verdict, Verdict::Pass);  // -inf where L = 0, in both
+}
+
+// The CLI's tiers, idiff's names and exit codes, per-channel items, and --json.
+TEST(CompareCli, IdiffTiersPerChannelThresholdsAndJson) {
+  const fs::path dir = test::freshDir("compare_tiers");
+  const ImageF a = pattern(20, 10, 1, 0);
+  ImageF b = a;
+  for (int i = 0; i < 6; ++i) b.channels[0][i * 17] += 0.01f;
+  const std::string pa = (dir / "a.exr").string(), pb = (dir / "b.exr").string();
+  writeExr(pa, a);
+  writeExr(pb, b);
+  const std::string both = pa + " " + pb;
+  EXPECT_EQ(runCompare(both + " --fail 0.004 --failpercent 10 --hardfail 0.25"), 1);
+  EXPECT_EQ(runCompare(both + " --fail 0.004 --failpercent 10 --hardfail 0.25 --warn 0.004 --warnpercent 3"), 0);
+  EXPECT_EQ(runCompare(both + " --fail 0.004 --fail R=0.02 --warn R=0.02"), 0);  // R's own threshold
+  EXPECT_EQ(runCompare(both + " --failrelative 0.5 --warnrelative 0.5"), 0);
+  EXPECT_EQ(runCompare(both + " --allowfailures 6"), 0);
+  EXPECT_NE(runCompare(both + " --hardfail nan"), 0);
+  EXPECT_NE(runCompare(both + " --fail G=abc"), 0);
+  const test::CommandResult j = test::runCommand(std::string(FOLAR_EXE) + " compare " + both + " --json --fail 0.004");
+  EXPECT_EQ(j.exitCode, 2);
+  EXPECT_NE(j.output.find("\"result\": \"FAILURE\""), std::string::npos) << j.output;
+  EXPECT_NE(j.output.find("\"failing\": 6"), std::string::npos) << j.output;
+  ImageF n = a;
+  n.channels[1][9] = NAN;
+  writeExr(pb, n);
+  const test::CommandResult m = test::runCommand(std::string(FOLAR_EXE) + " compare " + both);
+  EXPECT_EQ(m.exitCode, 2);
+  EXPECT_NE(m.output.find("G: 1 value(s) not allowed to be non-finite (first: second image, pixel (9, 0): nan)"),
+            std::string::npos)
+      << m.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace folar

@@ -59,9 +59,14 @@ struct RenderCommand {
 // Exit codes: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error.
 struct CompareCommand {
   CommonOptions common;
-  std::string a, b;
-  std::string channels;  // comma-separated; empty = all of A's
-  double fail = 1e-6, failPercent = 0, hardFail = INFINITY;
+  std::vector<std::string> images;  // reference and image, or (--manifest) the images to check
+  std::string channels;             // comma-separated; empty = all of the reference's
+  std::string manifest, tier = "port";
+  // Threshold items: "NUMBER" for every channel or "CHANNEL=NUMBER" (image_compare.h Tolerance).
+  std::vector<std::string> fail, failRelative, warn, warnRelative, hardFail, hardWarn;
+  double failPercent = 0, warnPercent = 0;
+  int64_t allowFailures = 0;
+  bool json = false;
   std::string diff, heatmap;
   CLI::App* add(CLI::App& app);
   int run() const;

@@ -1,29 +1,230 @@
-// folar compare: two OpenEXR images against each other (docs/method.md section 6's SSE and idiff-style
-// thresholds).
+// folar compare: OpenEXR images against a reference, with the thesis's normalised SSE
+// (docs/method.md section 6) and OpenImageIO idiff's pass / warn / fail tiers, per channel; or a
+// port's images against a golden set's manifest (--manifest).
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "cli_util.h"
 #include "commands.h"
+#include "errors.h"
 #include "image_compare.h"
 #include "image_preview.h"
 #include "output_files.h"
 
 namespace folar::cli {
 
+namespace {
+
+using nlohmann::json;
+
+// A threshold flag's items: "0.004" (every channel) or "G=0.5" (one channel).
+std::string checkThresholdItem(std::string& item) {
+  const size_t eq = item.find('=');
+  const std::string number = eq == std::string::npos ? item : item.substr(eq + 1);
+  if (eq == 0 || (eq != std::string::npos && number.empty())) return "'" + item + "' is not NUMBER or CHANNEL=NUMBER";
+  try {
+    size_t used = 0;
+    const double v = std::stod(number, &used);
+    if (used != number.size() || !std::isfinite(v) || v < 0)
+      return "'" + item + "': the threshold must be a finite number >= 0";
+  } catch (...) {
+    return "'" + item + "' is not NUMBER or CHANNEL=NUMBER";
+  }
+  return {};
+}
+
+void applyThreshold(const std::vector<std::string>& items, double ChannelThresholds::*field, Tolerance& tol) {
+  for (const std::string& item : items) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      tol.all.*field = std::stod(item);
+      for (auto& [name, t] : tol.byChannel) t.*field = std::stod(item);
+      continue;
+    }
+    const std::string channel = item.substr(0, eq);
+    auto it = std::find_if(tol.byChannel.begin(), tol.byChannel.end(), [&](const auto& kv) { return kv.first == channel; });
+    if (it == tol.byChannel.end()) {
+      tol.byChannel.emplace_back(channel, tol.all);
+      it = tol.byChannel.end() - 1;
+    }
+    it->second.*field = std::stod(item.substr(eq + 1));
+  }
+}
+
+// Exit codes: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error.
+constexpr int kMismatch = 3, kFileError = 4;
+
+struct Outcome {
+  int code = 0;
+  json report;
+};
+
+// One image against its reference.
+Outcome compareOne(const std::string& refPath, const std::string& imgPath, const std::string& channelList,
+                   const Tolerance& tol, const CommonOptions& common, bool jsonOut, OutputFiles* outputs,
+                   const std::string& diff, const std::string& heatmap) {
+  Outcome o;
+  o.report = {{"reference", refPath}, {"image", imgPath}};
+  auto fail = [&](int code, const std::string& what) {
+    (jsonOut ? std::cerr : std::cerr) << "folar compare: " << what << "\n";
+    o.code = code;
+    o.report["error"] = what;
+    o.report["exit"] = code;
+    return o;
+  };
+  ImageF a, b;
+  try {
+    a = readExr(refPath);
+    b = readExr(imgPath);
+  } catch (const std::exception& e) {
+    return fail(kFileError, std::string("file error: ") + e.what());
+  }
+  std::vector<std::string> names;
+  if (channelList.empty()) {
+    names = a.channelNames;
+    if (a.channelNames.size() != b.channelNames.size())
+      return fail(kMismatch, "channel mismatch: " + std::to_string(a.channelNames.size()) + " and " +
+                                 std::to_string(b.channelNames.size()) + " channels");
+  } else {
+    std::stringstream list(channelList);
+    for (std::string item; std::getline(list, item, ',');) names.push_back(item);
+  }
+  Comparison stats;
+  ToleranceResult verdict;
+  try {
+    stats = compareImages(a, b, names, tol.all.fail);
+    verdict = judge(a, b, names, tol);
+  } catch (const std::invalid_argument& e) {
+    return fail(kMismatch, e.what());
+  }
+  std::ostream& log = common.info();
+  const double pixels = double(a.width) * a.height;
+  if (!jsonOut) log << refPath << " vs " << imgPath << ": " << a.width << "x" << a.height << "\n";
+  o.report["width"] = a.width, o.report["height"] = a.height;
+  json channels = json::array();
+  for (size_t k = 0; k < names.size(); ++k) {
+    const ChannelComparison& c = stats.channels[k];
+    const ChannelVerdict& v = verdict.channels[k];
+    const ChannelThresholds& t = tol.of(c.name);
+    if (!jsonOut) {
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "  %-3s SSE %s (over %lld px)  RMSE %.6g  PSNR %.2f dB  mean abs %.6g  max abs %.6g at (%d, %d)  "
+                    "mean rel %.6g  SSIM %.5f  failing %lld (%.3f%%) warning %lld (%.3f%%)  %s\n",
+                    c.name.c_str(), c.sse.defined ? std::to_string(c.sse.value).c_str() : "undefined (constant channel)",
+                    static_cast<long long>(c.sse.count), c.rmse, c.psnr, c.meanAbs, c.maxAbs, c.maxX, c.maxY,
+                    c.meanRelative, c.ssim, static_cast<long long>(v.failing), 100.0 * v.failing / pixels,
+                    static_cast<long long>(v.warning), 100.0 * v.warning / pixels, verdictName(v.verdict));
+      log << line;
+      if (v.nonFinite)
+        log << "  " << c.name << ": " << v.nonFinite << " value(s) not allowed to be non-finite (first: " << v.firstNonFinite
+            << ")\n";
+    }
+    json cj = {{"name", c.name},
+               {"sse", c.sse.defined ? json(c.sse.value) : json(nullptr)},
+               {"ssePixels", c.sse.count},
+               {"rmse", c.rmse},
+               {"meanAbs", c.meanAbs},
+               {"maxAbs", c.maxAbs},
+               {"maxPixel", {c.maxX, c.maxY}},
+               {"meanRelative", c.meanRelative},
+               {"ssim", c.ssim},
+               {"failing", v.failing},
+               {"warning", v.warning},
+               {"nonFinite", v.nonFinite},
+               {"thresholds", {{"fail", t.fail}, {"failRelative", t.failRelative}, {"warn", t.warn},
+                               {"warnRelative", t.warnRelative}}},
+               {"verdict", verdictName(v.verdict)}};
+    if (std::isfinite(t.hardFail)) cj["thresholds"]["hardFail"] = t.hardFail;
+    if (v.nonFinite) cj["firstNonFinite"] = v.firstNonFinite;
+    channels.push_back(cj);
+  }
+  o.report["channels"] = channels;
+  if (outputs && (!diff.empty() || !heatmap.empty())) {
+    try {
+      ImageF d;
+      const std::vector<unsigned char> heat = differenceHeatmap(a, b, names, &d);
+      if (!diff.empty()) outputs->writeExr(diff, d, {{"folar.kind", "compare-diff"}});
+      if (!heatmap.empty()) outputs->writePng(heatmap, a.width, a.height, 3, heat);
+      outputs->commit();
+    } catch (const std::exception& e) {
+      return fail(kFileError, std::string("file error: ") + e.what());
+    }
+  }
+  o.code = static_cast<int>(verdict.verdict);
+  o.report["result"] = verdictName(verdict.verdict);
+  o.report["exit"] = o.code;
+  if (!jsonOut) log << verdictName(verdict.verdict) << "\n";
+  return o;
+}
+
+// The tolerance of a manifest's "tiers" entry: {"fail": ..., "failpercent": ..., "channels": {"G": {...}}}.
+Tolerance toleranceFrom(const json& tier) {
+  Tolerance t;
+  auto fill = [](const json& j, ChannelThresholds& c) {
+    if (j.contains("fail")) c.fail = j["fail"];
+    if (j.contains("failrelative")) c.failRelative = j["failrelative"];
+    if (j.contains("warn")) c.warn = j["warn"];
+    if (j.contains("warnrelative")) c.warnRelative = j["warnrelative"];
+    if (j.contains("hardfail")) c.hardFail = j["hardfail"];
+    if (j.contains("hardwarn")) c.hardWarn = j["hardwarn"];
+  };
+  fill(tier, t.all);
+  if (tier.contains("failpercent")) t.failPercent = tier["failpercent"];
+  if (tier.contains("warnpercent")) t.warnPercent = tier["warnpercent"];
+  if (tier.contains("allowfailures")) t.allowFailures = tier["allowfailures"];
+  if (tier.contains("channels"))
+    for (auto it = tier["channels"].begin(); it != tier["channels"].end(); ++it) {
+      ChannelThresholds c = t.all;
+      fill(it.value(), c);
+      t.byChannel.emplace_back(it.key(), c);
+    }
+  return t;
+}
+
+}  // namespace
+
 CLI::App* CompareCommand::add(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "compare", "Compare two OpenEXR images (exit 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error)");
-  cmd->add_option("A", a, "Reference image")->required();
-  cmd->add_option("B", b, "Image to compare")->required();
+      "compare",
+      "Compare OpenEXR images with idiff's tiers (exit 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error)");
+  cmd->add_option("IMAGES", images, "REFERENCE IMAGE, or with --manifest the images to check")->required();
   cmd->add_option("--channels", channels, "Comma-separated channels (default: all)");
-  cmd->add_option("--fail", fail, "Absolute difference that counts a pixel as differing")
-      ->check(finiteIn(0, 1e30))
+  cmd->add_option("--manifest", manifest, "A golden set's manifest.json: check each IMAGE against its golden file");
+  cmd->add_option("--tier", tier, "With --manifest: the manifest's tolerance tier")->capture_default_str();
+  const CLI::Validator item(checkThresholdItem, "NUMBER or CHANNEL=NUMBER");
+  const char* perChannel = " (NUMBER, or CHANNEL=NUMBER for one channel; comma-separated)";
+  cmd->add_option("--fail", fail, std::string("Absolute difference over which a pixel fails (default 1e-6)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--failrelative", failRelative,
+                  std::string("Relative difference a failing pixel must also exceed (default 0)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--warn", warn, std::string("Absolute difference over which a pixel warns (default 1e-6)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--warnrelative", warnRelative,
+                  std::string("Relative difference a warning pixel must also exceed (default 0)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--hardfail", hardFail, std::string("Fail if any pixel differs by more (default inf)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--hardwarn", hardWarn, std::string("Warn if any pixel differs by more (default inf)") + perChannel)
+      ->delimiter(',')
+      ->check(item);
+  cmd->add_option("--failpercent", failPercent, "Percent of pixels that may fail")->check(finiteIn(0, 100))->capture_default_str();
+  cmd->add_option("--warnpercent", warnPercent, "Percent of pixels that may warn")->check(finiteIn(0, 100))->capture_default_str();
+  cmd->add_option("--allowfailures", allowFailures, "Number of pixels that may fail by any amount")
+      ->check(CLI::Range(int64_t(0), int64_t(1) << 40))
       ->capture_default_str();
-  cmd->add_option("--failpercent", failPercent, "Percent of differing pixels allowed before failure")
-      ->check(finiteIn(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--hardfail", hardFail, "Any difference above this fails")->check(finiteIn(0, 1e30));
+  cmd->add_flag("--json", json, "Print the result as JSON on stdout instead of text");
   cmd->add_option("--diff", diff, "Write |A - B| per channel as OpenEXR");
   cmd->add_option("--heatmap", heatmap, "Write a PNG heat map of the largest difference");
   addCommonOptions(*cmd, common, false);
@@ -31,86 +232,79 @@ CLI::App* CompareCommand::add(CLI::App& app) {
 }
 
 int CompareCommand::run() const {
-  ImageF imgA, imgB;
-  // Outputs are checked against both inputs and each other before anything is read.
-  OutputFiles outputs({a, b});
-  try {
-    if (!diff.empty()) {
-      requireExtension("--diff", diff, ".exr");
-      outputs.claim("--diff", diff);
+  Tolerance tol;
+  applyThreshold(fail, &ChannelThresholds::fail, tol);
+  applyThreshold(failRelative, &ChannelThresholds::failRelative, tol);
+  applyThreshold(warn, &ChannelThresholds::warn, tol);
+  applyThreshold(warnRelative, &ChannelThresholds::warnRelative, tol);
+  applyThreshold(hardFail, &ChannelThresholds::hardFail, tol);
+  applyThreshold(hardWarn, &ChannelThresholds::hardWarn, tol);
+  tol.failPercent = failPercent, tol.warnPercent = warnPercent, tol.allowFailures = allowFailures;
+  nlohmann::json out;
+  int code = 0;
+  if (manifest.empty()) {
+    if (images.size() != 2) {
+      std::cerr << "folar compare: give REFERENCE IMAGE (two images), or --manifest MANIFEST IMAGE...\n";
+      return kMismatch;
     }
-    if (!heatmap.empty()) {
-      requireExtension("--heatmap", heatmap, ".png");
-      outputs.claim("--heatmap", heatmap);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
-    return 4;
-  }
-  try {
-    imgA = readExr(a);
-    imgB = readExr(b);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
-    return 4;
-  }
-  std::vector<std::string> names;
-  if (channels.empty()) {
-    names = imgA.channelNames;
-  } else {
-    std::stringstream list(channels);
-    std::string item;
-    while (std::getline(list, item, ',')) names.push_back(item);
-  }
-  if (imgA.channelNames.size() != imgB.channelNames.size() && channels.empty()) {
-    std::fprintf(stderr, "folar compare: channel mismatch: %zu and %zu channels\n", imgA.channelNames.size(),
-                 imgB.channelNames.size());
-    return 3;
-  }
-  Comparison cmp;
-  try {
-    cmp = compareImages(imgA, imgB, names, fail);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "folar compare: %s\n", e.what());
-    return 3;
-  }
-  const double pixels = double(imgA.width) * imgA.height;
-  std::printf("%s vs %s: %dx%d\n", a.c_str(), b.c_str(), imgA.width, imgA.height);
-  bool hard = cmp.nonFinite > 0, over = false, tooMany = false;
-  for (const auto& c : cmp.channels) {
-    std::printf("  %-3s SSE %s (over %lld px)  RMSE %.6g  PSNR %.2f dB  mean abs %.6g  max abs %.6g at (%d, %d)  "
-                "mean rel %.6g  SSIM %.5f  over %g: %lld (%.3f%%)\n",
-                c.name.c_str(), c.sse.defined ? std::to_string(c.sse.value).c_str() : "undefined (constant channel)",
-                static_cast<long long>(c.sse.count), c.rmse, c.psnr, c.meanAbs, c.maxAbs, c.maxX, c.maxY, c.meanRelative,
-                c.ssim, fail, static_cast<long long>(c.overThreshold), 100.0 * c.overThreshold / pixels);
-    hard |= c.maxAbs > hardFail;
-    over |= c.overThreshold > 0;
-    tooMany |= 100.0 * c.overThreshold / pixels > failPercent;
-  }
-  if (cmp.nonFinite)
-    std::printf("  non-finite values: %lld (first: %s)\n", static_cast<long long>(cmp.nonFinite), cmp.firstNonFinite.c_str());
-  if (!diff.empty() || !heatmap.empty()) {
+    // Outputs are checked against both inputs and each other before anything is read.
+    OutputFiles outputs({images[0], images[1]});
     try {
-      ImageF d;
-      const std::vector<unsigned char> heat = differenceHeatmap(imgA, imgB, names, &d);
-      if (!diff.empty()) outputs.writeExr(diff, d, {{"folar.kind", "compare-diff"}});
-      if (!heatmap.empty()) outputs.writePng(heatmap, imgA.width, imgA.height, 3, heat);
-      outputs.commit();
+      if (!diff.empty()) {
+        requireExtension("--diff", diff, ".exr");
+        outputs.claim("--diff", diff);
+      }
+      if (!heatmap.empty()) {
+        requireExtension("--heatmap", heatmap, ".png");
+        outputs.claim("--heatmap", heatmap);
+      }
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "folar compare: file error: %s\n", e.what());
-      return 4;
+      std::cerr << "folar compare: file error: " << e.what() << "\n";
+      return kFileError;
     }
+    const Outcome o = compareOne(images[0], images[1], channels, tol, common, json, &outputs, diff, heatmap);
+    out = o.report;
+    code = o.code;
+  } else {
+    if (!diff.empty() || !heatmap.empty()) {
+      std::cerr << "folar compare: --diff and --heatmap compare two images; not with --manifest\n";
+      return kMismatch;
+    }
+    nlohmann::json m;
+    try {
+      std::ifstream in(manifest);
+      if (!in) throw std::runtime_error("cannot open it");
+      m = nlohmann::json::parse(in);
+      if (!m.contains("files") || !m["files"].is_array()) throw std::runtime_error("it has no \"files\" list");
+      if (!m.contains("tiers") || !m["tiers"].contains(tier))
+        throw std::runtime_error("it has no tolerance tier \"" + tier + "\"");
+    } catch (const std::exception& e) {
+      std::cerr << "folar compare: file error: " << manifest << ": " << e.what() << "\n";
+      return kFileError;
+    }
+    const Tolerance manifestTol = toleranceFrom(m["tiers"][tier]);
+    const std::filesystem::path base = std::filesystem::path(manifest).parent_path();
+    out = {{"manifest", manifest}, {"tier", tier}, {"images", nlohmann::json::array()}};
+    for (const std::string& image : images) {
+      const std::string name = std::filesystem::path(image).filename().string();
+      std::string golden;
+      for (const auto& f : m["files"])
+        if (f.value("kind", "") == "image" && std::filesystem::path(f.value("path", "")).filename() == name)
+          golden = (base / f.value("path", "")).string();
+      if (golden.empty()) {
+        std::cerr << "folar compare: " << image << ": no golden image called " << name << " in " << manifest << "\n";
+        out["images"].push_back({{"image", image}, {"error", "not in the manifest"}, {"exit", kMismatch}});
+        code = std::max(code, kMismatch);
+        continue;
+      }
+      const Outcome o = compareOne(golden, image, channels, manifestTol, common, json, nullptr, {}, {});
+      out["images"].push_back(o.report);
+      code = std::max(code, o.code);
+    }
+    out["exit"] = code;
   }
-  if (hard || tooMany) {
-    std::printf("FAILURE\n");
-    return 2;
-  }
-  if (over) {
-    std::printf("WARNING\n");
-    return 1;
-  }
-  std::printf("PASS\n");
-  return 0;
+  if (json) std::cout << out.dump(2) << "\n";
+  return code;
 }
 
 }  // namespace folar::cli
