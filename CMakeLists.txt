@@ -19,6 +19,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(hwy REQUIRED)  # Highway: the lane types of the per-ISA kernel units (core/simd/)
 
 # Flags for the project's own code. Bit-exactness rules (docs/determinism.md):

@@ -36,9 +36,10 @@ class OutputFiles {
   // Moves every written file into place. Throws if a claimed file was not written.
   void commit();
   const std::vector<std::string>& paths() const { return paths_; }
+  // Where a claimed path's contents are until commit() (to read back what was written).
+  const std::string& temporaryOf(const std::string& path) const;
 
  private:
-  const std::string& temporaryOf(const std::string& path) const;
   std::vector<std::string> inputs_, paths_, temporaries_;
   std::vector<bool> written_;
   bool committed_ = false;

@@ -6,8 +6,10 @@ add_executable(folar
   cli/data_files.cpp
   cli/compare_command.cpp
   cli/density_slice_command.cpp
+  cli/golden_command.cpp
   cli/precompute_command.cpp
   cli/render_command.cpp
+  cli/render_metadata.cpp
   cli/reproduce_command.cpp
   reproduce/failure_map_section.cpp
   reproduce/head_motion.cpp
@@ -18,7 +20,7 @@ add_executable(folar
   reproduce/timing_section.cpp)
 target_include_directories(folar PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
 target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11
-                                    nlohmann_json::nlohmann_json)
+                                    nlohmann_json::nlohmann_json OpenSSL::Crypto)
 set_target_properties(folar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Data found from any working directory (cli/data_files.h): the source tree's examples/ for a build
 # tree, share/folar next to an installed binary.

@@ -25,12 +25,14 @@ int main(int argc, char** argv) {
   folar::cli::CompareCommand compare;
   folar::cli::ReproduceCommand reproduce;
   folar::cli::LutInfoCommand lutInfo;
+  folar::cli::GoldenCommand golden;
   CLI::App* sliceCmd = slice.add(app);
   CLI::App* precomputeCmd = precompute.add(app);
   CLI::App* renderCmd = render.add(app);
   CLI::App* compareCmd = compare.add(app);
   CLI::App* reproduceCmd = reproduce.add(app);
   CLI::App* lutInfoCmd = lutInfo.add(app);
+  CLI::App* goldenCmd = golden.add(app);
   // A mistyped command gets the list of commands, not CLI11's "argument was not expected".
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
     if (*renderCmd) return render.run();
     if (*compareCmd) return compare.run();
     if (*reproduceCmd) return reproduce.run();
+    if (*goldenCmd) return golden.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "folar: error: %s\n", e.what());
     return 1;

@@ -48,6 +48,7 @@ folar_test(stereo folar_precompute folar_raster folar_baseline)
 folar_test(eye_inside folar_precompute folar_raster folar_baseline)
 # the command-line tool
 folar_cli_test(cli folar_precompute)
+target_compile_definitions(cli_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)

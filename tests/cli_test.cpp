@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "image_io.h"
+#include "scene.h"
+#include "view.h"
 #include "test_util.h"
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <sstream>
 #include <iterator>
 #include <string>
+#include <variant>
 
 namespace {
 
@@ -308,6 +311,93 @@ TEST(Cli, AnEnormousRenderIsRefusedBeforeAnyWork) {
     EXPECT_NE(r.output.find("--work-limit"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir / "tables")) << method;
     EXPECT_FALSE(fs::exists(dir / "o.exr")) << method;
+  }
+  fs::remove_all(dir);
+}
+
+// tests/golden is what `folar golden --no-tables` writes: every file byte for byte (the images'
+// headers hold no version, time or instruction set), and the manifest's file list and tiers (its
+// generator line names the commit and the set).
+TEST(Cli, TheGoldenCommandReproducesTheGoldenSetBitForBit) {
+  const fs::path dir = freshDir("golden_set");
+  const CommandResult r = run("golden --out " + (dir / "set").string() + " --no-tables --threads 2 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(FOLAR_GOLDEN_DIR)) {
+    const std::string name = e.path().filename().string();
+    if (name == "HISTORY.md") continue;
+    ASSERT_TRUE(fs::exists(dir / "set" / name)) << name << " is in tests/golden but the command did not write it";
+    if (name == "manifest.json") {
+      auto strip = [](std::string text) {  // drop the generator and instruction-set lines
+        std::string out;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+          if (line.find("\"generator\"") == std::string::npos && line.find("\"isa\"") == std::string::npos) out += line + "\n";
+        return out;
+      };
+      EXPECT_EQ(strip(bytesOf(e.path().string())), strip(bytesOf((dir / "set" / name).string())));
+    } else {
+      EXPECT_EQ(bytesOf(e.path().string()), bytesOf((dir / "set" / name).string())) << name << " differs";
+    }
+    ++files;
+  }
+  int written = 0;
+  for (const auto& e : fs::directory_iterator(dir / "set")) written += e.is_regular_file();
+  EXPECT_EQ(written, files) << "the command wrote files tests/golden does not hold";
+  EXPECT_GE(files, 18);
+  fs::remove_all(dir);
+}
+
+// A porter's whole check, from a folder outside the repository: make a golden set (with its
+// tables), render one of its scenes with the port (here folar itself), pass compare --manifest at
+// the exact tier; a changed image fails it, naming the image.
+TEST(Cli, AFreshGoldenSetChecksARenderOfItsSceneFromAnyFolder) {
+  const fs::path dir = freshDir("porter");
+  const std::string in = "cd " + dir.string() + " && " + FOLAR_EXE + " ";
+  CommandResult r = folar::test::runCommand(in + "golden --out set --size 24 --tables-res 16 --threads 2 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "set" / "tables"));
+  r = folar::test::runCommand(in + "render set/group2-sigma1-24.json --out port/group2-sigma1-24.exr --tables-dir set/tables -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  r = folar::test::runCommand(in + "compare --manifest set/manifest.json --tier exact port/group2-sigma1-24.exr");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  // The same check fails for another scene's image under this name.
+  r = folar::test::runCommand(in + "render set/group3-sigma1-24.json --out other/group2-sigma1-24.exr --tables-dir set/tables -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  r = folar::test::runCommand(in + "compare --manifest set/manifest.json --tier exact other/group2-sigma1-24.exr --json");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("\"result\": \"FAILURE\""), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+// A render's header says what made it: the scene file's text, the table files, and camera matrices
+// that map a world point to the NDC the rasterizer projects it to (Imath's row-vector m44f).
+TEST(Cli, ARenderCarriesItsSceneTablesAndCameraMatrices) {
+  const fs::path dir = freshDir("metadata");
+  const std::string scene = tinyScene(dir), out = (dir / "o.exr").string();
+  ASSERT_EQ(run("render " + scene + " --out " + out + " --tables-dir " + (dir / "tables").string() + " -q").exitCode, 0);
+  folar::Attributes attrs;
+  folar::readExr(out, &attrs);
+  auto text = [&](const char* name) {
+    const folar::AttributeValue* v = folar::findAttribute(attrs, name);
+    return v ? folar::attributeText(*v) : std::string();
+  };
+  EXPECT_EQ(text("folar.sceneJson"), bytesOf(scene));
+  EXPECT_NE(text("folar.tables").find("raymap-"), std::string::npos);
+  EXPECT_FALSE(text("folar.version").empty());
+  EXPECT_FALSE(text("folar.isa").empty());
+  const folar::AttributeValue* m = folar::findAttribute(attrs, "worldToNDC");
+  ASSERT_TRUE(m && std::holds_alternative<folar::Matrix44f>(*m));
+  const folar::Matrix44f& M = std::get<folar::Matrix44f>(*m);
+  const folar::Scene s = folar::loadScene(scene);
+  const folar::Projection proj = folar::makeProjection(s);
+  for (const folar::Vec3d p : {folar::Vec3d{0, 0, 0}, folar::Vec3d{0.3, -0.2, 0.1}, folar::Vec3d{-0.5, 0.4, 0.2}}) {
+    double h[4];
+    for (int c = 0; c < 4; ++c) h[c] = p.x * M[c] + p.y * M[4 + c] + p.z * M[8 + c] + M[12 + c];
+    const folar::ClipVertex clip = proj.toClip(p);
+    EXPECT_NEAR(h[0] / h[3], clip.x / clip.w, 1e-5);
+    EXPECT_NEAR(h[1] / h[3], clip.y / clip.w, 1e-5);
+    EXPECT_NEAR(h[3], clip.w, 1e-5);
   }
   fs::remove_all(dir);
 }

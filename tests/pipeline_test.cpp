@@ -366,15 +366,12 @@ TEST(Render, BackgroundHidesFragmentsBehindItAndEndsTheRays) {
   EXPECT_EQ(stats.fragments, 0);
 }
 
-// Golden images (64 x 64, raw): tests/golden/<name>.exr, made by this test with
-// FOLAR_UPDATE_GOLDEN=1 (tables: raymap 64, LSM 64, ILSM 64; see tests/golden/README.md).
+// Golden images (64 x 64, raw): tests/golden/<name>.exr, written by `folar golden --out
+// tests/golden --no-tables` (tables: raymap 64, LSM 64, ILSM 64; tests/golden/README.md and
+// HISTORY.md). The scenes here are built in code from the same numbers as the set's scene files.
 // A mismatch names the channels and pixels that moved.
 void checkGoldenImage(const std::string& name, const ImageF& img) {
   const std::string path = std::string(FOLAR_GOLDEN_DIR) + "/" + name + ".exr";
-  if (std::getenv("FOLAR_UPDATE_GOLDEN")) {
-    writeExr(path, img, {{"folar.golden", "tests/pipeline_test.cpp " + name}});
-    GTEST_SKIP() << "wrote " << path;
-  }
   const ImageF golden = readExr(path);
   ASSERT_EQ(golden.width, img.width);
   for (size_t c = 0; c < golden.channels.size(); ++c) {

@@ -82,6 +82,17 @@ struct ReproduceCommand {
   int run();
 };
 
+struct GoldenCommand {
+  CommonOptions common;
+  std::string out;
+  int size = 64, tablesRes = 64;
+  std::vector<std::string> scenes;
+  bool noTables = false;
+  int threads = 0;
+  CLI::App* add(CLI::App& app);
+  int run() const;
+};
+
 struct LutInfoCommand {
   CommonOptions common;
   std::string path;

@@ -2,7 +2,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cli_util.h"
 #include "commands.h"
@@ -11,6 +14,7 @@
 #include "lut_sampling.h"
 #include "methods.h"
 #include "output_files.h"
+#include "render_metadata.h"
 #include "parallel.h"
 #include "view.h"
 
@@ -106,21 +110,39 @@ int RenderCommand::run() const {
   // The pair side by side, or the one mono image moved (not copied) out.
   const ImageF image = stereo ? sideBySide(images[0], images[1]) : std::move(images[0]);
   const bool realistic = s.coloring == ColoringMode::Realistic;
-  const std::string channels = realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1";
-  auto attributes = [&](const std::string& layout) {
-    return Attributes{{"folar.kind", "render"}, {"folar.method", method}, {"folar.scene", scene},
-                      {"folar.channels", channels}, {"folar.layout", layout}};
+  // What the image carries (render_metadata.h): the scene file, camera matrices, tables, version,
+  // instruction set and render time.
+  const std::string sceneText = [&] {
+    std::ifstream in(scene, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }();
+  auto attributes = [&](const std::string& layout, const std::vector<View>& shown) {
+    RenderInfo info;
+    info.sceneText = sceneText;
+    info.scenePath = scene;
+    info.method = method;
+    info.coloring = s.coloring;
+    info.layout = layout;
+    info.tables = {std::filesystem::path(set.raymapPath).filename().string(), std::filesystem::path(set.lsmPath).filename().string(),
+                   std::filesystem::path(set.ilsmPath).filename().string()};
+    info.views = shown;
+    info.nearPlane = s.nearPlane;
+    info.isa = isa;
+    info.renderMs = seconds * 1e3;
+    return renderAttributes(info, false);
   };
   const int eyeW = stereo ? images[0].width : image.width, eyeH = image.height;
   const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
-  outputs.writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono"));
+  outputs.writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono", views));
   // One preview of the pair, so both eyes share one normalisation.
   const std::vector<unsigned char> preview = previewRgb(image, realistic);
   if (!png.empty()) outputs.writePng(png, image.width, image.height, 3, preview);
   if (stereo && !eyesOut.empty()) {
     for (int e = 0; e < 2; ++e) {
       const std::string name = eyesOut + (e == 0 ? "-left" : "-right");
-      outputs.writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye"));
+      outputs.writeExr(name + ".exr", images[e], attributes(e == 0 ? "left eye" : "right eye", {views[e]}));
       outputs.writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
     }
   }
