@@ -60,7 +60,11 @@ template <class F> GroupCoords<F> groupCoords(const Vec3T<F>& w, const Vec3T<F>&
   const auto zUp = group < I(4), xUp = !zUp && group < I(8);
   const auto yUp = !zUp && !xUp;
   const Vec3T<F> up{select(xUp, F(1), F(0)), select(yUp, F(1), F(0)), select(zUp, F(1), F(0))};
-  const Vec3T<F> iu = normalize(up - w * dot(up, w));
+  // Zero only in a lane whose slot is null (weight 0, w along that group's up): its divisor is
+  // kept at 1 there, so no lane divides by zero; every other lane is normalize's division.
+  const Vec3T<F> projected = up - w * dot(up, w);
+  const F len = length(projected);
+  const Vec3T<F> iu = projected / select(len == F(0), F(1), len);
   const Vec3T<F> ju = cross(w, iu);
   return {dot(v, ju) / radius, dot(v, iu) / radius};
 }

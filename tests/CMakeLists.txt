@@ -107,6 +107,12 @@ function(folar_gl_test name)
                                                   FOLAR_EXE="$<TARGET_FILE:folar>" FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>"
                                                   FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
   add_dependencies(${name}_test folar folar-gl)
-  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+  # Under the sanitizers, Mesa's driver (loaded with dlopen) leaks 112 bytes per context: leak
+  # detection is off for the GL tests alone (address and undefined-behaviour checks stay on).
+  if(FOLAR_SANITIZE OR FOLAR_FUZZ)
+    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2;ASAN_OPTIONS=detect_leaks=0")
+  else()
+    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+  endif()
 endfunction()
 folar_gl_test(glsl folar_precompute folar_raster folar_gl)

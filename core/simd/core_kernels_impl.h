@@ -51,10 +51,12 @@ template <class F> FOLAR_KERNEL void unaryKernel(UnaryOp op, int n, const float*
   });
 }
 
-// The lane tests' element-wise kernel divides by zero on purpose (IEEE's +-inf and NaN are what it
-// checks), so the sanitizer's float-divide-by-zero check is off for it alone.
+// The lane tests divide by zero on purpose (IEEE's +-inf and NaN are what they check), so the
+// sanitizer's float-divide-by-zero check is off for this one division.
+template <class F> FOLAR_NO_SANITIZE_FLOAT_DIVIDE inline F ieeeDivide(F a, F b) { return a / b; }
+
 template <class F>
-FOLAR_KERNEL FOLAR_NO_SANITIZE_FLOAT_DIVIDE void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
+FOLAR_KERNEL void binaryKernel(BinaryOp op, int n, const float* a, const float* b, float* out) {
   using I = IntOf<F>;
   forEachBatch<F>(n, [&](int i) {
     const F x = loadBatch<F>(a, i, n), y = loadBatch<F>(b, i, n);
@@ -66,7 +68,7 @@ FOLAR_KERNEL FOLAR_NO_SANITIZE_FLOAT_DIVIDE void binaryKernel(BinaryOp op, int n
       case BinaryOp::Add: r = x + y; break;
       case BinaryOp::Sub: r = x - y; break;
       case BinaryOp::Mul: r = x * y; break;
-      case BinaryOp::Div: r = x / y; break;
+      case BinaryOp::Div: r = ieeeDivide(x, y); break;
       case BinaryOp::Min: r = minLane(x, y); break;
       case BinaryOp::Max: r = maxLane(x, y); break;
       case BinaryOp::CopySign: r = copySign(x, y); break;
