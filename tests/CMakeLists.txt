@@ -35,6 +35,8 @@ folar_test(lsm folar_precompute)
 folar_test(ilsm folar_precompute)
 folar_test(lut folar_precompute)
 folar_test(lut_sampling folar_precompute)
+folar_test(python_reader folar_precompute)
+target_compile_definitions(python_reader_test PRIVATE FOLAR_PYTHON_READER="${CMAKE_SOURCE_DIR}/examples/python/folar_tables.py")
 # raster
 folar_test(folar_shader folar_precompute folar_raster)
 folar_test(particle_shader folar_precompute folar_raster)

@@ -123,3 +123,30 @@ TEST(Ilsm, PartialAndThreadedBuildsHoldTheSameSlices) {
 
 }  // namespace
 }  // namespace folar
+
+namespace folar {
+namespace {
+
+// docs/lut-format.md, "the first x column": eq. 26's first lambda sample L_sigma(x) X(0) against
+// the integral from 0 to X(0) of L_sigma(sqrt(x^2 + s^2)) exp(-sigma s) (adaptive Simpson on the
+// same 2D model): the bias the doc states, measured at sigma 1 on a 256-sample x axis.
+TEST(Ilsm, FirstSampleBiasNearTheLaserIsAsDocumented) {
+  LsmParams lp;
+  lp.resolution = 256;
+  const SigmaSamples one = sigmaSamplesFor({1.0}, lp.resolution);
+  const LsmTable lsm = buildLsm(lp, one, {2, nullptr});
+  const double x0 = lut::axisX(0.0);
+  auto bias = [&](double x) {
+    const double first = test::lookup(lsm, 1.0, x) * x0;
+    const double exact = adaptiveSimpson(
+        [&](double s) { return test::lookup(lsm, 1.0, std::sqrt(x * x + s * s)) * std::exp(-s); }, 0, x0, 1e-9 * first, 30);
+    return first / exact - 1;
+  };
+  for (double x : {x0, 1e-4, 2e-4, 5e-4, 1e-3}) std::printf("[ ilsm     ] x %.3g: first-sample bias %.3f%%\n", x, 100 * bias(x));
+  EXPECT_NEAR(bias(x0), 0.268, 0.01);    // 26.8% at the smallest x
+  EXPECT_NEAR(bias(2e-4), 0.0151, 0.002);  // 1.5%
+  EXPECT_LT(std::fabs(bias(1e-3)), 1e-3);  // below 0.1% from x = 1e-3 on
+}
+
+}  // namespace
+}  // namespace folar
