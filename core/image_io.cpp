@@ -176,6 +176,19 @@ void writeExr(const std::string& path, const ImageF& image, const Attributes& at
 
 namespace {
 
+// The bytes of the attribute types OpenEXR 3.1 reads with a fixed layout (0: the declared size).
+int fixedAttributeBytes(const std::string& type) {
+  static const std::pair<const char*, int> kFixed[] = {
+      {"box2i", 16},         {"box2f", 16},  {"chromaticities", 32}, {"compression", 1}, {"double", 8},
+      {"envmap", 1},         {"float", 4},   {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
+      {"m33f", 36},          {"m33d", 72},   {"m44f", 64},           {"m44d", 128},      {"rational", 8},
+      {"tiledesc", 9},       {"timecode", 8}, {"v2i", 8},            {"v2f", 8},         {"v2d", 16},
+      {"v3i", 12},           {"v3f", 12},    {"v3d", 24},            {"deepImageState", 1}};
+  for (const auto& [name, bytes] : kFixed)
+    if (type == name) return bytes;
+  return 0;
+}
+
 // The raw header of an OpenEXR file, walked before OpenEXR sees it: magic, version flags, then
 // per part the attributes (name, type, int32 size, value) up to an empty name. Throws where a
 // declared size does not fit in the file, so no parser allocates from a size the file lacks.
@@ -215,6 +228,32 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
       if (size < 0 || uintmax_t(size) > fileBytes - at)
         fail("attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the " +
              std::to_string(fileBytes - at) + " left in the file");
+      // OpenEXR reads a fixed-size value or a channel list by its own layout, not by the declared
+      // size: where the two disagree its reading leaves the walk above, and a later size it trusts
+      // is one this walk never saw. So each such value must fill its declared size exactly.
+      if (const int fixed = fixedAttributeBytes(type); fixed > 0 && size != fixed)
+        fail("attribute '" + name + "' of type " + type + " declares " + std::to_string(size) + " bytes (its type has " +
+             std::to_string(fixed) + ")");
+      if (type == "floatvector" && size % 4 != 0)
+        fail("attribute '" + name + "' (floatvector) declares " + std::to_string(size) + " bytes, not a multiple of 4");
+      if (type == "chlist") {
+        uintmax_t used = 0;
+        for (;;) {
+          const uintmax_t start = at;
+          const std::string channel = readString(255, "a channel name");
+          used += at - start;
+          if (channel.empty()) break;
+          if (!in.seekg(16, std::ios::cur)) fail("truncated in attribute '" + name + "'");
+          at += 16;
+          used += 16;
+          if (used > uintmax_t(size)) break;
+        }
+        if (used != uintmax_t(size))
+          fail("attribute '" + name + "' (chlist) declares " + std::to_string(size) + " bytes but its channels take " +
+               (used > uintmax_t(size) ? "more" : std::to_string(used)));
+        if (++attributes > 10000) fail("more than 10000 header attributes");
+        continue;
+      }
       if (type == "preview") {
         unsigned char wh[8];
         if (size < 8 || !in.read(reinterpret_cast<char*>(wh), 8)) fail("preview attribute too short");

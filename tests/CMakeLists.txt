@@ -112,7 +112,8 @@ function(folar_gl_test name)
   # Under the sanitizers, Mesa's driver (loaded with dlopen) leaks 112 bytes per context: leak
   # detection is off for the GL tests alone (address and undefined-behaviour checks stay on).
   if(FOLAR_SANITIZE OR FOLAR_FUZZ)
-    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2;ASAN_OPTIONS=detect_leaks=0")
+    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
+                         ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:detect_leaks=0")
   else()
     gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
   endif()

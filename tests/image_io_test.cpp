@@ -117,7 +117,7 @@ TEST(Exr, HostileFilesAreRefusedWithBoundedMemory) {
     EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024) << e.path() << ": peak memory grew by " << after.ru_maxrss - before.ru_maxrss << " KiB";
     ++files;
   }
-  EXPECT_GE(files, 6);
+  EXPECT_GE(files, 8);
 }
 
 // A pipe where a file is expected is refused, not read (it could block forever).

@@ -8,7 +8,8 @@ Each file is a few hundred bytes and declares far more than it holds; folar must
 quickly with bounded memory (image_io_test's Exr.HostileFilesAreRefusedWithBoundedMemory). The
 kinds are the ones met by fuzzing: a huge data window (allocation from the header before any data
 is read), an attribute whose declared size exceeds the file (OpenEXR 3.1 trusts it and allocates),
-a preview image whose declared dimensions exceed its bytes, a truncated file, and deep data."""
+a preview image whose declared dimensions exceed its bytes, a value whose declared size is not
+the size OpenEXR reads (a channel list, an int), a truncated file, and deep data."""
 import struct
 import sys
 
@@ -39,6 +40,18 @@ def with_attribute(data, name, type_, size_field, value):
     return data[:end] + blob + data[end:]
 
 
+def with_hidden_attribute(data, name, type_, size_field, value):
+    """An attribute inserted right after the channel list, whose declared size grows to cover it:
+    a walk by declared sizes skips the attribute, OpenEXR (which reads a channel list to its
+    terminating null) reads it."""
+    for n, t, at, size in attributes(data)[0]:
+        if t == b"chlist":
+            blob = name + b"\0" + type_ + b"\0" + struct.pack("<i", size_field) + value
+            head = data[:at - 4] + struct.pack("<i", size + len(blob))
+            return head + data[at:at + size] + blob + data[at + size:]
+    raise KeyError("chlist")
+
+
 def with_offsets(data, chunks):
     """The header, then an offset table of `chunks` entries all pointing at the first chunk."""
     end = attributes(data)[1]
@@ -62,6 +75,11 @@ def main(base_path, out_dir):
         "attribute-size.exr": with_attribute(base, b"evil", b"blob", 1600000000, b"x" * 16),
         # A preview of 65535 x 65535 pixels in 8 bytes.
         "preview-dimensions.exr": with_attribute(base, b"preview", b"preview", 8, struct.pack("<2I", 65535, 65535)),
+        # A channel list declaring more bytes than its channels take, its tail an attribute of
+        # 1.6 GB (found by fuzz_exr: OpenEXR allocated 1.8 GB from a 475-byte file).
+        "chlist-size.exr": with_hidden_attribute(base, b"evil", b"blob", 1600000000, b"x" * 16),
+        # An int attribute declaring 8 bytes (OpenEXR reads 4, then the rest as the next name).
+        "int-size.exr": with_attribute(base, b"count", b"int", 8, struct.pack("<2i", 1, 2)),
         # Cut inside the header.
         "truncated-header.exr": base[:150],
         # The deep-data flag.
