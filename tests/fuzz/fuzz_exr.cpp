@@ -1,7 +1,9 @@
-// libFuzzer target: the OpenEXR reader and the image comparison. The bytes become a file (readExr
-// reads paths); it is read or refused with std::runtime_error, within bounded memory (libFuzzer's
-// -rss_limit_mb and -malloc_limit_mb catch an allocation from a declared size); a readable image
-// is compared with itself and with a shifted copy.
+// libFuzzer target: the OpenEXR reader, the three table loaders and the image comparison. The
+// bytes become a file (readExr reads paths); it is read or refused with std::runtime_error or
+// std::invalid_argument, within bounded memory (libFuzzer's -rss_limit_mb and -malloc_limit_mb
+// catch an allocation from a declared size); a readable image is compared with itself and with a
+// shifted copy, and loaded as each table kind with the 4-sample parameters of the seed tables
+// (corpus/exr/{raymap,lsm,ilsm}-4.exr: `folar precompute --raymap-res 4 --lsm-res 4 --ilsm-res 4`).
 #include <unistd.h>
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include "image_compare.h"
 #include "image_io.h"
+#include "lut.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "/tmp/folar-fuzz-exr-" + std::to_string(::getpid()) + ".exr";
@@ -33,5 +36,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const std::runtime_error&) {
   } catch (const std::invalid_argument&) {
   }
+  folar::RaymapParams raymap;
+  raymap.resolution = 4;
+  folar::LsmParams lsm;
+  lsm.resolution = 4;
+  folar::IlsmParams ilsm;
+  ilsm.resolution = 4;
+  ilsm.lsm = lsm;
+  const auto refusedOrLoaded = [](const auto& load) {
+    try {
+      (void)load();
+    } catch (const std::runtime_error&) {
+    } catch (const std::invalid_argument&) {
+    }
+  };
+  refusedOrLoaded([&] { return folar::loadRaymap(path, raymap); });
+  refusedOrLoaded([&] { return folar::loadLsm(path, lsm, {}); });
+  refusedOrLoaded([&] { return folar::loadIlsm(path, ilsm, {}); });
   return 0;
 }
