@@ -325,7 +325,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     if (b.contains("color")) bg.color = toFloat(r.vec3(b["color"], "/background/color", 0, 1e3, false));
     s.background = bg;
   }
-  if (root.contains("tables")) {
+  // No "tables" section, or "tables": "auto": sized to the scene by the renderer.
+  s.tables.automatic = !root.contains("tables") || root["tables"] == "auto";
+  if (root.contains("tables") && !s.tables.automatic) {
+    if (!root["tables"].is_object()) r.fail("/tables", "expected \"auto\" or an object with raymap_res, lsm_res, ilsm_res");
     const json& t = r.object(root["tables"], "/tables", {"raymap_res", "lsm_res", "ilsm_res"});
     if (t.contains("raymap_res")) s.tables.raymap = r.integer(t["raymap_res"], "/tables/raymap_res", limits::kRaymapResolution);
     if (t.contains("lsm_res")) s.tables.lsm = r.integer(t["lsm_res"], "/tables/lsm_res", limits::kLsmResolution);

@@ -77,8 +77,12 @@ struct FolarSettings {
   AttenuationMode attenuation = AttenuationMode::Scaled;
 };
 
+// Lookup-table resolutions: the thesis's 512 / 256 / 256, or sized to the scene (automatic: the
+// renderer chooses them with precompute/table_sizing.h). A scene file without a "tables" section,
+// or with "tables": "auto", is automatic; a scene made in code is not.
 struct TableResolutions {
   int raymap = 512, lsm = 256, ilsm = 256;
+  bool automatic = false;
 };
 
 struct Scene {

@@ -9,6 +9,7 @@
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
+#include "table_sizing.h"
 
 namespace folar {
 
@@ -29,9 +30,10 @@ std::string cacheKey(const Attributes& identity) {
 TableRequest tableRequestFor(const Scene& scene, int threads) {
   TableRequest request;
   request.raymap.fog = scene.fog;
-  request.raymap.resolution = scene.tables.raymap;
-  request.lsm.resolution = scene.tables.lsm;
-  request.ilsm.resolution = scene.tables.ilsm;
+  const TableResolutions t = resolvedTables(scene);  // the file's, or sized to the scene
+  request.raymap.resolution = t.raymap;
+  request.lsm.resolution = t.lsm;
+  request.ilsm.resolution = t.ilsm;
   request.sigmas = {scene.sigma};
   request.threads = threads;
   request.quiet = true;

@@ -35,6 +35,7 @@ folar_test(lsm folar_precompute)
 folar_test(ilsm folar_precompute)
 folar_test(lut folar_precompute)
 folar_test(lut_sampling folar_precompute)
+folar_test(table_sizing folar_precompute)
 # raster
 folar_test(folar_shader folar_precompute folar_raster)
 folar_test(particle_shader folar_precompute folar_raster)

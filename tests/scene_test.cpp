@@ -77,6 +77,43 @@ TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
   EXPECT_NEAR(t.camera.forward.y, -1.472 / std::sqrt(1.472 * 1.472 + 0.910 * 0.910), 1e-6);
 }
 
+// "tables": "auto", or no "tables" section, leaves the resolutions to the renderer
+// (precompute/table_sizing.h); a section with numbers is kept as written, missing keys taking the
+// thesis's values; anything else is refused at /tables.
+TEST(Scene, TablesAutoOrAbsentAreAutomaticAndExplicitNumbersAreKept) {
+  const Scene explicitTables = parseScene(kGood, "explicit.json");
+  EXPECT_FALSE(explicitTables.tables.automatic);
+  EXPECT_EQ(explicitTables.tables.raymap, 16);
+  EXPECT_EQ(explicitTables.tables.lsm, 12);
+  EXPECT_EQ(explicitTables.tables.ilsm, 12);
+  std::string text = kGood;
+  const std::string section = R"("tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12})";
+  const size_t at = text.find(section);
+  ASSERT_NE(at, std::string::npos);
+  std::string autoText = text, absent = text, partial = text, bad = text;
+  autoText.replace(at, section.size(), R"("tables": "auto")");
+  EXPECT_TRUE(parseScene(autoText, "auto.json").tables.automatic);
+  const size_t comma = text.rfind(',', at);  // the comma before the section goes too
+  absent.replace(comma, at + section.size() - comma, "");
+  EXPECT_TRUE(parseScene(absent, "absent.json").tables.automatic);
+  partial.replace(at, section.size(), R"("tables": {"raymap_res": 64})");
+  const Scene p = parseScene(partial, "partial.json");
+  EXPECT_FALSE(p.tables.automatic);
+  EXPECT_EQ(p.tables.raymap, 64);
+  EXPECT_EQ(p.tables.lsm, 256);
+  EXPECT_EQ(p.tables.ilsm, 256);
+  bad.replace(at, section.size(), R"("tables": "big")");
+  try {
+    parseScene(bad, "bad.json");
+    FAIL() << "\"tables\": \"big\" was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: /tables: expected \"auto\""), std::string::npos) << e.what();
+  }
+  // A scene made in code keeps the thesis's tables.
+  EXPECT_FALSE(Scene{}.tables.automatic);
+  EXPECT_EQ(Scene{}.tables.raymap, 512);
+}
+
 // kGood with a stereo section.
 Scene withStereo(const std::string& stereo) {
   std::string text = kGood;

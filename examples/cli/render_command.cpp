@@ -12,6 +12,7 @@
 #include "methods.h"
 #include "output_files.h"
 #include "parallel.h"
+#include "table_sizing.h"
 #include "view.h"
 
 namespace folar::cli {
@@ -91,6 +92,8 @@ int RenderCommand::run() const {
                      " about " + std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
                      ", more than the work limit of " + std::to_string(workLimit) +
                      " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
+  std::printf("tables: %s\n", describeTables(s).c_str());  // sized to the scene unless the file sets them
+  std::fflush(stdout);
   const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), std::cout);
   const RaymapSampler raymap(set.raymap);
   const LsmSampler lsm(set.lsm, s.sigma);
