@@ -8,12 +8,16 @@ add_executable(folar
   cli/precompute_command.cpp
   cli/render_command.cpp
   cli/reproduce_command.cpp
+  reproduce/claims_section.cpp
   reproduce/failure_map_section.cpp
   reproduce/head_motion.cpp
   reproduce/methods.cpp
+  reproduce/report_html.cpp
   reproduce/speed_accuracy_section.cpp
   reproduce/sse_section.cpp
   reproduce/study.cpp
+  reproduce/study_analysis.cpp
+  reproduce/table_size_section.cpp
   reproduce/timing_section.cpp)
 target_include_directories(folar PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
 target_link_libraries(folar PRIVATE folar_core folar_precompute folar_raster folar_baseline CLI11::CLI11)

@@ -52,12 +52,12 @@ TableNeeds tableNeeds(const Scene& scene) {
 }
 
 TableResolutions sizeTables(const TableNeeds& needs) {
-  const double noise = 48.0 * (1.0 + std::max(0.0, needs.alpha) * std::max(0.0, needs.s0));
+  const double noise = 64.0 * (1.0 + std::max(0.0, needs.alpha) * std::max(0.0, needs.s0));
   const double view = 8.0 * needs.footprintPx;  // +inf stays +inf
   TableResolutions t;
   t.automatic = true;
   t.raymap = onGrid(std::min(noise, view));
-  t.lsm = t.ilsm = needs.sigmaMax <= 20 ? 128 : needs.sigmaMax <= 50 ? 192 : 256;
+  t.lsm = t.ilsm = needs.sigmaMax <= 5 ? 128 : needs.sigmaMax <= 50 ? 192 : 256;
   return t;
 }
 

@@ -9,13 +9,13 @@
 //
 // The rule is a pure function of what the scene needs:
 // - ray-mapped textures: the noise (amplitude alpha, frequency s0) sets the detail of tau that
-//   bilinear texels must follow, N_noise = 48 (1 + alpha s0); a particle covering P pixels at most
+//   bilinear texels must follow, N_noise = 64 (1 + alpha s0); a particle covering P pixels at most
 //   cannot show more than a few texels per pixel, N_view = 8 P. N = min(N_noise, N_view), rounded
 //   up on the grid kResolutionGrid and kept in [16, 512]. An eye inside a particle has no finite
 //   footprint (N_view is unbounded).
 // - the light models (LSM and ILSM, one resolution): their error is set by the x and lambda axes
 //   (the density axis is interpolated only between the two samples around sigma and contributes
-//   little), and grows with the density: 128 for sigma <= 20, 192 for sigma <= 50, else the
+//   little), and grows with the density: 128 for sigma <= 5, 192 for sigma <= 50, else the
 //   thesis's 256.
 #pragma once
 

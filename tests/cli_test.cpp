@@ -13,6 +13,7 @@
 #include <sstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -102,55 +103,124 @@ TEST(Cli, PrecomputeRefusesBadValuesWithoutWritingTables) {
 }
 
 // A tiny reproduce run writes every file of the report, and the report links only files that exist.
+// Fields of one CSV line (the study's CSV files never quote).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   const fs::path dir = freshDir("reproduce");
   const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
                               " --scenes " + FOLAR_SCENES_DIR + " --size 12 --budget 1 --raymap-res 16 --lsm-res 12" +
-                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8 --plot-script " +
-                              FOLAR_PLOT_SCRIPT);
+                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8" +
+                              " --timing-frames 2 --plot-script " + FOLAR_PLOT_SCRIPT);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* f : {"report.md", "sse.csv", "timing.csv", "speed_accuracy.csv", "failure_map.csv", "head_roll.csv",
-                        "stereo.csv", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
-                        "images/stereo-group3-sigma1-anaglyph.png"})
-    EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
-  // The chart needs Debian's python3-matplotlib (.ci/setup installs it).
+  const fs::path out = dir / "report";
+  const char* csvFiles[] = {"sse.csv", "beam.csv", "timing.csv", "timing_ratio.csv", "thesis_timing.csv", "speed_accuracy.csv",
+                            "failure_views.csv", "failure_laser.csv", "head_roll.csv", "stereo.csv", "table_raymap.csv",
+                            "table_light.csv", "table_scenes.csv", "claims.csv"};
+  for (const char* f : csvFiles) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"report.md", "report.html", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
+                        "images/stereo-group3-sigma1-anaglyph.png", "images/fail-folar-view.png",
+                        "images/fail-raymarch-laser-converged.png", "images/group1-sigma1-heat-L.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The charts need Debian's python3-matplotlib (.ci/setup installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
-    EXPECT_TRUE(fs::exists(dir / "report" / "speed_accuracy.png")) << r.output;
-    EXPECT_TRUE(fs::exists(dir / "report" / "failure_map.png")) << r.output;
-    EXPECT_TRUE(fs::exists(dir / "report" / "head_roll.png")) << r.output;
-    EXPECT_TRUE(fs::exists(dir / "report" / "stereo.png")) << r.output;
+    for (const char* png : {"speed_accuracy.png", "timing.png", "failure-folar.png", "failure-folar-thesis.png",
+                            "failure-folar-exact.png", "failure-folar-thesis-exact.png", "failure-raymarch.png", "tables.png",
+                            "head_roll.png", "stereo.png"})
+      EXPECT_TRUE(fs::exists(out / png)) << png << "\n" << r.output;
   }
   int scenes = 0;
   for (const auto& e : fs::directory_iterator(FOLAR_SCENES_DIR)) {
     const std::string name = e.path().stem().string();
     if (name.rfind("group", 0) != 0) continue;
     ++scenes;
-    for (const char* suffix : {"-folar.exr", "-raymarch.exr", "-folar.png", "-raymarch.png", "-heat.png"})
-      EXPECT_TRUE(fs::exists(dir / "report" / "images" / (name + suffix))) << name << suffix;
+    for (const char* suffix : {"-folar.exr", "-raymarch.exr", "-folar.png", "-raymarch.png"})
+      EXPECT_TRUE(fs::exists(out / "images" / (name + suffix))) << name << suffix;
   }
   EXPECT_EQ(scenes, 19);
-  std::ifstream in(dir / "report" / "report.md");
-  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Every CSV the report writes parses: a header, at least one row, every row as many fields as the header.
+  int csvCount = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().extension() != ".csv") continue;
+    ++csvCount;
+    std::ifstream in(e.path());
+    std::string header, line;
+    ASSERT_TRUE(std::getline(in, header)) << e.path();
+    const size_t fields = csvFields(header).size();
+    EXPECT_GE(fields, 2u) << e.path();
+    int rows = 0;
+    for (int number = 2; std::getline(in, line); ++number, ++rows)
+      EXPECT_EQ(csvFields(line).size(), fields) << e.path().filename() << " line " << number << ": " << line;
+    EXPECT_GT(rows, 0) << e.path();
+  }
+  EXPECT_EQ(csvCount, int(std::size(csvFiles)));
+  EXPECT_EQ(csvFields("method,scene,size,frames,median_ms,min_ms,max_ms,work_per_frame,ns_per_work,thesis_mean_ms,"
+                      "thesis_median_ms,thesis_min_ms,thesis_max_ms"),
+            csvFields([&] { std::ifstream in(out / "timing.csv"); std::string h; std::getline(in, h); return h; }()));
+  const std::string report = readAll(out / "report.md");
+  EXPECT_NE(report.find("## The thesis's claims against this reproduction"), std::string::npos);
+  EXPECT_NE(report.find("| 24 | "), std::string::npos);  // every claim row
+  EXPECT_NE(report.find("## Limitations"), std::string::npos);
+  EXPECT_NE(report.find("## Tables sized to the scene"), std::string::npos);
   EXPECT_NE(report.find("| group1-sigma1 | FOLAR vs converged |"), std::string::npos);
-  EXPECT_NE(report.find("| FOLAR | A |"), std::string::npos);
-  // The head-motion section: 7 roll poses (0 to 90 in 15) and four stereo variants per scene.
+  EXPECT_NE(report.find("| FOLAR | A | 64 | 2 |"), std::string::npos);  // median of 2 frames
   EXPECT_NE(report.find("### Head roll"), std::string::npos);
   EXPECT_NE(report.find("| 90 | "), std::string::npos);
   EXPECT_NE(report.find("| group3-sigma1 | particle (eye-facing) |"), std::string::npos);
-  {
-    std::ifstream roll(dir / "report" / "head_roll.csv");
-    int lines = 0;
-    for (std::string line; std::getline(roll, line);) ++lines;
-    EXPECT_EQ(lines, 1 + 7 * 2 * 3);  // header + rolls x methods x channels
-  }
+  EXPECT_EQ(count(readAll(out / "head_roll.csv"), "\n"), 1u + 7 * 3 * 3);  // header + rolls x methods x channels
   for (size_t at = report.find("](images/"); at != std::string::npos; at = report.find("](images/", at + 1)) {
     const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
-    EXPECT_TRUE(fs::exists(dir / "report" / link)) << link;
+    EXPECT_TRUE(fs::exists(out / link)) << link;
   }
-  std::ifstream csv(dir / "report" / "sse.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header, "scene,pair,channel,sse,pixels");
+  // report.html stands alone: every image embedded, nothing fetched from anywhere.
+  const std::string html = readAll(out / "report.html");
+  EXPECT_EQ(count(html, "<img "), count(report, "!["));
+  EXPECT_EQ(count(html, "src=\""), count(html, "src=\"data:image/png;base64,"));
+  for (const char* external : {"href=", "<script", "<link", "url(", "@import", "http://", "https://"})
+    EXPECT_EQ(html.find(external), std::string::npos) << external;
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_NE(html.find("<h2>The thesis's claims against this reproduction</h2>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A scene file without a "tables" section gets tables sized to it, and `folar render` says which
+// resolutions it chose and why; explicit numbers are said to come from the file.
+TEST(Cli, RenderSaysWhichTableResolutionsItChose) {
+  const fs::path dir = freshDir("auto_tables");
+  const std::string base = R"({"camera": {"position": [0, 1.472, 0.910], "direction": [0, -0.851, -0.526],
+    "up": [0, -0.526, -0.851], "width": 8, "height": 8}, "fog": {"sigma": 1.0},
+    "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [{"center": [0, 0, 0], "size": 2.0}])";
+  std::ofstream(dir / "auto.json") << base << "}";
+  std::ofstream(dir / "fixed.json") << base << R"(, "tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12}})";
+  const std::string tables = " --tables-dir " + (dir / "tables").string();
+  CommandResult r = run("render " + (dir / "auto.json").string() + " --out " + (dir / "a.exr").string() + tables);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  // 8 px: the footprint (2 * 4 * sqrt(3) / sqrt(d^2 - 1), d = 1.73) caps the ray map at 8 texels per pixel.
+  EXPECT_NE(r.output.find("tables: raymap 96^2, LSM 128^2, ILSM 128^3 (auto: largest particle 10 px on screen"),
+            std::string::npos) << r.output;
+  r = run("render " + (dir / "fixed.json").string() + " --out " + (dir / "f.exr").string() + tables);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("tables: raymap 16^2, LSM 12^2, ILSM 12^3 (from the scene file)"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
 

@@ -39,7 +39,7 @@ TEST(TableSizing, AnEyeInsideAParticleHasNoFiniteFootprintAndTheNoiseDecides) {
   s.particles.push_back(Particle{{0, 1.4f, 0.9f}, 1.0f});  // around the camera
   const TableNeeds n = tableNeeds(s);
   EXPECT_TRUE(std::isinf(n.footprintPx));
-  EXPECT_EQ(sizeTables(n).raymap, 96);
+  EXPECT_EQ(sizeTables(n).raymap, 128);
 }
 
 TEST(TableSizing, StereoScenesTakeTheLargerFootprintOfTheTwoEyes) {
@@ -54,10 +54,10 @@ TEST(TableSizing, StereoScenesTakeTheLargerFootprintOfTheTwoEyes) {
   EXPECT_GT(n.footprintPx, mono);  // one eye is nearer than the head's centre
 }
 
-TEST(TableSizing, ThesisScenesGetRaymap96AndLightModels128) {
+TEST(TableSizing, ThesisScenesGetRaymap128AndLightModels128) {
   for (int size : {32, 128, 512, 3000}) {
     const TableResolutions t = resolvedTables(groupOne(size));
-    EXPECT_EQ(t.raymap, 96) << size;
+    EXPECT_EQ(t.raymap, 128) << size;
     EXPECT_EQ(t.lsm, 128) << size;
     EXPECT_EQ(t.ilsm, 128) << size;
     EXPECT_TRUE(t.automatic);
@@ -71,12 +71,12 @@ TEST(TableSizing, RaymapFollowsNoiseAmplitudeTimesFrequency) {
     n.alpha = alpha, n.s0 = s0;
     return sizeTables(n).raymap;
   };
-  EXPECT_EQ(raymap(0, 1), 48);    // no noise: the smooth profile alone
-  EXPECT_EQ(raymap(0.5, 1), 96);  // 72 rounded up on the grid
-  EXPECT_EQ(raymap(1, 1), 96);
-  EXPECT_EQ(raymap(1, 2), 192);   // 144 -> 192
-  EXPECT_EQ(raymap(1, 4), 256);   // 240 -> 256
-  EXPECT_EQ(raymap(1, 8), 512);   // 432 -> 512, the thesis's size and the cap
+  EXPECT_EQ(raymap(0, 1), 64);    // no noise: the smooth profile alone
+  EXPECT_EQ(raymap(0.5, 1), 96);
+  EXPECT_EQ(raymap(1, 1), 128);
+  EXPECT_EQ(raymap(1, 2), 192);
+  EXPECT_EQ(raymap(1, 4), 384);   // 320 rounded up on the grid
+  EXPECT_EQ(raymap(1, 8), 512);   // 576: capped at the thesis's size
   EXPECT_EQ(raymap(4, 8), 512);
 }
 
@@ -90,7 +90,8 @@ TEST(TableSizing, SmallFootprintsCapTheRaymapAtEightTexelsPerPixel) {
   EXPECT_EQ(raymap(4), 32);
   EXPECT_EQ(raymap(1), 16);  // never below 16
   EXPECT_EQ(raymap(12), 96);
-  EXPECT_EQ(raymap(1e6), 96);
+  EXPECT_EQ(raymap(16), 128);
+  EXPECT_EQ(raymap(1e6), 128);
 }
 
 TEST(TableSizing, LightModelsGrowWithTheDensity) {
@@ -102,8 +103,9 @@ TEST(TableSizing, LightModelsGrowWithTheDensity) {
     return t.lsm;
   };
   EXPECT_EQ(light(0.01), 128);
-  EXPECT_EQ(light(20), 128);
-  EXPECT_EQ(light(20.5), 192);
+  EXPECT_EQ(light(5), 128);
+  EXPECT_EQ(light(5.5), 192);
+  EXPECT_EQ(light(20), 192);
   EXPECT_EQ(light(50), 192);
   EXPECT_EQ(light(50.5), 256);
   EXPECT_EQ(light(100), 256);
@@ -136,7 +138,7 @@ TEST(TableSizing, ExplicitTablesAreKeptAndSaidToComeFromTheFile) {
   EXPECT_EQ(resolvedTables(s).raymap, 200);
   EXPECT_EQ(describeTables(s), "raymap 200^2, LSM 256^2, ILSM 256^3 (from the scene file)");
   EXPECT_EQ(describeTables(groupOne(128)),
-            "raymap 96^2, LSM 128^2, ILSM 128^3 (auto: largest particle 157 px on screen, noise alpha 1 s0 1, sigma 1)");
+            "raymap 128^2, LSM 128^2, ILSM 128^3 (auto: largest particle 157 px on screen, noise alpha 1 s0 1, sigma 1)");
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ ReproduceCommand::ReproduceCommand() {
 }
 
 CLI::App* ReproduceCommand::add(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("reproduce", "Both methods on the thesis's scenes: SSE, frame times, report.md");
+  CLI::App* cmd = app.add_subcommand("reproduce", "The thesis's study: its claims against both methods, report.md and report.html");
   cmd->add_option("--out", study.out, "Report folder")->capture_default_str();
   cmd->add_option("--scenes", study.scenesDir, "Folder of the thesis's scene files")->capture_default_str();
   cmd->add_option("--plot-script", study.plotScript, "Chart script (python3 + matplotlib)")->capture_default_str();
@@ -28,8 +28,11 @@ CLI::App* ReproduceCommand::add(CLI::App& app) {
   cmd->add_option("--map-directions", study.mapDirections, "Failure map: view directions")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  cmd->add_option("--timing-frames", study.timingFrames, "Frames per timing (median, min, max)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--map-size", study.mapSize, "Failure map: image size")->check(CLI::Range(4, 1024))->capture_default_str();
-  cmd->add_flag("--full", study.full, "The thesis's sizes (512^2 renders, sweeps to 3000^2)");
+  cmd->add_flag("--full", study.full, "The thesis's sizes (512^2 renders, sweeps to 3000^2; longer)");
   cmd->add_option("--raymap-res", study.tables.raymap, "Ray-mapped texture resolution")
       ->check(rangeOf(limits::kRaymapResolution))
       ->capture_default_str();

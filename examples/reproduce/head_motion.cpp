@@ -66,10 +66,11 @@ struct HeadMotionScores {
 
 namespace {
 
-constexpr double kMarchStep = 0.01;  // the ray-march the poses are compared with
-
-std::vector<ImageF> renderEyes(const StudyContext& c, const Scene& s, const std::vector<View>& views, Method m) {
-  return renderViews(s, views, m, c.samplers.at(s.sigma), kMarchStep, c.options.threads);
+// The poses are compared with the converged march (options.convergedStep); the step-0.01 march is
+// scored like the other methods.
+std::vector<ImageF> renderEyes(const StudyContext& c, const Scene& s, const std::vector<View>& views, Method m,
+                               double step = 0.01) {
+  return renderViews(s, views, m, c.samplers.at(s.sigma), step, c.options.threads);
 }
 
 // Head roll: Group 1 from the same place, the head turned about its view axis.
@@ -77,27 +78,30 @@ std::string headRoll(StudyContext& c, const Scene& rollScene, HeadMotionScores& 
   const StudyOptions& o = c.options;
   std::ostringstream rollCsv, rollTable;
   rollCsv << "method,roll_deg,channel,sse,rmse\n";
-  rollTable << "| roll (deg) | FOLAR SSE tau | FOLAR SSE L | particle SSE tau | particle SSE L | FOLAR RMSE L | particle RMSE L |\n"
-            << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  rollTable << "| roll (deg) | FOLAR SSE tau | FOLAR SSE L | particle SSE tau | particle SSE L | ray-march step 0.01 SSE L | "
+               "FOLAR RMSE L | particle RMSE L |\n"
+            << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::vector<unsigned char>> strip[3];  // rows: ray-march, FOLAR, particle
   int rolls = 0;
   for (double roll = 0; roll <= o.rollMaxDeg + 1e-9; roll += o.rollStepDeg, ++rolls) {
     Scene s = rollScene;
     s.camera = rolledHead(rollScene.camera, roll);
     const std::vector<View> view = {monoView(s)};
-    const ImageF march = renderEyes(c, s, view, Method::Raymarch).front();
+    const ImageF march = renderEyes(c, s, view, Method::Raymarch, o.convergedStep).front();
     const ImageF folar = renderEyes(c, s, view, Method::Folar).front();
     const ImageF classic = renderEyes(c, s, view, Method::Particle).front();
     const ChannelScores f = score(march, folar), p = score(march, classic);
+    const ChannelScores r = score(march, renderEyes(c, s, view, Method::Raymarch).front());
     scores.folarTau.push_back(f.value[0]), scores.classicTau.push_back(p.value[0]);
     scores.folarL.push_back(f.value[1]), scores.classicL.push_back(p.value[1]);
     for (int k = 0; k < 3; ++k) {
       const char* ch = k == 0 ? "tau" : k == 1 ? "L" : "lnL";
       rollCsv << "FOLAR," << fmt(roll, "%g") << "," << ch << "," << f.sse[k] << "," << fmt(f.rmse[k], "%.6g") << "\n";
       rollCsv << "particle," << fmt(roll, "%g") << "," << ch << "," << p.sse[k] << "," << fmt(p.rmse[k], "%.6g") << "\n";
+      rollCsv << "ray-march step 0.01," << fmt(roll, "%g") << "," << ch << "," << r.sse[k] << "," << fmt(r.rmse[k], "%.6g") << "\n";
     }
     rollTable << "| " << fmt(roll, "%g") << " | " << f.sse[0] << " | " << f.sse[1] << " | " << p.sse[0] << " | " << p.sse[1]
-              << " | " << fmt(f.rmse[1], "%.4g") << " | " << fmt(p.rmse[1], "%.4g") << " |\n";
+              << " | " << r.sse[1] << " | " << fmt(f.rmse[1], "%.4g") << " | " << fmt(p.rmse[1], "%.4g") << " |\n";
     strip[0].push_back(previewRgb(march, false));
     strip[1].push_back(previewRgb(folar, false));
     strip[2].push_back(previewRgb(classic, false));
@@ -108,13 +112,13 @@ std::string headRoll(StudyContext& c, const Scene& rollScene, HeadMotionScores& 
   const std::vector<unsigned char> stripRgb = montageRgb(tiles, rollScene.width, rollScene.height, rolls, 2, stripW, stripH);
   writePng(c.imagePath("head-roll-strip.png"), stripW, stripH, 3, stripRgb);
   section.csv.push_back({"head_roll.csv", rollCsv.str()});
-  section.charts.push_back({"roll", "head_roll.csv", "head_roll.png"});
+  section.charts.push_back({"roll", {"head_roll.csv"}, "head_roll.png", {}});
   c.log << "head roll: " << rolls << " poses (" << fmt(c.elapsed(), "%.1f") << " s)\n";
   std::ostringstream md;
   md << "### Head roll\n\nGroup 1's view, the head rolled to the right about its view axis in steps of "
      << fmt(o.rollStepDeg, "%g") << " degrees; billboards keep facing the eye with the head's up, as engines build them.\n\n"
      << "![error against roll](head_roll.png)\n\n"
-     << rollTable.str() << "\nRows: ray-march, FOLAR, classic particle fog; columns: roll 0 to "
+     << rollTable.str() << "\nRows: converged ray-march, FOLAR, classic particle fog; columns: roll 0 to "
      << fmt(o.rollMaxDeg, "%g") << " degrees.\n\n![head roll strip](images/head-roll-strip.png)\n\n";
   return md.str();
 }
@@ -126,12 +130,13 @@ std::string stereoEyes(StudyContext& c, const std::vector<std::pair<std::string,
   const Variant variants[] = {{"FOLAR", Method::Folar, BillboardFacing::Center},
                               {"FOLAR (eye-facing)", Method::Folar, BillboardFacing::Eye},
                               {"particle", Method::Particle, BillboardFacing::Center},
-                              {"particle (eye-facing)", Method::Particle, BillboardFacing::Eye}};
+                              {"particle (eye-facing)", Method::Particle, BillboardFacing::Eye},
+                              {"ray-march step 0.01", Method::Raymarch, BillboardFacing::Center}};
   std::ostringstream stereoCsv, stereoTable, stereoImages;
   stereoCsv << "scene,method,eye,channel,sse,rmse\n";
   stereoTable << "| scene | method | left SSE tau | left SSE L | right SSE tau | right SSE L | (left - right) SSE tau | "
                  "(left - right) SSE L |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-  stereoImages << "| scene | eyes side by side (rows: ray-march, FOLAR, particle) | red-cyan anaglyphs (ray-march, FOLAR, "
+  stereoImages << "| scene | eyes side by side (rows: converged ray-march, FOLAR, particle) | red-cyan anaglyphs (converged ray-march, FOLAR, "
                   "particle) |\n| --- | --- | --- |\n";
   for (const auto& [name, base] : stereoScenes) {
     Scene s = base;
@@ -140,7 +145,7 @@ std::string stereoEyes(StudyContext& c, const std::vector<std::pair<std::string,
     st.width = s.width, st.height = s.height;
     s.stereo = st;
     const std::array<View, 2> centre = stereoViews(s);
-    const std::vector<ImageF> march = renderEyes(c, s, {centre[0], centre[1]}, Method::Raymarch);
+    const std::vector<ImageF> march = renderEyes(c, s, {centre[0], centre[1]}, Method::Raymarch, o.convergedStep);
     const ImageF marchDiff = eyeDifference(march[0], march[1]);
     std::vector<std::vector<unsigned char>> pairs = {previewRgb(sideBySide(march[0], march[1]), false)}, anaglyphs;
     anaglyphs.push_back(anaglyphRgb(pairs.back(), 2 * s.width, s.height));
@@ -162,7 +167,7 @@ std::string stereoEyes(StudyContext& c, const std::vector<std::pair<std::string,
       if (d.channels[0].sse.defined) scores.diffTau[v.label].push_back(d.channels[0].sse.value);
       stereoTable << "| " << name << " | " << v.label << " | " << l.sse[0] << " | " << l.sse[1] << " | " << r.sse[0] << " | "
                   << r.sse[1] << " | " << dSse[0] << " | " << dSse[1] << " |\n";
-      if (v.facing == BillboardFacing::Center) {
+      if (v.facing == BillboardFacing::Center && v.method != Method::Raymarch) {
         pairs.push_back(previewRgb(sideBySide(img[0], img[1]), false));
         anaglyphs.push_back(anaglyphRgb(pairs.back(), 2 * s.width, s.height));
       }
@@ -177,7 +182,7 @@ std::string stereoEyes(StudyContext& c, const std::vector<std::pair<std::string,
     c.log << "stereo " << name << " (" << fmt(c.elapsed(), "%.1f") << " s)\n";
   }
   section.csv.push_back({"stereo.csv", stereoCsv.str()});
-  section.charts.push_back({"stereo", "stereo.csv", "stereo.png"});
+  section.charts.push_back({"stereo", {"stereo.csv"}, "stereo.png", {}});
   std::ostringstream md;
   md << "### Stereo\n\nGroups 1-3 with two eyes " << fmt(o.ipd, "%g") << " apart (the camera's own symmetric frustum per "
      << "eye, billboards facing the head's centre unless marked eye-facing). \"(left - right)\" compares the "
@@ -236,12 +241,26 @@ Section headMotionSection(StudyContext& c) {
   HeadMotionScores scores;
   const std::string roll = headRoll(c, *rollScene, scores, section);
   const std::string stereo = stereoEyes(c, stereoScenes, scores, section);
+  Findings& f = c.findings;
+  for (double v : scores.folarTau)
+    if (std::isfinite(v)) {
+      f.folarRollTauMin = std::isfinite(f.folarRollTauMin) ? std::min(f.folarRollTauMin, v) : v;
+      f.folarRollTauMax = std::isfinite(f.folarRollTauMax) ? std::max(f.folarRollTauMax, v) : v;
+    }
+  if (!scores.classicTau.empty()) f.classicRollTauFirst = scores.classicTau.front(), f.classicRollTauLast = scores.classicTau.back();
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? NAN : sum / v.size();
+  };
+  if (scores.diffTau.count("FOLAR")) f.folarDiffTau = mean(scores.diffTau.at("FOLAR"));
+  if (scores.diffTau.count("particle")) f.classicDiffTau = mean(scores.diffTau.at("particle"));
   std::ostringstream md;
   md << "## Head motion: what FOLAR is for\n\n"
      << "Classic particle fog (`--method particle`, docs/method.md) textures each billboard with the fog's "
      << "noise in the quad's own coordinates; FOLAR and the ray-march compute the fog in the world. Errors are the "
      << "normalised SSE (0 = same up to a positive affine map, 2 = uncorrelated) and RMSE against the ray-march "
-     << "(step " << fmt(kMarchStep, "%g") << ") of the same pose, raw channels (tau, L). Numbers: `head_roll.csv`, "
+     << "(the converged one, step " << fmt(c.options.convergedStep, "%g") << ") of the same pose, raw channels (tau, L). Numbers: `head_roll.csv`, "
      << "`stereo.csv`.\n\n"
      << roll << stereo << findings(c.options, scores);
   section.markdown = md.str();

@@ -1,74 +1,113 @@
-// Report section: speed against accuracy. FOLAR with ray-mapped textures of several resolutions
-// and with each of its two SPEC choices, the ray-march at several steps; SSE against the converged
-// march of groups 1-3 at sigma 1, against the time of a frame.
+// Report section: speed against accuracy. FOLAR with ray-mapped textures of several resolutions,
+// with the tables sized to the scene and with each of its two SPEC choices, the ray-march at
+// several steps; SSE against the converged march of groups 1-3 at sigma 1, against the median time
+// of a frame (the variants of a scene take turns frame by frame).
 #include <functional>
+#include <memory>
 #include <sstream>
 
 #include "image_compare.h"
 #include "study_context.h"
 #include "study_util.h"
+#include "table_sizing.h"
 
 namespace folar::study {
 
+namespace {
+
+// A table set and its samplers at one density, kept alive for the variants that use it.
+struct LocalTables {
+  TableSet set;
+  std::unique_ptr<RaymapSampler> raymap;
+  Samplers samplers{nullptr, {}, {}};
+};
+std::unique_ptr<LocalTables> localTables(const StudyContext& c, double sigma, int raymapRes, int lightRes) {
+  TableRequest r = c.request;
+  r.raymap.resolution = raymapRes;
+  r.lsm.resolution = r.ilsm.resolution = lightRes;
+  r.sigmas = {sigma};
+  std::ostringstream quiet;
+  auto t = std::make_unique<LocalTables>();
+  t->set = ensureTables(c.options.tablesDir, r, quiet);
+  t->raymap = std::make_unique<RaymapSampler>(t->set.raymap);
+  t->samplers.raymap = t->raymap.get();
+  t->samplers.lsm.emplace(sigma, LsmSampler(t->set.lsm, sigma));
+  t->samplers.ilsm.emplace(sigma, IlsmSampler(t->set.ilsm, sigma));
+  return t;
+}
+
+}  // namespace
+
 Section speedAccuracySection(StudyContext& c) {
   const StudyOptions& o = c.options;
+  const int frames = std::max(1, o.timingFrames);
   std::ostringstream speedCsv;
-  speedCsv << "method,variant,scene,ms,sse_tau,sse_L\n";
-  auto timeFrame = [&](const std::function<ImageF()>& render, ImageF& out) {
-    out = render();  // warm-up
-    const auto t0 = std::chrono::steady_clock::now();
-    out = render();
-    return secondsSince(t0) * 1e3;
-  };
-  auto record = [&](const char* method, const std::string& variant, const std::string& name, double ms, const ImageF& img) {
-    const Comparison cmp = compareImages(c.convergedOf.at(name), img, {"R", "G"}, 1e30);
-    auto sse = [](const ChannelComparison& ch) { return ch.sse.defined ? fmt(ch.sse.value) : std::string("undefined"); };
-    speedCsv << method << "," << variant << "," << name << "," << fmt(ms, "%.3f") << "," << sse(cmp.channels[0]) << ","
-             << sse(cmp.channels[1]) << "\n";
-  };
+  speedCsv << "method,variant,scene,frames,median_ms,min_ms,max_ms,sse_tau,sse_L\n";
   std::vector<int> raymapSizes;
   for (int r : {64, 128, 256})
     if (r < o.tables.raymap) raymapSizes.push_back(r);
   raymapSizes.push_back(o.tables.raymap);
+  std::vector<double> steps = {0.04, 0.02, 0.01, 0.005};
+  if (o.full) steps.push_back(0.0025);
   for (const auto& entry : c.scenes) {
     // Named references, not structured bindings: lambdas below capture them (clang 14 cannot
     // capture a structured binding).
     const std::string& name = entry.first;
     const Scene& scene = entry.second;
-    if (!c.convergedOf.count(name)) continue;
-    ImageF img;
+    if (!c.convergedOf.count(name) || scene.sigma != 1.0) continue;
+    struct Variant {
+      std::string method, label;
+      std::function<ImageF()> render;
+      std::vector<double> ms;
+      ImageF image;
+    };
+    std::vector<Variant> variants;
+    std::vector<std::unique_ptr<LocalTables>> keep;
     for (int res : raymapSizes) {
-      TableRequest r = c.request;
-      r.raymap.resolution = res;
-      r.sigmas = {scene.sigma};
-      std::ostringstream quiet;
-      const TableSet t = ensureTables(o.tablesDir, r, quiet);
-      const RaymapSampler rs(t.raymap);
-      Samplers local{&rs, {}, {}};
-      local.lsm.emplace(scene.sigma, LsmSampler(t.lsm, scene.sigma));
-      local.ilsm.emplace(scene.sigma, IlsmSampler(t.ilsm, scene.sigma));
-      const double ms = timeFrame([&] { return c.render(scene, local, Method::Folar); }, img);
-      record("FOLAR", "raymap " + std::to_string(res), name, ms, img);
+      keep.push_back(localTables(c, scene.sigma, res, o.tables.lsm));
+      const Samplers* s = &keep.back()->samplers;
+      variants.push_back({"FOLAR", "raymap " + std::to_string(res), [&c, &scene, s] { return c.render(scene, *s, Method::Folar); }, {}, {}});
     }
-    for (int variant = 0; variant < 2; ++variant) {
-      Scene v = scene;
-      if (variant == 0) v.folar.midpoint = MidpointMode::Exact;
-      if (variant == 1) v.folar.attenuation = AttenuationMode::Thesis;
-      const double ms = timeFrame([&] { return c.render(v, Method::Folar); }, img);
-      record("FOLAR", variant == 0 ? "midpoint exact" : "attenuation thesis", name, ms, img);
-    }
-    for (double step : {0.04, 0.02, 0.01, 0.005}) {
-      const double ms = timeFrame([&] { return c.render(scene, Method::Raymarch, step); }, img);
-      record("ray-march", "step " + fmt(step, "%g"), name, ms, img);
+    Scene sized = scene;
+    sized.tables.automatic = true;
+    const TableResolutions auto_ = resolvedTables(sized);
+    keep.push_back(localTables(c, scene.sigma, auto_.raymap, auto_.lsm));
+    const Samplers* autoSamplers = &keep.back()->samplers;
+    variants.push_back({"FOLAR", "tables auto " + std::to_string(auto_.raymap) + "/" + std::to_string(auto_.lsm),
+                        [&c, &scene, autoSamplers] { return c.render(scene, *autoSamplers, Method::Folar); }, {}, {}});
+    Scene exact = scene, thesis = scene;
+    exact.folar.midpoint = MidpointMode::Exact;
+    thesis.folar.attenuation = AttenuationMode::Thesis;
+    variants.push_back({"FOLAR", "midpoint exact", [&c, exact] { return c.render(exact, Method::Folar); }, {}, {}});
+    variants.push_back({"FOLAR", "attenuation thesis", [&c, thesis] { return c.render(thesis, Method::Folar); }, {}, {}});
+    for (double step : steps)
+      variants.push_back({"ray-march", "step " + fmt(step, "%g"), [&c, &scene, step] { return c.render(scene, Method::Raymarch, step); }, {}, {}});
+    for (Variant& v : variants) v.image = v.render();  // warm-up; its image is the one scored
+    for (int rep = 0; rep < frames; ++rep)
+      for (Variant& v : variants) {
+        const auto t0 = std::chrono::steady_clock::now();
+        v.render();
+        v.ms.push_back(secondsSince(t0) * 1e3);
+      }
+    for (const Variant& v : variants) {
+      const Timing t = summarize(v.ms, 0);
+      const Comparison cmp = compareImages(c.convergedOf.at(name), v.image, {"R", "G"}, 1e30);
+      auto sse = [](const ChannelComparison& ch) { return ch.sse.defined ? fmt(ch.sse.value) : std::string("undefined"); };
+      speedCsv << v.method << "," << v.label << "," << name << "," << t.frames << "," << fmt(t.median, "%.3f") << ","
+               << fmt(t.min, "%.3f") << "," << fmt(t.max, "%.3f") << "," << sse(cmp.channels[0]) << "," << sse(cmp.channels[1])
+               << "\n";
     }
     c.log << "speed/accuracy sweep " << name << " (" << fmt(c.elapsed(), "%.1f") << " s)\n";
   }
   std::ostringstream md;
   md << "## Speed against accuracy\n\nGroups 1-3 at sigma 1: FOLAR with ray-mapped textures of several resolutions "
-     << "and with each of its two choices (midpoint exact, the thesis's attenuation), the ray-march at several steps; "
-     << "y = normalised SSE against the converged march (step " << o.convergedStep << "), x = time per frame. "
-     << "Numbers: `speed_accuracy.csv`.\n\n![speed against accuracy](speed_accuracy.png)\n";
-  return {md.str(), {{"speed_accuracy.csv", speedCsv.str()}}, {{"speed", "speed_accuracy.csv", "speed_accuracy.png"}}};
+     << "(light models at " << o.tables.lsm << "), with the tables sized to the scene, and with each of its two choices "
+     << "(midpoint exact, the thesis's attenuation); the ray-march at several steps. y = normalised SSE against the "
+     << "converged march (step " << o.convergedStep << ", log scale), x = median time per frame over " << frames
+     << " frames (bars: min - max; the variants of a scene take turns frame by frame). One panel per scene and channel; "
+     << "the line joins the Pareto front (no other variant is both faster and more accurate). Numbers: "
+     << "`speed_accuracy.csv`.\n\n![speed against accuracy](speed_accuracy.png)\n";
+  return {md.str(), {{"speed_accuracy.csv", speedCsv.str()}}, {{"speed", {"speed_accuracy.csv"}, "speed_accuracy.png", {}}}};
 }
 
 }  // namespace folar::study

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "errors.h"
+#include "isa.h"
+#include "report_html.h"
 #include "study_context.h"
 #include "study_util.h"
 
@@ -108,29 +110,59 @@ double StudyContext::elapsed() const { return secondsSince(start); }
 
 void runStudy(const StudyOptions& o, std::ostream& log) {
   study::StudyContext c(o, log);
-  const study::Section parts[] = {study::sseSection(c), study::timingSection(c), study::speedAccuracySection(c),
-                                  study::failureMapSection(c), study::headMotionSection(c)};
-  std::ostringstream report;
-  report << "# FOLAR against the ray-march: the thesis's study\n\n"
-         << "Made by `folar reproduce` in " << study::fmt(c.elapsed(), "%.0f") << " s with " << o.threads
-         << " thread(s). Renders " << c.size << " x " << c.size << " of the thesis's groups 1-5 (docs/method.md section "
-         << "6); tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm << "^2, ILSM " << o.tables.ilsm
-         << "^3; converged reference: ray-march step " << o.convergedStep << ". Numbers are also in the CSV files beside "
-         << "this report; images (OpenEXR and PNG previews) in `images/`.\n\n";
+  // Measured in this order (the claims read what the others found); reported with the claims first.
+  std::vector<study::Section> measured;
+  measured.push_back(study::sseSection(c));
+  measured.push_back(study::timingSection(c));
+  measured.push_back(study::speedAccuracySection(c));
+  measured.push_back(study::failureMapSection(c));
+  measured.push_back(study::headMotionSection(c));
+  measured.push_back(study::tableSizeSection(c));
+  const study::Section claims = study::claimsSection(c), limitations = study::limitationsSection(c);
+  std::vector<const study::Section*> order = {&claims};
+  for (const study::Section& s : measured) order.push_back(&s);
+  order.push_back(&limitations);
   std::string chartFailures;
-  for (const study::Section& s : parts) {
-    report << s.markdown << "\n";
-    for (const study::CsvFile& f : s.csv) study::writeText(c.path(f.name), f.text);
-    for (const study::Chart& chart : s.charts) {
+  std::ostringstream body, contents;
+  for (const study::Section* s : order) {
+    body << s->markdown << "\n";
+    for (const study::CsvFile& f : s->csv) study::writeText(c.path(f.name), f.text);
+    for (const study::Chart& chart : s->charts) {
       if (o.plotScript.empty()) continue;  // charts switched off (--plot-script "")
-      const std::string note = study::drawChart(o.plotScript, chart.kind.c_str(), c.path(chart.csv), c.path(chart.png));
+      std::vector<std::string> inputs;
+      for (const std::string& csv : chart.csv) inputs.push_back(c.path(csv));
+      const std::string note = study::drawChart(o.plotScript, chart.kind, inputs, c.path(chart.png), chart.args);
       if (!note.empty()) chartFailures += "\n  " + note;
     }
+    std::istringstream lines(s->markdown);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("## ", 0) == 0) contents << "- " << line.substr(3) << "\n";
   }
   // A chart that cannot be drawn is an error, not a gap in the report (the CSV files stay).
   if (!chartFailures.empty()) throw std::runtime_error("folar reproduce: the report's charts failed:" + chartFailures);
+  // Without charts, the report leaves their images out rather than pointing at missing files.
+  std::string text = body.str();
+  if (o.plotScript.empty())
+    for (size_t at = text.find("!["); at != std::string::npos; at = text.find("![", at)) {
+      const size_t close = text.find("](", at), end = text.find(')', close);
+      const std::string src = text.substr(close + 2, end - close - 2);
+      if (src.rfind("images/", 0) == 0) {
+        at = end;
+        continue;
+      }
+      text.erase(at, end - at + 1);
+    }
+  std::ostringstream report;
+  report << "# FOLAR against the ray-march: the thesis's study\n\n"
+         << "Made by `folar reproduce` in " << study::fmt(c.elapsed(), "%.0f") << " s with " << o.threads << " thread(s) ("
+         << isaName(activeIsa()) << " kernels). Renders " << c.size << " x " << c.size << " of the thesis's groups 1-5 "
+         << "(docs/method.md section 6); tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm << "^2, ILSM "
+         << o.tables.ilsm << "^3 unless a section says otherwise; converged reference: ray-march step " << o.convergedStep
+         << ". Numbers are also in the CSV files beside this report; images (OpenEXR and PNG previews) in `images/`. "
+         << "The same report with its images embedded: `report.html`.\n\nContents:\n\n" << contents.str() << "\n" << text;
   study::writeText(c.path("report.md"), report.str());
-  log << "wrote " << c.path("report.md") << " in " << study::fmt(c.elapsed(), "%.1f") << " s\n";
+  study::writeText(c.path("report.html"), study::markdownToHtml(report.str(), o.out, "FOLAR against the ray-march"));
+  log << "wrote " << c.path("report.md") << " and report.html in " << study::fmt(c.elapsed(), "%.1f") << " s\n";
 }
 
 }  // namespace folar

@@ -1,28 +1,36 @@
 // What the sections of `folar reproduce` share: the options, the thesis's scenes, the tables and
-// their samplers per density, the report folder, and one way to render a scene with a method.
+// their samplers per density, the report folder, one way to render a scene with a method, and the
+// findings each section measures for the claims table.
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <iosfwd>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "lut_sampling.h"
 #include "methods.h"
 #include "study.h"
+#include "study_analysis.h"
 #include "tables.h"
 
 namespace folar::study {
 
 // A part of the report: its markdown, the CSV files it writes (name in the report folder, text
-// with a header row) and the charts drawn from them (plot_study.py KIND CSV PNG).
+// with a header row) and the charts drawn from them (plot_study.py KIND CSV... PNG ARGS...).
 struct CsvFile {
   std::string name, text;
 };
 struct Chart {
-  std::string kind, csv, png;
+  std::string kind;
+  std::vector<std::string> csv;  // inputs, in the report folder
+  std::string png;
+  std::vector<std::string> args;  // extra arguments after the PNG
 };
 struct Section {
   std::string markdown;
@@ -39,6 +47,49 @@ struct Samplers {
   FrameTables at(double sigma) const { return {raymap, &lsm.at(sigma), &ilsm.at(sigma)}; }
 };
 
+// SSE of the three raw channels (tau, L, ln L); NaN where undefined.
+using Sse3 = std::array<double, 3>;
+
+// One method's summary over a failure map.
+struct MapSummary {
+  int cases = 0, failing = 0;           // cases, and those with SSE(L) >= kFailSse
+  double medianTau = NAN, medianL = NAN;
+  double maxAngleFailing = NAN;         // largest view-laser angle among failing view directions
+  double minAngleOk = NAN;              // smallest view-laser angle among the others
+};
+inline constexpr double kFailSse = 1.0;  // SSE(L) >= 1: correlation 0.5 or less
+
+// What the sections measured, for the claims table and the limitations (study.cpp).
+struct Findings {
+  // Groups 1-3 (every density): FOLAR vs step 0.01, FOLAR vs converged, step 0.01 vs converged.
+  std::map<std::string, Sse3> sseStep, sseConverged, sseMarch;
+  std::map<std::string, BeamMetrics> beamFolar, beamConverged;
+  // User-study proxy: mean 8-bit display difference of image pairs (thesis test sets).
+  std::map<std::string, double> displayDiff;
+  // Frame times: (method, scene, size).
+  std::map<std::tuple<std::string, std::string, int>, Timing> timing;
+  Timing stereoMono, stereoEyes;
+  int stereoSize = 0;
+  double marchSamplesPerPixelA = NAN;
+  // Failure maps (method label -> summary), overlapping particles.
+  std::map<std::string, MapSummary> viewMap, laserMap;
+  double viewSphereFailFraction = NAN;  // thesis attenuation: share of view directions failing
+  std::map<std::string, Sse3> overlap;  // "one particle" / "two overlapping": FOLAR vs converged
+  Sse3 referenceStep{NAN, NAN, NAN};     // converged vs half its step at the map size, Group 1
+  double referenceHalfStep = NAN;
+  std::map<std::string, double> nearParallelMedianL;  // laser placements within 10 degrees of the view
+  double group3ThesisL = NAN, group3DefaultL = NAN;    // Group 3 at the report's size, SSE(L) vs converged
+  double mapCoreFraction = NAN;                        // mean share of beam-core pixels in the view map
+  // Head motion.
+  double folarRollTauMin = NAN, folarRollTauMax = NAN, classicRollTauFirst = NAN, classicRollTauLast = NAN;
+  double folarDiffTau = NAN, classicDiffTau = NAN;
+  // Tables sized to the scene.
+  int autoRaymap = 0, autoLight = 0, rulePasses = 0, ruleCases = 0;
+  double autoWorstRelTau = NAN, autoWorstRelL = NAN, buildFullSeconds = NAN, buildAutoSeconds = NAN;
+  double memoryFullBytes = NAN, memoryAutoBytes = NAN;
+  std::string ruleFailures;  // the cases where the rule's choice missed the bound
+};
+
 struct StudyContext {
   const StudyOptions& options;
   std::ostream& log;
@@ -50,7 +101,8 @@ struct StudyContext {
   TableSet tables;
   RaymapSampler raymap;
   Samplers samplers;
-  std::map<std::string, ImageF> convergedOf;  // groups 1-3 at sigma 1: the converged march
+  std::map<std::string, ImageF> convergedOf;  // groups 1-3 (every density): the converged march
+  Findings findings;
 
   StudyContext(const StudyOptions& o, std::ostream& log);
   // One view of the scene with the method (step: the ray-march's), with the study's tables.
@@ -62,11 +114,14 @@ struct StudyContext {
   double elapsed() const;
 };
 
-// The report's sections, in order.
-Section sseSection(StudyContext& c);             // SSE against step 0.01 and converged; images
-Section timingSection(StudyContext& c);          // frame-time sweeps of scenes A and B
+// The report's sections, in order of measurement (study.cpp puts the claims table first).
+Section sseSection(StudyContext& c);             // SSE against step 0.01 and converged; images; beam
+Section timingSection(StudyContext& c);          // frame-time sweeps of scenes A and B, stereo
 Section speedAccuracySection(StudyContext& c);   // FOLAR variants and ray-march steps against time
-Section failureMapSection(StudyContext& c);      // FOLAR's error over view directions
-Section headMotionSection(StudyContext& c);      // head roll and stereo eyes
+Section failureMapSection(StudyContext& c);      // both methods over view, laser angle and offset
+Section headMotionSection(StudyContext& c);      // head roll and stereo eyes, against the converged march
+Section tableSizeSection(StudyContext& c);       // tables sized to the scene: error against resolution
+Section claimsSection(StudyContext& c);          // the thesis's claims against the findings
+Section limitationsSection(StudyContext& c);     // what limits these measurements, measured
 
 }  // namespace folar::study
