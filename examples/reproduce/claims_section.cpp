@@ -519,9 +519,11 @@ Section limitationsSection(StudyContext& c) {
   std::ostringstream md;
   md << "## Limitations\n\nWhat bounds these measurements, measured in this run where it can be (docs/accuracy.md, "
      << "\"Limitations\", lists what cannot be measured here):\n\n"
-     << "- **The reference.** The converged march (step " << o.convergedStep << ") against one at half its step, Group 1 at "
-     << o.mapSize << "^2: SSE tau / L / ln L " << n(f.referenceStep[0], "%.2g") << " / " << n(f.referenceStep[1], "%.2g") << " / "
-     << n(f.referenceStep[2], "%.2g") << ". Errors against it below that level are not resolved.\n"
+     << "- **The reference.** The converged march (step " << o.convergedStep << ") against one at half its step, Group 1, "
+     << "SSE tau / L / ln L: " << n(f.referenceStep[0], "%.2g") << " / " << n(f.referenceStep[1], "%.2g") << " / "
+     << n(f.referenceStep[2], "%.2g") << " at " << o.mapSize << "^2, " << n(f.referenceStepLarge[0], "%.2g") << " / "
+     << n(f.referenceStepLarge[1], "%.2g") << " / " << n(f.referenceStepLarge[2], "%.2g") << " at " << c.size
+     << "^2. Errors against it below that level are not resolved.\n"
      << "- **Image size.** The scenes render at " << c.size << "^2 (the thesis: 512^2), the failure maps at " << o.mapSize
      << "^2. The step-0.01 march's SSE(L) against the converged one is " << range(marchConv, "%.3f") << " at " << c.size
      << "^2 (groups 1-3) and " << (rm ? n(rm->medianL, "%.3f") : std::string("n/a")) << " (median over the view map) at "

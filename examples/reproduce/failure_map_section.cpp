@@ -343,14 +343,18 @@ Section failureMapSection(StudyContext& c) {
     f.overlap[label] = v;
     overlap << "| " << label << " | " << num(v[0]) << " | " << num(v[1]) << " | " << num(v[2]) << " |\n";
   }
-  // The reference's own convergence: Group 1 at the map size, the converged step against half of it.
-  {
+  // The reference's own convergence: Group 1 at the map size and at the report's size, the
+  // converged step against half of it.
+  f.referenceHalfStep = o.convergedStep / 2;
+  for (Sse3* out : {&f.referenceStep, &f.referenceStepLarge}) {
     Scene s = *base;
-    s.width = s.height = o.mapSize;
-    f.referenceHalfStep = o.convergedStep / 2;
-    const Comparison cmp = compareImages(c.render(s, Method::Raymarch, f.referenceHalfStep),
-                                         c.render(s, Method::Raymarch, o.convergedStep), {"R", "G", "B"}, 1e30);
-    for (int k = 0; k < 3; ++k) f.referenceStep[k] = cmp.channels[k].sse.defined ? cmp.channels[k].sse.value : NAN;
+    s.width = s.height = out == &f.referenceStep ? o.mapSize : c.size;
+    const ImageF half = c.render(s, Method::Raymarch, f.referenceHalfStep);
+    const ImageF& conv = out == &f.referenceStepLarge && c.convergedOf.count("group1-sigma1")
+                             ? c.convergedOf.at("group1-sigma1")
+                             : c.render(s, Method::Raymarch, o.convergedStep);
+    const Comparison cmp = compareImages(half, conv, {"R", "G", "B"}, 1e30);
+    for (int k = 0; k < 3; ++k) (*out)[k] = cmp.channels[k].sse.defined ? cmp.channels[k].sse.value : NAN;
   }
   std::ostringstream md;
   md << "## Where each method fails\n\nEvery method against the converged march (step " << o.convergedStep << ") of the "

@@ -98,7 +98,7 @@ def speed(csv_path, png_path):
                 handles.append(h)
                 labels.append(lab)
     fig.legend(handles, labels, loc="center right", fontsize=7)
-    fig.suptitle("speed against accuracy (line: Pareto front; hollow: ray-march)")
+    fig.suptitle(f"speed against accuracy (line: Pareto front; hollow: ray-march; SSE below {FLOOR:g} drawn at {FLOOR:g})")
     fig.tight_layout(rect=(0, 0, 0.8, 0.97))
     fig.savefig(png_path, dpi=100)
 

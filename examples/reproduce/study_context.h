@@ -76,6 +76,7 @@ struct Findings {
   double viewSphereFailFraction = NAN;  // thesis attenuation: share of view directions failing
   std::map<std::string, Sse3> overlap;  // "one particle" / "two overlapping": FOLAR vs converged
   Sse3 referenceStep{NAN, NAN, NAN};     // converged vs half its step at the map size, Group 1
+  Sse3 referenceStepLarge{NAN, NAN, NAN};  // the same at the report's render size
   double referenceHalfStep = NAN;
   std::map<std::string, double> nearParallelMedianL;  // laser placements within 10 degrees of the view
   double group3ThesisL = NAN, group3DefaultL = NAN;    // Group 3 at the report's size, SSE(L) vs converged

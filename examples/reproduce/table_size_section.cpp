@@ -189,7 +189,7 @@ Section tableSizeSection(StudyContext& c) {
   std::vector<Fog> fogs = {{1, 1, upTo(o.full ? std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024, 2048} : std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024}, 2 * maxSize), fullGrid},
                            {0, 1, noiseSizes, noiseGrid},
                            {1, 2, noiseSizes, noiseGrid},
-                           {1, 4, noiseSizes, noiseGrid}};
+                           {1, 4, noiseSizes, [&] { std::vector<int> g = noiseGrid; if (384 < thesis.raymap) g.push_back(384); return g; }()}};
   if (o.full) fogs.push_back({0.5, 1, noiseSizes, noiseGrid});
   std::ostringstream raymapCsv;
   raymapCsv << "alpha,s0,size,scene,resolution,sse_tau,sse_L,rel_tau,rel_L,rule_resolution\n";
@@ -222,7 +222,7 @@ Section tableSizeSection(StudyContext& c) {
   std::ostringstream lightCsv;
   lightCsv << "method,sigma,size,scene,resolution,sse_tau,sse_L,rel_tau,rel_L,rule_resolution\n";
   const std::vector<int> lightGrid = below({32, 48, 64, 96, 128, 192}, thesis.lsm);
-  const std::vector<int> lightSizes = upTo({32, 128, 512}, maxSize);
+  const std::vector<int> lightSizes = upTo({32, 512}, maxSize);
   const int marchSize = std::min(64, c.size);
   for (double sigma : {0.2, 1.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
     for (const auto& [name, base] : groups)

@@ -105,7 +105,9 @@ Section timingSection(StudyContext& c) {
         work[m] = w;
         return secondsSince(t0) * 1e3;
       };
-      for (Method m : methods) frame(m);  // warm-up: caches, first-touch pages
+      // Warm-up (caches, first-touch pages) where a frame is short enough for it to matter.
+      for (Method m : methods)
+        if (estimateWork(sc, views, m, 0.01) * secondsPerEstimate[m] < 0.5) frame(m);
       for (int rep = 0; rep < frames; ++rep)
         for (Method m : methods) ms[m].push_back(frame(m));  // alternating, so both see the same machine
       for (Method m : methods) {
@@ -184,7 +186,7 @@ Section timingSection(StudyContext& c) {
   }
   std::ostringstream md;
   md << "## Frame times\n\nScene A: one particle filling the view; B: ten particles at one place (10 fragments per "
-     << "pixel). Each time is the median of " << frames << " frames after a warm-up frame, with their range; at each size "
+     << "pixel). Each time is the median of " << frames << " frames (after a warm-up frame where a frame takes under 0.5 s), with their range; at each size "
      << "the two methods alternate frame by frame. " << o.threads << " thread(s), budget " << fmt(o.budgetSeconds, "%.0f")
      << " s" << (skipped.tellp() ? " (skipped as over budget: " + skipped.str() + ")" : "")
      << ". Work: fragments shaded (FOLAR) or density samples (ray-march). The thesis's columns are computed from its "
