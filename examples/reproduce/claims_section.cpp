@@ -53,7 +53,8 @@ std::string thesisRatios() {
   std::string out;
   for (const char* scene : {"A", "B"})
     for (const ThesisTiming& t : thesisTimings())
-      if (std::string(t.method) == "ray-march" && scene == std::string(t.scene)) {
+      if (std::string(t.method) == "ray-march" && scene == std::string(t.scene) &&
+          (t.size == 500 || t.size == 1000 || t.size == 2000 || t.size == 50 || t.size == 300)) {
         const double r = thesisMean("ray-march", scene, t.size) / thesisMean("FOLAR", scene, t.size);
         if (std::isfinite(r)) out += (out.empty() ? "" : ", ") + fmt(r, r < 100 ? "%.1f" : "%.0f") + "x at " + scene + " " + std::to_string(t.size) + "^2";
       }
@@ -94,7 +95,7 @@ Section claimsSection(StudyContext& c) {
       r.measured = "median " + n(lo->median, "%.2f") + " ms at " + std::to_string(a.front()) + "^2, " + n(hi->median, "%.1f") +
                    " ms at " + std::to_string(a.back()) + "^2: " + n(ratio, "%.0f") + " times for " + n(pixels, "%.0f") +
                    " times the pixels";
-      r.holds = std::string(yesNo(ratio < 1.5)) + " here";
+      r.holds = std::string(yesNo(ratio < 1.5)) + " here (criterion: under 1.5 times over the sizes)";
       r.why = "time follows the fragments: " + n(nsPer(lo), "%.0f") + " ns per fragment at " + std::to_string(a.front()) +
               "^2, " + n(nsPer(hi), "%.0f") + " at " + std::to_string(a.back()) + "^2; the thesis's time stayed flat over " +
               "36 times the fragments (docs/accuracy.md, claim 1)";
@@ -114,7 +115,7 @@ Section claimsSection(StudyContext& c) {
                     "number of fragments rendered\" (5.1, fig. 13c)",
                     "ns per fragment at 300^2 and above: " + range(ns, "%.1f") + " (" + std::to_string(ns.size()) + " sizes); "
                     "the thesis's added time per added fragment from 2000^2 to 3000^2: " + n(thesisMarginal, "%.2f") + " ns",
-                    ns.size() >= 2 ? std::string(yesNo(hi / lo <= 1.3)) + " (in ratio to the fragments); it grows from the smallest size here" : "n/a",
+                    ns.size() >= 2 ? std::string(yesNo(hi / lo <= 1.3)) + " (criterion: ns per fragment within 1.3 times); it grows from the smallest size here" : "n/a",
                     "the largest over the smallest ns per fragment is " + n(hi / lo, "%.2f") + "; no fixed frame cost shows "
                     "here, the thesis's was about " + n(thesisMean("FOLAR", "B", 50), "%.1f") + " ms (its 50^2 mean)"});
   }
@@ -128,7 +129,7 @@ Section claimsSection(StudyContext& c) {
         if (const Timing* fo = timing("FOLAR", s, size)) {
           const double r = timing("ray-march", s, size)->median / fo->median;
           minRatio = std::min(minRatio, r);
-          if (std::string(s) == "A") ratiosA.emplace_back(size, r);
+          if (std::string(s) == "A" && size >= 256) ratiosA.emplace_back(size, r);  // FOLAR bound by its fragments
           const double th = thesisMean("ray-march", s, size) / thesisMean("FOLAR", s, size);
           parts.push_back(std::string(s) + " " + std::to_string(size) + "^2: " + n(r, "%.0f") + "x" +
                           (std::isfinite(th) ? " (thesis " + n(th, "%.0f") + "x)" : ""));
@@ -139,7 +140,7 @@ Section claimsSection(StudyContext& c) {
                     "\"the rendering time of the ray-casting went out of control [...] greater than 1 second quickly\" (5.1); "
                     "Tables 5-9, ratio of the means: " + thesisRatios(),
                     "ray-march / FOLAR, medians of alternating frames: " + joined,
-                    std::isfinite(minRatio) ? std::string(yesNo(minRatio >= 10)) + " (at least " + n(minRatio, "%.0f") + "x)" : "n/a",
+                    std::isfinite(minRatio) ? std::string(yesNo(minRatio >= 10)) + " (at least " + n(minRatio, "%.0f") + "x; criterion: 10x)" : "n/a",
                     "the ray-march takes " + n(f.marchSamplesPerPixelA, "%.0f") + " density samples per pixel in A at 500^2 "
                     "(empty space skipped), at " + n(nsPer(timing("ray-march", "A", 500)), "%.1f") + " ns each; FOLAR one "
                     "fragment per pixel at " + n(nsPer(timing("FOLAR", "A", 500)), "%.0f") + " ns"});
@@ -158,7 +159,7 @@ Section claimsSection(StudyContext& c) {
                     "Tables 5 and 6 (means): " + n(th0, "%.1f") + "x at A 500^2, " +
                         n(thesisMean("ray-march", "A", 1000) / thesisMean("FOLAR", "A", 1000), "%.1f") + "x at 1000^2, " +
                         n(th1, "%.0f") + "x at 2000^2",
-                    "scene A: " + growth, verdict,
+                    "scene A, sizes where FOLAR's time follows its fragments (256^2 and up): " + growth, verdict,
                     "FOLAR's ns per fragment falls from " + n(nsPer(timing("FOLAR", "A", ratiosA.empty() ? 0 : ratiosA.front().first)), "%.0f") +
                         " to " + n(nsPer(timing("FOLAR", "A", ratiosA.empty() ? 0 : ratiosA.back().first)), "%.0f") +
                         " over that range and the ray-march's ns per sample stays near " +
@@ -207,7 +208,7 @@ Section claimsSection(StudyContext& c) {
                     "the same proportion to the number of rendered fragments on VR than it on flat displays\" (6.1)",
                     "Group 1, " + std::to_string(f.stereoSize) + "^2 per eye: two eyes " + n(f.stereoEyes.median, "%.1f") +
                         " ms, mono " + n(f.stereoMono.median, "%.1f") + " ms: " + n(r, "%.2f") + "x",
-                    std::string(yesNo(r >= 1.6 && r <= 2.4)),
+                    std::string(yesNo(r >= 1.6 && r <= 2.4)) + " (criterion: 1.6 to 2.4 times)",
                     "the two eyes shade " + n(w, "%.2f") + " times the fragments (" +
                         n(f.stereoMono.median * 1e6 / std::max<int64_t>(1, f.stereoMono.work), "%.0f") + " and " +
                         n(f.stereoEyes.median * 1e6 / std::max<int64_t>(1, f.stereoEyes.work), "%.0f") + " ns per fragment)"});
@@ -228,7 +229,7 @@ Section claimsSection(StudyContext& c) {
     rows.push_back({"SSE(tau) is well above SSE(L)", "\"SSE(τ) is significantly higher than SSE(L)\" (5.2, fig. 15a)",
                     measured + "; SSE(tau) is the higher in " + std::to_string(tauHigherStep) + " of " + std::to_string(total) +
                         " (step 0.01) and " + std::to_string(tauHigherConv) + " of " + std::to_string(total) + " (converged)",
-                    yesNo(tauHigherStep * 2 > total),
+                    std::string(yesNo(tauHigherStep * 2 > total)) + " (criterion: in most scenes)",
                     "the thesis's own 6.2.1 says the reverse (next row); tau correlates at " +
                         range([&] { std::vector<double> v; for (double x : tauS) v.push_back(1 - x / 2); return v; }(), "%.3f") +
                         " between the methods"});
@@ -288,7 +289,7 @@ Section claimsSection(StudyContext& c) {
     rows.push_back({"Group 3 (view along the laser) has the highest SSE(tau)",
                     "\"SSE(τ) for image pair 3 is higher compared to other image pairs\" (5.2)",
                     "group 3: " + n(g3, "%.4f") + "; highest of the others: " + n(other, "%.4f") + " (" + otherName + ")",
-                    yesNo(g3 > other),
+                    std::string(yesNo(g3 > other)) + " (against the step-0.01 march, as the thesis)",
                     "SSE(tau) does not involve the laser; it measures the ray-mapped textures' tau, whose interpolation "
                     "error depends on the view direction against the 12 group directions (docs/accuracy.md, claim 11)"});
   }
@@ -331,12 +332,12 @@ Section claimsSection(StudyContext& c) {
     rows.push_back({"The optical thickness shows the same pattern in both methods",
                     "\"we can clearly see a similar pattern for the optical thickness between the images from the two methods\" (6.2.1, fig. 20)",
                     "correlation of tau with the converged march: " + range(corr, "%.4f"),
-                    yesNo(!corr.empty() && *std::min_element(corr.begin(), corr.end()) > 0.97),
+                    std::string(yesNo(!corr.empty() && *std::min_element(corr.begin(), corr.end()) > 0.97)) + " (criterion: 0.97 or more)",
                     "both integrate the same density function along each pixel's ray (docs/method.md sections 1 and 4)"});
     rows.push_back({"The optical thickness's magnitude differs between the methods",
                     "\"The intensity of the optical thickness from the two methods seems to differ\" (6.2.1)",
                     "mean tau, FOLAR / converged march: " + range(ratio, "%.4f"),
-                    std::string(yesNo(worst > 0.05)) + " here (largest difference " + n(100 * worst, "%.1f") + "%)",
+                    std::string(yesNo(worst > 0.05)) + " here (largest difference " + n(100 * worst, "%.1f") + "%; criterion: over 5%)",
                     "FOLAR's tau is sigma R tau_n with tau_n the chord integral of the same density (docs/method.md section 4 "
                     "step 4); where the thesis's differed is interpreted in docs/accuracy.md, claim 14"});
   }
@@ -358,7 +359,7 @@ Section claimsSection(StudyContext& c) {
                     "two methods\" (6.2.1, images c and f: group 1 at sigma 5)",
                     "group1-sigma5, L along the laser (FOLAR vs converged march): correlation " + n(c15, "%.3f") +
                         " of the profiles, " + n(d15, "%.3f") + " of their bin-to-bin changes",
-                    std::string(yesNo(c15 >= 0.9)) + " (profile correlation 0.9 or more)",
+                    std::string(yesNo(c15 >= 0.9)) + " (criterion: profiles correlate at 0.9 or more)",
                     "L summed per bin of laser z over pixels within " + fmt(kBeamCore, "%g") + " of the laser, " +
                         std::to_string(kProfileBins) + " bins"});
     rows.push_back({"The beam's unevenness from the noise differs between the methods",
@@ -366,7 +367,7 @@ Section claimsSection(StudyContext& c) {
                     "the two methods\" (6.2.1, images h and k: group 2 at sigma 1)",
                     "group2-sigma1: correlation " + n(c21, "%.3f") + " of the profiles, " + n(d21, "%.3f") +
                         " of their bin-to-bin changes (the unevenness)",
-                    std::string(yesNo(d21 < 0.9)) + " (changes correlate below 0.9)",
+                    std::string(yesNo(d21 < 0.9)) + " (criterion: the changes correlate below 0.9)",
                     "the same profiles as the row before; group1-sigma5's changes correlate at " + n(d15, "%.3f")});
   }
   // 16-17. Curving artifacts near parallel views; rare.
@@ -391,7 +392,7 @@ Section claimsSection(StudyContext& c) {
                             " view directions (" + n(100 * f.viewSphereFailFraction, "%.1f") + "% of the sphere), up to " +
                             n(t->maxAngleFailing, "%.0f") + " degrees from the laser"
                       : "n/a",
-                    t ? std::string(yesNo(f.viewSphereFailFraction < 0.05)) + " (rare: under 5% of view directions)" : "n/a",
+                    t ? std::string(yesNo(f.viewSphereFailFraction < 0.05)) + " (criterion for rare: under 5% of view directions)" : "n/a",
                     "views within a cone of half-angle a around the laser cover 1 - cos(a) of the sphere: " +
                         n(100 * (1 - std::cos((t ? t->maxAngleFailing : NAN) * M_PI / 180)), "%.1f") + "% for a = " +
                         n(t ? t->maxAngleFailing : NAN, "%.0f") + " degrees"});
@@ -413,7 +414,8 @@ Section claimsSection(StudyContext& c) {
                     "brightest 2% of pixels, FOLAR against the converged march, in the " + std::to_string(angle.size()) +
                         " scenes where both form a line: axis difference " + range(angle, "%.1f") + " degrees, length ratio " +
                         range(length, "%.2f"),
-                    yesNo(ok), "the beam's position comes from the same pixel rays and laser in both methods"});
+                    std::string(yesNo(ok)) + " (criterion: within 5 degrees and 0.8 to 1.25 times)",
+                    "the beam's position comes from the same pixel rays and laser in both methods"});
   }
   // 19. The user study.
   {
@@ -442,7 +444,8 @@ Section claimsSection(StudyContext& c) {
                         n(f.classicRollTauFirst, "%.3f") + " to " + n(f.classicRollTauLast, "%.3f") +
                         "; binocular difference SSE(tau): FOLAR " + n(f.folarDiffTau, "%.3f") + ", classic " +
                         n(f.classicDiffTau, "%.3f"),
-                    yesNo(ok), "FOLAR looks the fog up along each eye's own rays; the classic card's pattern turns with the head"});
+                    std::string(yesNo(ok)) + " (criterion: FOLAR's roll range under 0.005, the classic fog's error growing, FOLAR's binocular SSE the lower)",
+                    "FOLAR looks the fog up along each eye's own rays; the classic card's pattern turns with the head"});
   }
   // 21-22. Overlap and variable view.
   {
@@ -467,7 +470,7 @@ Section claimsSection(StudyContext& c) {
                             ", median SSE(L) " + n(d->medianL, "%.3f") + ", " + std::to_string(d->failing) + " failing (SSE(L) >= " +
                             fmt(kFailSse, "%g") + ")"
                       : "n/a",
-                    d ? std::string(yesNo(d->medianL < 0.5 && d->medianTau < 0.05)) + " for the median view" +
+                    d ? std::string(yesNo(d->medianL < 0.5 && d->medianTau < 0.05)) + " for the median view (criterion: SSE(L) under 0.5, SSE(tau) under 0.05)" +
                             (d->failing ? ", not for every view" : "")
                       : "n/a",
                     "section \"Where each method fails\" lists the failing views and what their pixels carry"});

@@ -1,5 +1,5 @@
 // Report section: speed against accuracy. FOLAR with ray-mapped textures of several resolutions,
-// with the tables sized to the scene and with each of its two SPEC choices, the ray-march at
+// with the tables sized to the scene and with each of its two choices (docs/method.md), the ray-march at
 // several steps; SSE against the converged march of groups 1-3 at sigma 1, against the median time
 // of a frame (the variants of a scene take turns frame by frame).
 #include <functional>

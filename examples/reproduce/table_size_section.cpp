@@ -284,7 +284,7 @@ Section tableSizeSection(StudyContext& c) {
                 "max rel L | within the bound | build s: auto / thesis | memory MB: auto / thesis |\n"
              << "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: | ---: |\n";
   double worstTau = 0, worstL = 0, sumAutoS = 0, sumFullS = 0, sumAutoB = 0, sumFullB = 0;
-  int scenesWithin = 0;
+  int scenesWithin = 0, scenesRendered = 0;
   for (const auto& [name, s] : shipped) {
     const TableResolutions t = pickOf(s);
     const TableNeeds needs = tableNeeds(s);
@@ -296,6 +296,7 @@ Section tableSizeSection(StudyContext& c) {
       e = errors(ref, renderWith(c, shown, cache.get(s.fog, t.raymap, t.lsm, s.sigma), Method::Folar));
       worstTau = std::max(worstTau, e.relTau), worstL = std::max(worstL, e.relL);
       scenesWithin += e.within();
+      ++scenesRendered;
     }
     cache.clear();
     const Built a = built(s.fog, t.raymap, t.lsm, s.sigma), full = built(s.fog, thesis.raymap, thesis.lsm, s.sigma);
@@ -340,7 +341,7 @@ Section tableSizeSection(StudyContext& c) {
      << (failures.tellp() ? " (outside: " + failures.str() + ")" : "") << ". Numbers: "
      << "`table_raymap.csv`, `table_light.csv`, `table_scenes.csv`.\n\n![error against table resolution](tables.png)\n\n"
      << "The shipped scenes at their own size, FOLAR with the rule's tables against the thesis's (" << scenesWithin
-     << " of " << shipped.size() << " within the bound; the stereo scenes are not rendered here). Build time: each table "
+     << " of the " << scenesRendered << " rendered within the bound; the stereo scenes are not rendered here). Build time: each table "
      << "built once in memory with " << o.threads << " thread(s), a scene's being its ray-mapped textures plus its "
      << "density's light models; memory: the tables as held (the light models only at the two density samples the scene "
      << "reads).\n\n" << sceneTable.str() << "\nOver these " << shipped.size() << " scenes: build "
