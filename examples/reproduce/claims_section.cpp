@@ -153,7 +153,7 @@ Section claimsSection(StudyContext& c) {
       growth = n(ratiosA.front().second, "%.0f") + "x at " + std::to_string(ratiosA.front().first) + "^2 to " +
                n(ratiosA.back().second, "%.0f") + "x at " + std::to_string(ratiosA.back().first) + "^2: " + n(g, "%.2f") +
                " times per doubling of the width (the thesis: " + n(thesisGrowth, "%.2f") + ", 500^2 to 2000^2)";
-      verdict = std::string(yesNo(g >= 1.5)) + " here (1.5 times or more per doubling)";
+      verdict = std::string(yesNo(g >= 1.5)) + " here (criterion: 1.5 times or more per doubling)";
     }
     rows.push_back({"The ray-casting / FOLAR ratio grows with the resolution",
                     "Tables 5 and 6 (means): " + n(th0, "%.1f") + "x at A 500^2, " +
@@ -196,7 +196,7 @@ Section claimsSection(StudyContext& c) {
                                    n((hi->max - hi->min) / hi->median * 100, "%.0f") + "%), " +
                                    std::to_string(hi->frames) + " frames each"
                              : "n/a",
-                    lo && hi ? std::string(yesNo(ok)) + " in ms" : "n/a",
+                    lo && hi ? std::string(yesNo(ok)) + " in ms (criterion: the largest size's max - min is the larger)" : "n/a",
                     "the spread in ms follows the time; relative to the median it is the machine's load (shared cores)"});
   }
   // 6. Stereo: two eyes cost two views.
@@ -316,7 +316,7 @@ Section claimsSection(StudyContext& c) {
                         std::to_string(total) + " scenes; area with L >= 1 (the thesis's saturated prints): " +
                         range(printed, "%.2f") + ", larger in the march in " + std::to_string(broaderPrinted) + " of " +
                         std::to_string(total),
-                    std::string(yesNo(total > 0 && broader == total)) + " (glow area)" +
+                    std::string(yesNo(total > 0 && broader == total)) + " for the glow area (criterion: larger in the march in every scene)" +
                         (broaderPrinted == total && total > 0 ? "; holds for the saturated area" : ""),
                     "share of L on pixels whose nearest point to the laser is off the chord: FOLAR " + range(offF, "%.3f") +
                         ", converged march " + range(offC, "%.3f") + " (FOLAR reads Density(N_in) at a chord end there, "
