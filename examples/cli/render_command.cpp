@@ -16,6 +16,7 @@
 #include "output_files.h"
 #include "render_metadata.h"
 #include "parallel.h"
+#include "table_sizing.h"
 #include "view.h"
 
 namespace folar::cli {
@@ -97,6 +98,7 @@ int RenderCommand::run() const {
                      " about " + std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
                      ", more than the work limit of " + std::to_string(workLimit) +
                      " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
+  common.info() << "tables: " << describeTables(s) << "\n";  // sized to the scene unless the file sets them
   const TableSet set = ensureTables(tablesDir, tableRequestFor(s, workers), common.info());
   const RaymapSampler raymap(set.raymap);
   const LsmSampler lsm(set.lsm, s.sigma);
