@@ -18,7 +18,7 @@
 // llvmpipe reads LP_NUM_THREADS when the EGL display is initialised, so each thread count gets its
 // own context (the previous one is terminated first); the benchmarks are registered grouped by
 // thread count. The tables are the thesis defaults (raymap 512^2, LSM 256^2, ILSM 256^3,
-// sigma = 1's samples), built into or reused from build/lut-cache.
+// sigma = 1's samples), built into or reused from the table cache ($FOLAR_CACHE_DIR, else ~/.cache/folar/lut-cache).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -3,7 +3,8 @@
 //   build/benchmarks/folar_raster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Stereo against two mono frames:
 //   build/benchmarks/folar_raster_bench --benchmark_filter='Stereo|TwoMono' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// The tables are the thesis defaults, built into (or reused from) build/lut-cache.
+// The tables are the thesis defaults (raymap 512, LSM and ILSM 256, whatever a scene file says),
+// built into (or reused from) $FOLAR_CACHE_DIR or the default cache (~/.cache/folar/lut-cache).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -169,7 +170,7 @@ void BM_Frame(benchmark::State& state, const char* scenePath) {
   const int threads = static_cast<int>(state.range(1));
   RenderStats stats;
   for (auto _ : state) benchmark::DoNotOptimize(renderFolar(scene, {&w.raymap, &w.lsm, &w.ilsm}, threads, &stats));
-  state.SetItemsProcessed(state.iterations() * stats.fragments);
+  setCounters(state, stats.fragments);
   state.counters["fragments"] = double(stats.fragments);
 }
 BENCHMARK_CAPTURE(BM_Frame, SceneA, "bench-a.json")
@@ -185,7 +186,7 @@ void BM_RaymarchFrame(benchmark::State& state, const char* scenePath) {
   scene.width = scene.height = static_cast<int>(state.range(0));
   RaymarchStats stats;
   for (auto _ : state) benchmark::DoNotOptimize(renderRaymarch(scene, w.lsm, {}, static_cast<int>(state.range(1)), &stats));
-  state.SetItemsProcessed(state.iterations() * stats.samples);
+  setCounters(state, stats.samples);
 }
 BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneA, "bench-a.json")
     ->Args({128, 1})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -201,7 +202,7 @@ void BM_ParticleFrame(benchmark::State& state, const char* scenePath) {
   RenderStats stats;
   for (auto _ : state)
     benchmark::DoNotOptimize(renderParticleViews(scene, {monoView(scene)}, w.lsm, static_cast<int>(state.range(1)), &stats));
-  state.SetItemsProcessed(state.iterations() * stats.fragments);
+  setCounters(state, stats.fragments);
 }
 BENCHMARK_CAPTURE(BM_ParticleFrame, SceneA, "bench-a.json")
     ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -270,13 +271,13 @@ void BM_StereoFrame(benchmark::State& state, const char* scenePath) {
   const StereoCase c = stereoCase(state, scenePath);
   int64_t work = 0;
   for (auto _ : state) work = renderStereoJob(c);
-  state.SetItemsProcessed(state.iterations() * work);
+  setCounters(state, work);
 }
 void BM_TwoMonoFrames(benchmark::State& state, const char* scenePath) {
   const StereoCase c = stereoCase(state, scenePath);
   int64_t work = 0;
   for (auto _ : state) work = renderTwoMonoFrames(c);
-  state.SetItemsProcessed(state.iterations() * work);
+  setCounters(state, work);
 }
 // Both in every iteration, alternating, so drift of this VM affects both alike.
 void BM_StereoOverTwoMono(benchmark::State& state, const char* scenePath) {
