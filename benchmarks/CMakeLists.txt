@@ -15,3 +15,7 @@ target_link_libraries(folar_isa_bench PRIVATE folar_raster folar_precompute benc
 add_executable(folar_gl_bench gl_bench.cpp)
 target_link_libraries(folar_gl_bench PRIVATE folar_gl folar_raster folar_precompute benchmark::benchmark)
 target_compile_definitions(folar_gl_bench PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")
+# The two FOLAR variants against the converged ray-march (issue 16's targets; docs/accuracy.md).
+add_executable(folar_variant_accuracy variant_accuracy.cpp)
+target_link_libraries(folar_variant_accuracy PRIVATE folar_raster folar_precompute folar_baseline)
+target_compile_definitions(folar_variant_accuracy PRIVATE FOLAR_SCENES_DIR="${CMAKE_SOURCE_DIR}/examples/scenes")

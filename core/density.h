@@ -36,4 +36,11 @@ template <class F> inline F density(const FogParams& fog, const Vec3T<F>& v) {
   return texture(fog, v) * distrib(fog, v);
 }
 
+// Density with the fBm cut to its first `octaves` terms (fbmOctaves); 5 gives density's bits.
+template <class F> inline F densityOctaves(const FogParams& fog, const Vec3T<F>& v, int octaves) {
+  if (!anyOf(dot(v, v) < F(1))) return F(0);
+  const Vec3T<F> p = v * F(fog.s0) + Vec3T<F>(fog.v0);
+  return cg::clamp(F(fog.alpha) * fbmOctaves(p, octaves) + F(1), F(0), F(2)) * distrib(fog, v);
+}
+
 }  // namespace folar

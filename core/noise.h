@@ -255,4 +255,18 @@ template <NoiseForm Form, class F> F fbmAs(const Vec3T<F>& p) {
 }
 template <class F> F fbm(const Vec3T<F>& p) { return fbmAs<kNoiseForm<F>>(p); }
 
+// The fBm's first `octaves` terms (1 to 5), summed in the same order: at 5 it is fbm's bits, and
+// each shorter sum is the longer one's partial sum (the plus variant's density samples,
+// docs/method.md section 8).
+template <class F> F fbmOctaves(const Vec3T<F>& p, int octaves) {
+  F sum(0);
+  float amplitude = 0.5f, frequency = 2.0f;
+  for (int octave = 1; octave <= octaves; ++octave) {
+    sum = sum + F(amplitude) * snoiseAs<kNoiseForm<F>>(p * F(frequency));
+    amplitude *= 0.5f;
+    frequency *= 2.0f;
+  }
+  return sum;
+}
+
 }  // namespace folar

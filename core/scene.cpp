@@ -307,7 +307,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     s.coloring = r.choice(root["coloring"], "/coloring", {"raw", "realistic"}) == "raw" ? ColoringMode::Raw
                                                                                        : ColoringMode::Realistic;
   if (root.contains("folar")) {
-    const json& f = r.object(root["folar"], "/folar", {"midpoint", "attenuation"});
+    const json& f = r.object(root["folar"], "/folar", {"variant", "midpoint", "attenuation"});
+    if (f.contains("variant"))
+      s.folar.variant = r.choice(f["variant"], "/folar/variant", {"thesis", "plus"}) == "plus" ? FolarVariant::Plus
+                                                                                              : FolarVariant::Thesis;
     if (f.contains("midpoint"))
       s.folar.midpoint = r.choice(f["midpoint"], "/folar/midpoint", {"fragment", "exact"}) == "exact"
                              ? MidpointMode::Exact

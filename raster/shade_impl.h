@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "coloring.h"
+#include "folar_plus_shader.h"
 #include "folar_shader.h"
 #include "particle_shader.h"
 #include "shade.h"
@@ -23,6 +24,15 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
                               const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
+  if (scene.settings.variant == FolarVariant::Plus) {
+    forEachBatch<F>(n, [&](int i) {
+      const RawFragment<F> raw = folarPlusFragment(scene, e, loadBatch3<F>(x, y, z, i, n), c, rad,
+                                                   loadBatch<F>(bg, i, n), Enclosing);
+      storeBatch(raw.tau, tau, i, n);
+      storeBatch(raw.L, L, i, n);
+    });
+    return;
+  }
   if constexpr (std::is_same_v<F, float>) {
     for (int i = 0; i < n; ++i) {
       const RawFragment<float> raw = folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);
