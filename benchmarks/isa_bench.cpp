@@ -7,7 +7,10 @@
 // raster_bench's stage benchmarks: random table reads, mostly cache misses), and "Tile": the
 // 64 x 64 fragments a rasterizer shades together at the centre of a 512^2 Group-1 frame
 // (coherent reads). Thesis-default tables from build/lut-cache. A table of medians with min and
-// max over the repetitions: benchmarks/isa_table.py (benchmarks/RESULTS.md).
+// max over the repetitions: benchmarks/isa_table.py (benchmarks/RESULTS.md). FOLAR's plus variant
+// against the thesis variant, alternately in one run:
+//   build/benchmarks/folar_isa_bench --benchmark_filter='PlusOverThesis|FolarPlus|FolarFragment'
+//       --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_format=json > plus.json
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -49,7 +52,7 @@ struct World {
   RaymapSampler raymap;
   LsmSampler lsm;
   IlsmSampler ilsm;
-  FolarScene scene;
+  FolarScene scene, plusScene;  // the thesis variant (default settings) and the plus variant
   ParticleScene particles;
   Vec3f eye{0.0f, 1.472f, 0.910f};
   Points fragments, tile, noise, ball, directions;
@@ -69,6 +72,8 @@ struct World {
     scene.raymap = &raymap;
     scene.lsm = &lsm;
     scene.ilsm = &ilsm;
+    plusScene = scene;
+    plusScene.settings.variant = FolarVariant::Plus;
     particles.sigma = 1.0f;
     particles.laser = scene.laser;
     particles.lsm = &lsm;
@@ -251,6 +256,48 @@ void registerIsa(Isa isa) {
       st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
       st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
       st.counters["fragment_over_density"] = frag / dens;
+    });
+  }
+  reg("FolarPlusFragment", [&sk] {
+    const World& w = world();
+    sk.folar(w.plusScene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.fragments.x.data(), w.fragments.y.data(),
+             w.fragments.z.data(), w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  reg("FolarPlusFragmentTile", [&sk] {
+    const World& w = world();
+    sk.folar(w.plusScene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
+             w.bg.data(), scratch(0).data(), scratch(1).data());
+    benchmark::ClobberMemory();
+  });
+  // The plus variant's complete fragment over the thesis variant's at the same fragments, timed
+  // alternately in every iteration (which goes first alternates too): random fragments and the tile.
+  for (bool tile : {false, true}) {
+    benchmark::RegisterBenchmark(("BM_PlusOverThesis" + std::string(tile ? "Tile" : "") + suffix).c_str(),
+                                 [&sk, tile](benchmark::State& st) {
+      const World& w = world();
+      const Points& p = tile ? w.tile : w.fragments;
+      double thesis = 0, plus = 0;
+      int64_t i = 0;
+      auto time = [&](const FolarScene& scene, int out) {
+        const auto t0 = std::chrono::steady_clock::now();
+        sk.folar(scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(), w.bg.data(),
+                 scratch(out).data(), scratch(out + 1).data());
+        benchmark::ClobberMemory();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      };
+      for (auto _ : st) {
+        if (i++ % 2) {
+          thesis += time(w.scene, 0);
+          plus += time(w.plusScene, 2);
+        } else {
+          plus += time(w.plusScene, 2);
+          thesis += time(w.scene, 0);
+        }
+      }
+      st.counters["thesis_ns"] = 1e9 * thesis / (double(st.iterations()) * kCount);
+      st.counters["plus_ns"] = 1e9 * plus / (double(st.iterations()) * kCount);
+      st.counters["plus_over_thesis"] = plus / thesis;
     });
   }
   // The complete fragment on 2 threads (each shading its half of 16 x 4096 tile fragments), wall time.

@@ -18,6 +18,8 @@ for b in runs:
         value = b["time_per_fragment"] * 1e9
     elif "fragment_over_density" in b:
         value = b["fragment_over_density"]
+    elif "plus_over_thesis" in b:
+        value = b["plus_over_thesis"]
     else:
         continue
     rows.setdefault(stage, {}).setdefault(isa, []).append(value)
@@ -29,7 +31,8 @@ print("| --- |" + " ---: |" * len(isas))
 stages = ["Noise", "Fbm", "FbmFormTable", "FbmFormArithmetic", "FbmFormGradient49", "FbmFormTableGradient49",
           "Density", "DensityTile", "FacetTracing", "RaymapSample", "FacetSample", "FacetSampleTile", "IlsmSample",
           "LaserStagesTile", "Coloring", "FolarFragment", "FolarFragmentTile", "FolarFragmentTile2Threads",
-          "ParticleFragment", "FragmentOverDensity", "FragmentOverDensityTile"]
+          "FolarPlusFragment", "FolarPlusFragmentTile", "ParticleFragment", "FragmentOverDensity",
+          "FragmentOverDensityTile", "PlusOverThesis", "PlusOverThesisTile"]
 for stage in sorted(rows, key=lambda s: stages.index(s) if s in stages else len(stages)):
     per = rows[stage]
     cells = []

@@ -42,7 +42,6 @@ namespace fs = std::filesystem;
 struct Options {
   int size = 128, mapSize = 32, directions = 200, threads = 2;
   std::string marchCache, csv;
-  PlusKnobs knobs;
   bool diagnose = false;
   double refStep = 0.001;
   std::string sigma = "1";  // the scene files' density: group{1,2,3}-sigma<sigma>.json
@@ -155,7 +154,6 @@ ImageF convergedMarch(const Scene& scene, const Tables& t, const Options& o, con
 
 ImageF folarImage(Scene scene, const Tables& t, const Options& o, FolarVariant variant) {
   scene.folar.variant = variant;
-  scene.folar.knobs = o.knobs;
   return renderFolar(scene, t.frame(), o.threads);
 }
 
@@ -261,19 +259,6 @@ int main(int argc, char** argv) {
     else if (a == "--diagnose") o.diagnose = true;
     else if (a == "--ref-step") o.refStep = std::stod(next());
     else if (a == "--sigma") o.sigma = next();
-    else if (a == "--knob") {
-      const std::string kv = next();
-      const std::string k = kv.substr(0, kv.find('='));
-      const int v = std::stoi(kv.substr(kv.find('=') + 1));
-      folar::PlusKnobs& kn = o.knobs;
-      if (k == "samples") kn.samples = v;
-      else if (k == "octaves") kn.octaves = v;
-      else if (k == "factor") kn.factor = v;
-      else if (k == "atten") kn.atten = v;
-      else if (k == "midpoint") kn.midpoint = v;
-      else if (k == "chord") kn.chord = v;
-      else return 2;
-    }
     else {
       std::fprintf(stderr, "unknown option %s\nusage: %s [--size N] [--map-size N] [--directions N] [--threads N] "
                            "[--march-cache DIR] [--csv FILE]\n", a.c_str(), argv[0]);

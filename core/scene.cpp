@@ -319,6 +319,13 @@ Scene parseScene(const std::string& text, const std::string& path) {
       s.folar.attenuation = r.choice(f["attenuation"], "/folar/attenuation", {"scaled", "thesis"}) == "thesis"
                                 ? AttenuationMode::Thesis
                                 : AttenuationMode::Scaled;
+    // The plus variant has its own midpoint and attenuation (docs/method.md section 8): a setting
+    // of the thesis variant's beside it would be silently ignored.
+    if (s.folar.variant == FolarVariant::Plus)
+      for (const char* key : {"midpoint", "attenuation"})
+        if (f.contains(key))
+          r.fail(std::string("/folar/") + key, "applies to variant \"thesis\" only; variant \"plus\" always uses the exact "
+                                               "midpoint and its own attenuation (docs/method.md section 8)");
   }
   if (root.contains("background")) {
     const json& b = r.object(root["background"], "/background", {"point", "normal", "color"});

@@ -72,23 +72,16 @@ struct StereoParams {
 enum class MidpointMode { Fragment, Exact };
 enum class AttenuationMode { Scaled, Thesis };
 
+// Which FOLAR (docs/method.md section 8): the thesis's, or the plus variant, which weights the
+// in-scattered light by the density at the quartiles of its weight along the lit range and
+// attenuates it by the optical depth in front of them (it always uses the exact midpoint; the
+// attenuation setting is the thesis variant's only).
 enum class FolarVariant { Thesis, Plus };
-
-// EXPERIMENT knobs of the plus variant (removed before merge).
-struct PlusKnobs {
-  int samples = 2;      // 0: N_in; 1: median; 2: quartiles; 3: quartiles + median
-  int octaves = 5;      // fBm octaves at the samples
-  int factor = 1;       // 0: tau (thesis); 1: sigma
-  int atten = 2;        // 0: scaled A; 1: front T; 2: front T e^{sigma |mu|}; 3: none
-  int midpoint = 0;     // 0: exact; 1: fragment
-  int chord = 0;        // 0: raymap r; 1: exact h
-};
 
 struct FolarSettings {
   MidpointMode midpoint = MidpointMode::Fragment;
   AttenuationMode attenuation = AttenuationMode::Scaled;
   FolarVariant variant = FolarVariant::Thesis;
-  PlusKnobs knobs;
 };
 
 struct TableResolutions {

@@ -14,6 +14,73 @@
 namespace folar {
 namespace {
 
+// The plus variant (raster/folar_plus_shader.h) in the same three passes: the facets, the laser
+// stages with the two sample points and their transmittances, then the two densities of every lit
+// fragment gathered into vectors of G. L = plusLight per fragment as in folarPlusFragment, so the
+// bits are the same.
+template <class F, class G, bool Enclosing>
+FOLAR_KERNEL void folarPlusKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int n,
+                                  const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
+  if constexpr (std::is_same_v<F, float>) {
+    for (int i = 0; i < n; ++i) {
+      const RawFragment<float> raw =
+          folarPlusFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);
+      tau[i] = raw.tau, L[i] = raw.L;
+    }
+  } else {
+    const Vec3T<F> e(eye), c(centre);
+    const F rad(radius);
+    constexpr int W = kBatchWidth<F>, kChunk = 256, S = kPlusSamples;
+    // Per lit fragment j: sample k's density argument at [k * kChunk + j], its transmittance beside.
+    alignas(64) float r[kChunk], sigmaQ[kChunk], dx[S * kChunk], dy[S * kChunk], dz[S * kChunk], trans[S * kChunk],
+        dens[S * kChunk];
+    int litIndex[kChunk];
+    for (int c0 = 0; c0 < n; c0 += kChunk) {
+      const int m = n - c0 < kChunk ? n - c0 : kChunk;
+      const float *xc = x + c0, *yc = y + c0, *zc = z + c0;
+      forEachBatch<F>(m, [&](int i) {
+        const FolarFacets<F> f = folarFacets(scene, e, loadBatch3<F>(xc, yc, zc, i, m), c, rad);
+        storeBatch(f.tau, tau + c0, i, m);  // the whole chord's; the laser pass writes the final tau
+        storeBatch(f.r, r, i, m);
+      });
+      int lit = 0;
+      forEachBatch<F>(m, [&](int i) {
+        const Vec3T<F> fragment = loadBatch3<F>(xc, yc, zc, i, m);
+        const PlusBeforeDensity<F> b =
+            folarPlusLaser(scene, e, c, rad, loadBatch<F>(bg + c0, i, m), rayOffset(e, fragment, c),
+                           loadBatch<F>(tau + c0, i, m), loadBatch<F>(r, i, m), Enclosing);
+        storeBatch(b.tau, tau + c0, i, m);
+        alignas(64) float tq[W], tl[W], tx[S][W], ty[S][W], tz[S][W], tt[S][W];
+        b.sigmaQ.store(tq);
+        for (int k = 0; k < S; ++k)
+          b.densityAt[k].x.store(tx[k]), b.densityAt[k].y.store(ty[k]), b.densityAt[k].z.store(tz[k]),
+              b.transmittance[k].store(tt[k]);
+        select(b.lit, F(1.0f), F(0.0f)).store(tl);
+        for (int l = 0; l < W && i + l < m; ++l) {
+          if (tl[l] != 0.0f) {
+            litIndex[lit] = c0 + i + l, sigmaQ[lit] = tq[l];
+            for (int k = 0; k < S; ++k) {
+              const int at = k * kChunk + lit;
+              dx[at] = tx[k][l], dy[at] = ty[k][l], dz[at] = tz[k][l], trans[at] = tt[k][l];
+            }
+            ++lit;
+          } else {
+            L[c0 + i + l] = 0.0f;
+          }
+        }
+      });
+      for (int k = 0; k < S; ++k) {
+        const int o = k * kChunk;
+        forEachBatch<G>(lit, [&](int i) {
+          storeBatch(plusDensity(scene.fog, loadBatch3<G>(dx + o, dy + o, dz + o, i, lit)), dens + o, i, lit);
+        });
+      }
+      for (int j = 0; j < lit; ++j)
+        L[litIndex[j]] = plusLight(sigmaQ[j], dens[j], trans[j], dens[kChunk + j], trans[kChunk + j]);
+    }
+  }
+}
+
 // FOLAR in three passes over chunks of the batch, each a small loop the compiler keeps in
 // registers: the facet stage (steps 1-4) in vectors of F, the laser stages (steps 5-10, the ray
 // recomputed) in vectors of F, then the density at the lit fragments only, gathered into vectors
@@ -24,15 +91,8 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
                               const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
-  if (scene.settings.variant == FolarVariant::Plus) {
-    forEachBatch<F>(n, [&](int i) {
-      const RawFragment<F> raw = folarPlusFragment(scene, e, loadBatch3<F>(x, y, z, i, n), c, rad,
-                                                   loadBatch<F>(bg, i, n), Enclosing);
-      storeBatch(raw.tau, tau, i, n);
-      storeBatch(raw.L, L, i, n);
-    });
-    return;
-  }
+  if (scene.settings.variant == FolarVariant::Plus)
+    return folarPlusKernel<F, G, Enclosing>(scene, eye, centre, radius, n, x, y, z, bg, tau, L);
   if constexpr (std::is_same_v<F, float>) {
     for (int i = 0; i < n; ++i) {
       const RawFragment<float> raw = folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);

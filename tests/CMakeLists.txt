@@ -37,6 +37,7 @@ folar_test(lut folar_precompute)
 folar_test(lut_sampling folar_precompute)
 # raster
 folar_test(folar_shader folar_precompute folar_raster)
+folar_test(folar_plus folar_precompute folar_raster folar_baseline)
 folar_test(particle_shader folar_precompute folar_raster)
 folar_test(pipeline folar_precompute folar_raster)
 folar_test(folar_sweep folar_precompute folar_raster)

@@ -2,9 +2,11 @@
 // its centre, FOLAR and the classic fog render a non-empty frame at every step, FOLAR's optical
 // depth follows the ray-march's (the reference, which marches from the eye whatever its place)
 // and is continuous where the eye crosses the particle's surface, where the quad changes from the
-// billboard to the enclosing quad at the near plane.
+// billboard to the enclosing quad at the near plane; the plus variant's light follows the
+// ray-march's closer than the thesis variant's along the same walk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -79,6 +81,44 @@ TEST(EyeInsideTheFog, EveryFrameOfAWalkToTheCentreShowsFogThatFollowsTheRayMarch
   EXPECT_LE(std::fabs(in.folarTau - out.folarTau), std::fabs(in.marchTau - out.marchTau) + 0.05 * out.marchTau);
   // The classic fog's frames are continuous too: its change across the surface is below half its mean.
   EXPECT_LT(std::fabs(in.classicTau - out.classicTau), 0.5 * out.classicTau);
+}
+
+// The plus variant (docs/method.md section 8) on the same walk: every frame finite and lit, its
+// tau the thesis variant's, and its L closer to the ray-march's (step 0.0002: coarser steps miss
+// the beam core at some pixel) than the thesis variant's, outside the particle and inside it.
+TEST(EyeInsideTheFog, ThePlusVariantLightsEveryFrameOfTheWalkAndFollowsTheRayMarchsLight) {
+  const RaymapSampler raymap(tables().raymap);
+  const LsmSampler lsm(tables().lsm, 1.0);
+  const IlsmSampler ilsm(tables().ilsm, 1.0);
+  // The eye exactly at the centre is left out: it lies on the laser's z = 0 plane looking to z < 0,
+  // so both variants' lit ranges are empty and the march's L is one sample at its eye.
+  for (const double distance : {1.73, 1.15, 1.02, 0.98, 0.6, 0.1, 0.01}) {
+    Scene s = test::group1Scene(32);
+    const Vec3d view = normalize(Vec3d{0, -0.851, -0.526});
+    s.camera = makeCameraBasis(view * -distance, view, {0, -0.526, -0.851});
+    const ImageF thesis = renderFolar(s, {&raymap, &lsm, &ilsm}, 2);
+    s.folar.variant = FolarVariant::Plus;
+    const ImageF plus = renderFolar(s, {&raymap, &lsm, &ilsm}, 2);
+    RaymarchSettings rs;
+    rs.step = 0.0002;
+    const ImageF march = renderRaymarch(s, lsm, rs, 2);
+    double lit = 0, worstTau = 0;
+    for (size_t i = 0; i < plus.channels[0].size(); ++i) {
+      ASSERT_TRUE(std::isfinite(plus.channels[0][i]) && std::isfinite(plus.channels[1][i]) && plus.channels[1][i] >= 0)
+          << distance;
+      lit += plus.channels[1][i] > 0;
+      worstTau = std::max(worstTau, double(std::fabs(plus.channels[0][i] - thesis.channels[0][i])) /
+                                        std::max(1e-30, double(thesis.channels[0][i])));
+    }
+    const double ssePlus = compareImages(march, plus, {"G"}, 1e30).channels[0].sse.value;
+    const double sseThesis = compareImages(march, thesis, {"G"}, 1e30).channels[0].sse.value;
+    std::printf("[ walk ] eye at %.2f: SSE(L) against the ray-march: plus %.4f, thesis %.4f; mean L plus / march %.3f\n",
+                distance, ssePlus, sseThesis, meanOf(plus.channels[1]) / meanOf(march.channels[1]));
+    EXPECT_GT(lit, 0.25 * plus.channels[0].size()) << distance;
+    EXPECT_LT(worstTau, 1e-6) << distance;
+    EXPECT_LT(ssePlus, sseThesis) << distance;
+    EXPECT_LT(ssePlus, 0.03) << distance;
+  }
 }
 
 }  // namespace

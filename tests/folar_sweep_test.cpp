@@ -1,5 +1,6 @@
 // Whole FOLAR frames over the settings space (issue 14): every fog density from 0.01 to 100, both
-// midpoints, both attenuations, the thesis's 19 scene views and 200 views around the particle.
+// midpoints, both attenuations and the plus variant, the thesis's 19 scene views and 200 views
+// around the particle.
 // Raw images may hold no NaN, L (G) is never negative, and ln L (B) is -inf exactly where L = 0.
 #include <gtest/gtest.h>
 
@@ -163,6 +164,33 @@ TEST(FolarSweep, FailureMapViewsHaveNoNaNAndNoNegativeLAtAnyDensityMidpointOrAtt
   // sigma (|q| + R), exceeds 88.7 only at sigma near 100, where Q has then fallen to 0 (below the
   // table's FLT_MIN floor): L is 0 there, never +inf.
   EXPECT_EQ(c.infiniteScaled, 0);
+}
+
+// The plus variant (docs/method.md section 8) over the same scenes, views and densities (it has
+// one midpoint and one attenuation): finite everywhere, as the thesis variant's scaled form is.
+Counts sweepPlus(const std::vector<Scene>& views, int size) {
+  Counts counts;
+  for (const Scene& view : views)
+    for (const double sigma : sweepSigmas()) {
+      Scene s = view;
+      s.width = s.height = size;
+      s.sigma = sigma;
+      s.folar.variant = FolarVariant::Plus;
+      if (!checkFrame(s, counts, "plus variant, " + describe(s))) return counts;
+    }
+  return counts;
+}
+
+TEST(FolarSweep, PlusVariantIsFiniteWithNoNegativeLOnTheThesisScenesAndTheFailureMapViewsAtAnyDensity) {
+  const Counts scenes = sweepPlus(thesisScenes(), 32);
+  report("plus variant, 19 thesis scenes, 32^2", scenes);
+  EXPECT_EQ(scenes.pixels, 19 * 9 * 32 * 32);
+  EXPECT_EQ(scenes.infinite, 0);
+  EXPECT_GT(scenes.lit, scenes.pixels / 4);
+  const Counts map = sweepPlus(fibonacciViews(loadScene(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json"), 200), 16);
+  report("plus variant, 200 views on a Fibonacci sphere, 16^2", map);
+  EXPECT_EQ(map.pixels, 200 * 9 * 16 * 16);
+  EXPECT_EQ(map.infinite, 0);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kernels.h"
+#include "folar_plus_shader.h"
 #include "shade.h"
 #include "test_tables.h"
 #include "test_util.h"
@@ -442,6 +443,47 @@ TEST_P(IsaBits, FolarFragmentEveryStageAndSettings) {
       ss().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(), LS.data());
       expectSameBits("facet sample tau", tau, tauS, where);
       expectSameBits("facet sample r", L, LS, where);
+      if (HasFailure()) return;
+    }
+  }
+  EXPECT_GT(lit, total / 10);
+}
+
+// The plus variant (raster/folar_plus_shader.h) through the same kernels: its facet, laser and
+// two-sample density passes give the scalar bits, and the scalar kernel gives folarPlusFragment's.
+TEST_P(IsaBits, FolarPlusFragmentAndItsEnclosingForm) {
+  const RaymapSampler raymap(tables().raymap);
+  const LsmSampler lsm(tables().lsm, 1.0);
+  const IlsmSampler ilsm(tables().ilsm, 1.0);
+  int lit = 0, total = 0;
+  for (int variant = 0; variant < 4; ++variant) {
+    FolarScene scene = folarScene(raymap, lsm, ilsm, variant);
+    scene.settings.variant = FolarVariant::Plus;
+    for (const FragmentCase& f : fragmentCases()) {
+      const int n = static_cast<int>(f.x.size());
+      auto where = [&](size_t i) {
+        return "variant " + std::to_string(variant) + " fragment " + std::to_string(f.x[i]) + "," +
+               std::to_string(f.y[i]) + "," + std::to_string(f.z[i]);
+      };
+      const Vec3f inside = f.centre + (f.eye - f.centre) * (0.5f * f.radius / length(f.eye - f.centre));
+      for (const bool enclosing : {false, true}) {
+        const Vec3f eye = enclosing ? inside : f.eye;
+        const auto kernel = enclosing ? sk().folarEnclosing : sk().folar;
+        const auto scalar = enclosing ? ss().folarEnclosing : ss().folar;
+        Floats tau(n), L(n), tauS(n), LS(n);
+        kernel(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(), L.data());
+        scalar(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tauS.data(), LS.data());
+        expectSameBits(enclosing ? "plus enclosing tau" : "plus tau", tau, tauS, where);
+        expectSameBits(enclosing ? "plus enclosing L" : "plus L", L, LS, where);
+        for (int i = 0; i < n; ++i) {
+          const RawFragment<float> one =
+              folarPlusFragment(scene, eye, Vec3f{f.x[i], f.y[i], f.z[i]}, f.centre, f.radius, f.bg[i], enclosing);
+          ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i])) << where(i);
+          ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i])) << where(i);
+          lit += one.L > 0;
+        }
+        total += n;
+      }
       if (HasFailure()) return;
     }
   }

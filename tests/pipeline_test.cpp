@@ -323,16 +323,18 @@ TEST(Render, RawResolveWritesTheLogOfTheSummedRadiance) {
 TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
   Scene s = baseScene(150);  // not a multiple of the tile size
   s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
-  for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
-    s.coloring = mode;
-    const ImageF one = render(s, 1);
-    for (int threads : {2, 3, 8}) {
-      const ImageF many = render(s, threads);
-      for (size_t c = 0; c < 4; ++c)
-        ASSERT_EQ(0, std::memcmp(one.channels[c].data(), many.channels[c].data(), one.channels[c].size() * 4))
-            << "channel " << c << " with " << threads << " threads";
+  for (FolarVariant variant : {FolarVariant::Thesis, FolarVariant::Plus})
+    for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
+      s.folar.variant = variant;
+      s.coloring = mode;
+      const ImageF one = render(s, 1);
+      for (int threads : {2, 3, 8}) {
+        const ImageF many = render(s, threads);
+        for (size_t c = 0; c < 4; ++c)
+          ASSERT_EQ(0, std::memcmp(one.channels[c].data(), many.channels[c].data(), one.channels[c].size() * 4))
+              << "channel " << c << " with " << threads << " threads" << (variant == FolarVariant::Plus ? ", plus" : "");
+      }
     }
-  }
 }
 
 TEST(Render, EveryPixelIsAFragmentInTheThesisViewAndOnlyLnLMayBeInfinite) {
@@ -418,7 +420,7 @@ TEST(Golden, Group1StereoHeadsetEyeFacing) {
 }
 // The fast path off (llvmpipe's check): every fragment through the scalar float shader, one at a
 // time, gives every vector instruction set's bits for the golden scenes, both colorings and both
-// shaders, with particles overlapping.
+// shaders (FOLAR in both variants), with particles overlapping.
 TEST(Render, TheScalarPathGivesEveryInstructionSetsBitsOnTheGoldenScenes) {
   const RaymapSampler raymap(frame().raymap);
   const LsmSampler lsm(frame().lsm, 1.0);
@@ -433,7 +435,9 @@ TEST(Render, TheScalarPathGivesEveryInstructionSetsBitsOnTheGoldenScenes) {
       Scene s = thesisScene(view, up);
       s.coloring = mode;
       s.particles.push_back(Particle{{0.3f, 0.1f, -0.2f}, 1.2f});  // overlapping fragments blend in order
-      for (bool classic : {false, true}) {
+      for (int shader = 0; shader < 3; ++shader) {  // FOLAR's thesis and plus variants, the classic fog
+        const bool classic = shader == 2;
+        s.folar.variant = shader == 1 ? FolarVariant::Plus : FolarVariant::Thesis;
         auto renderWith = [&](Isa isa) {
           RasterSettings settings;
           settings.isa = isa;
@@ -446,17 +450,27 @@ TEST(Render, TheScalarPathGivesEveryInstructionSetsBitsOnTheGoldenScenes) {
           const ImageF lanes = renderWith(isa);
           for (size_t c = 0; c < 4; ++c)
             ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(), scalar.channels[c].size() * 4))
-                << "channel " << c << (classic ? " classic " : " FOLAR ") << isaName(isa);
+                << "channel " << c << (classic ? " classic " : shader == 1 ? " FOLAR plus " : " FOLAR ") << isaName(isa);
           ++compared;
         }
       }
     }
-  EXPECT_EQ(compared, 12 * int(supportedIsas().size() - 1));
+  EXPECT_EQ(compared, 18 * int(supportedIsas().size() - 1));
   if (supportedIsas().size() < 4) std::printf("[ isa ] this CPU lacks some vector sets; compared %d frames\n", compared);
 }
 
 TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
 TEST(Golden, Group3) { checkGolden("group3-sigma1-64", thesisScene({0, 0, -1}, {0, 1, 0})); }
+
+// The plus variant's golden images (docs/method.md section 8): the same three views.
+Scene plusScene(const Vec3d& view, const Vec3d& up) {
+  Scene s = thesisScene(view, up);
+  s.folar.variant = FolarVariant::Plus;
+  return s;
+}
+TEST(Golden, Group1Plus) { checkGolden("group1-sigma1-plus-64", plusScene({0, -0.851, -0.526}, {0, -0.526, -0.851})); }
+TEST(Golden, Group2Plus) { checkGolden("group2-sigma1-plus-64", plusScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
+TEST(Golden, Group3Plus) { checkGolden("group3-sigma1-plus-64", plusScene({0, 0, -1}, {0, 1, 0})); }
 
 }  // namespace
 }  // namespace folar

@@ -77,6 +77,21 @@ TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
   EXPECT_NEAR(t.camera.forward.y, -1.472 / std::sqrt(1.472 * 1.472 + 0.910 * 0.910), 1e-6);
 }
 
+// folar.variant: "thesis" unless a file says "plus"; the thesis variant's settings stay readable
+// beside "thesis".
+TEST(Scene, FolarVariantIsThesisByDefaultAndPlusOnRequest) {
+  EXPECT_EQ(parseScene(kGood, "good.json").folar.variant, FolarVariant::Thesis);
+  auto withFolar = [](const std::string& folar) {
+    std::string text = kGood;
+    text.replace(text.find("\"coloring\": \"raw\""), 17, "\"coloring\": \"raw\", \"folar\": " + folar);
+    return parseScene(text, "folar.json").folar;
+  };
+  EXPECT_EQ(withFolar("{\"variant\": \"plus\"}").variant, FolarVariant::Plus);
+  const FolarSettings t = withFolar("{\"variant\": \"thesis\", \"midpoint\": \"exact\"}");
+  EXPECT_EQ(t.variant, FolarVariant::Thesis);
+  EXPECT_EQ(t.midpoint, MidpointMode::Exact);
+}
+
 // kGood with a stereo section.
 Scene withStereo(const std::string& stereo) {
   std::string text = kGood;
@@ -167,6 +182,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"BadColoring", "\"coloring\": \"raw\"", "\"coloring\": \"fancy\"", "/coloring", "\"realistic\""},
         BadScene{"BadFolarSetting", "\"coloring\": \"raw\"", "\"folar\": {\"midpoint\": \"centre\"}", "/folar/midpoint",
                  "\"exact\""},
+        BadScene{"BadFolarVariant", "\"coloring\": \"raw\"", "\"folar\": {\"variant\": \"best\"}", "/folar/variant",
+                 "\"thesis\", \"plus\""},
+        BadScene{"PlusVariantWithAThesisSetting", "\"coloring\": \"raw\"",
+                 "\"folar\": {\"variant\": \"plus\", \"attenuation\": \"thesis\"}", "/folar/attenuation",
+                 "variant \"thesis\" only"},
         BadScene{"MissingRequiredKey", "\"sigma\": 1.0, ", "", "/fog/sigma", "required"},
         BadScene{"NotJson", "\"coloring\": \"raw\"", "\"coloring\": raw", "bad.json", "not valid JSON"},
         BadScene{"StereoNegativeIpd", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd\": -0.064}",

@@ -39,16 +39,20 @@ std::string num(double v) {
 std::string vec(const Vec3d& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
 
 // A built-in golden scene: the thesis's Group 1-3 view (docs/method.md section 6) at sigma 1, in
-// mono or through the headset preset's eyes.
+// mono or through the headset preset's eyes, with FOLAR's thesis variant or (the "-plus" scenes)
+// its plus variant (docs/method.md section 8).
 struct GoldenSpec {
   std::string group;
   Vec3d view, up;
-  bool stereo;
+  bool stereo, plus = false;
 };
 const GoldenSpec kGoldenScenes[] = {{"group1-sigma1", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false},
                                     {"group1-sigma1-stereo-headset", {0, -0.851, -0.526}, {0, -0.526, -0.851}, true},
                                     {"group2-sigma1", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false},
-                                    {"group3-sigma1", {0, 0, -1}, {0, 1, 0}, false}};
+                                    {"group3-sigma1", {0, 0, -1}, {0, 1, 0}, false},
+                                    {"group1-sigma1-plus", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false, true},
+                                    {"group2-sigma1-plus", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false, true},
+                                    {"group3-sigma1-plus", {0, 0, -1}, {0, 1, 0}, false, true}};
 
 // The scene file of a spec: every number written so that it reads back to the same double (the
 // camera 1.73 from the particle along -normalize(view), as the thesis places it).
@@ -64,7 +68,8 @@ std::string sceneText(const GoldenSpec& g, int size, int tables) {
   s += "  \"laser\": {\"origin\": [-0.31, -0.252, 0], \"direction\": [0, 0, 1], \"color\": [1, 0.100000001, 0.100000001]},\n";
   s += "  \"particles\": [{\"center\": [0, 0, 0], \"size\": 2}],\n";
   s += "  \"coloring\": \"raw\",\n";
-  s += "  \"folar\": {\"midpoint\": \"fragment\", \"attenuation\": \"scaled\"},\n";
+  s += g.plus ? "  \"folar\": {\"variant\": \"plus\"},\n"
+              : "  \"folar\": {\"midpoint\": \"fragment\", \"attenuation\": \"scaled\"},\n";
   if (g.stereo)
     s += "  \"stereo\": {\"ipd\": 0.064, \"fov_deg\": \"headset\", \"width\": " + n + ", \"height\": " + n +
          ", \"billboard_facing\": \"eye\"},\n";
@@ -232,6 +237,8 @@ int GoldenCommand::run() const {
          << "- `NAME.exr`: FOLAR, raw coloring (R = tau, G = L, B = ln L, -inf where L = 0, A = 1);\n"
          << "- `NAME-realistic.exr`: FOLAR, realistic coloring (premultiplied RGBA);\n"
          << "- `NAME-raymarch.exr`: the ray-march reference (step 0.01), raw coloring.\n\n"
+         << "Scenes named `*-plus` render FOLAR's plus variant (`\"folar\": {\"variant\": \"plus\"}`, docs/method.md "
+            "section 8 of the source); the others its thesis variant. The GLSL port renders the thesis variant only.\n\n"
          << "Stereo scenes hold both eyes side by side (left | right). Every image carries its scene, camera "
             "matrices and table files in its header. `manifest.json` lists each file with its SHA-256 and the "
             "tolerance tiers a port should meet: `exact` (the same bits, for a port that interpolates in the "

@@ -458,6 +458,9 @@ std::vector<ImageF> Renderer::renderViews(const Scene& scene, const std::vector<
   if (scene.sigma != impl_->sigma)
     throw InputError(scene.path + ": the scene's fog density " + std::to_string(scene.sigma) +
                                 " is not the one the renderer's tables were set up for");
+  if (scene.folar.variant != FolarVariant::Thesis)
+    throw InputError(scene.path + ": folar.variant \"plus\" has no GLSL port (docs/porting.md); the port renders the "
+                                  "thesis variant only");
   impl_->bindTables();
   std::vector<ImageF> images;
   for (const View& v : views) {
