@@ -307,7 +307,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     s.coloring = r.choice(root["coloring"], "/coloring", {"raw", "realistic"}) == "raw" ? ColoringMode::Raw
                                                                                        : ColoringMode::Realistic;
   if (root.contains("folar")) {
-    const json& f = r.object(root["folar"], "/folar", {"midpoint", "attenuation"});
+    const json& f = r.object(root["folar"], "/folar", {"variant", "midpoint", "attenuation"});
+    if (f.contains("variant"))
+      s.folar.variant = r.choice(f["variant"], "/folar/variant", {"thesis", "plus"}) == "plus" ? FolarVariant::Plus
+                                                                                              : FolarVariant::Thesis;
     if (f.contains("midpoint"))
       s.folar.midpoint = r.choice(f["midpoint"], "/folar/midpoint", {"fragment", "exact"}) == "exact"
                              ? MidpointMode::Exact
@@ -316,6 +319,13 @@ Scene parseScene(const std::string& text, const std::string& path) {
       s.folar.attenuation = r.choice(f["attenuation"], "/folar/attenuation", {"scaled", "thesis"}) == "thesis"
                                 ? AttenuationMode::Thesis
                                 : AttenuationMode::Scaled;
+    // The plus variant has its own midpoint and attenuation (docs/method.md section 8): a setting
+    // of the thesis variant's beside it would be silently ignored.
+    if (s.folar.variant == FolarVariant::Plus)
+      for (const char* key : {"midpoint", "attenuation"})
+        if (f.contains(key))
+          r.fail(std::string("/folar/") + key, "applies to variant \"thesis\" only; variant \"plus\" always uses the exact "
+                                               "midpoint and its own attenuation (docs/method.md section 8)");
   }
   if (root.contains("background")) {
     const json& b = r.object(root["background"], "/background", {"point", "normal", "color"});

@@ -72,9 +72,16 @@ struct StereoParams {
 enum class MidpointMode { Fragment, Exact };
 enum class AttenuationMode { Scaled, Thesis };
 
+// Which FOLAR (docs/method.md section 8): the thesis's, or the plus variant, which weights the
+// in-scattered light by the density at the quartiles of its weight along the lit range and
+// attenuates it by the optical depth in front of them (it always uses the exact midpoint; the
+// attenuation setting is the thesis variant's only).
+enum class FolarVariant { Thesis, Plus };
+
 struct FolarSettings {
   MidpointMode midpoint = MidpointMode::Fragment;
   AttenuationMode attenuation = AttenuationMode::Scaled;
+  FolarVariant variant = FolarVariant::Thesis;
 };
 
 // Lookup-table resolutions: the thesis's 512 / 256 / 256, or sized to the scene (automatic: the

@@ -40,6 +40,7 @@ target_compile_definitions(python_reader_test PRIVATE FOLAR_PYTHON_READER="${CMA
 folar_test(table_sizing folar_precompute)
 # raster
 folar_test(folar_shader folar_precompute folar_raster)
+folar_test(folar_plus folar_precompute folar_raster folar_baseline)
 folar_test(particle_shader folar_precompute folar_raster)
 folar_test(pipeline folar_precompute folar_raster)
 folar_test(folar_sweep folar_precompute folar_raster)
