@@ -26,7 +26,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "gl_context.h"
@@ -35,6 +34,7 @@
 #include "parallel.h"
 #include "pipeline.h"
 #include "scene.h"
+#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -43,14 +43,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const TableSet& tables() {
-  static const TableSet t = [] {
-    TableRequest r;
-    r.sigmas = {1.0};
-    r.threads = defaultThreadCount();
-    r.quiet = true;
-    std::ostringstream log;
-    return ensureTables(defaultCacheDir(), r, log);
-  }();
+  static const TableSet t = bench::thesisTables();
   return t;
 }
 

@@ -16,7 +16,6 @@
 #include <chrono>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -25,6 +24,7 @@
 #include "parallel.h"
 #include "pipeline.h"
 #include "shade.h"
+#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -58,15 +58,7 @@ struct World {
   Points fragments, tile, noise, ball, directions;
   std::vector<float> bg, ax, mu, tau, L;
   std::vector<int32_t> group;
-  static TableSet load() {
-    TableRequest r;
-    r.sigmas = {1.0};
-    r.threads = defaultThreadCount();
-    r.quiet = true;
-    std::ostringstream log;
-    return ensureTables(defaultCacheDir(), r, log);
-  }
-  World() : tables(load()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
+  World() : tables(bench::thesisTables()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
     scene.sigma = 1.0f;
     scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
     scene.raymap = &raymap;

@@ -12,7 +12,6 @@
 #include <numbers>
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include "coloring.h"
 #include "folar_shader.h"
@@ -21,6 +20,7 @@
 #include "pipeline.h"
 #include "raymarch.h"
 #include "scene.h"
+#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -37,15 +37,7 @@ struct World {
   IlsmSampler ilsm;
   FolarScene scene;
   std::vector<Vec3f> eyes, fragments;
-  static TableSet load() {
-    TableRequest r;
-    r.sigmas = {1.0};
-    r.threads = defaultThreadCount();
-    r.quiet = true;
-    std::ostringstream log;
-    return ensureTables(defaultCacheDir(), r, log);
-  }
-  World() : tables(load()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
+  World() : tables(bench::thesisTables()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
     scene.sigma = 1.0f;
     scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
     scene.raymap = &raymap;

@@ -19,7 +19,6 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +30,7 @@
 #include "pipeline.h"
 #include "raymarch.h"
 #include "scene.h"
+#include "bench_tables.h"
 #include "tables.h"
 #include "view.h"
 
@@ -125,10 +125,7 @@ struct Tables {
   explicit Tables(const Scene& scene, int threads)
       : set(load(scene, threads)), raymap(set.raymap), lsm(set.lsm, scene.sigma), ilsm(set.ilsm, scene.sigma) {}
   static TableSet load(const Scene& scene, int threads) {
-    TableRequest r = tableRequestFor(scene, threads);
-    r.quiet = true;
-    std::ostringstream log;
-    return ensureTables(defaultCacheDir(), r, log);
+    return bench::cachedTables(tableRequestFor(scene, threads));
   }
   FrameTables frame() const { return {&raymap, &lsm, &ilsm}; }
 };
