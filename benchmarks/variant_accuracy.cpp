@@ -1,15 +1,17 @@
 // The accuracy of FOLAR's two variants (docs/method.md section 8) against the converged ray-march
-// (step 0.001), for issue 16's targets: the thesis's Groups 1-3 at 128^2 and the failure map's
-// view directions (a Fibonacci sphere around Group 1's particle, camera 1.73 from the centre,
-// 32^2, as `folar reproduce` places them). Prints SSE(tau), SSE(L) and SSE(ln L) per group and
-// variant, the map's median and 90th percentile, and whether every image is finite.
+// (step 0.001 unless --ref-step says otherwise; docs/accuracy.md "The plus variant"): the
+// thesis's Groups 1-3 at 128^2 and the failure map's view directions (a Fibonacci sphere around
+// Group 1's particle, camera 1.73 from the centre, 32^2, as `folar reproduce` places them).
+// Prints SSE(tau), SSE(L) and SSE(ln L) per group and variant, the map's median and 90th
+// percentile, and whether every image is finite.
 //
 //   build/benchmarks/folar_variant_accuracy [--size 128] [--map-size 32] [--directions 200]
-//       [--threads 2] [--march-cache DIR] [--csv FILE]
+//       [--threads 2] [--march-cache DIR] [--csv FILE] [--ref-step 0.001] [--sigma 1] [--diagnose]
 //
 // The converged marches take most of the time (about a minute on 2 threads); --march-cache keeps
-// them as EXR files between runs. The tables are the thesis defaults, from the table cache
-// (precompute/tables.h's defaultCacheDir, or $FOLAR_CACHE_DIR).
+// them as EXR files between runs. The tables are sized to each scene as `folar render` sizes them
+// (the shipped scenes say "auto"; precompute/table_sizing.h), from the table cache
+// ($FOLAR_CACHE_DIR, else ~/.cache/folar/lut-cache).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -258,7 +260,7 @@ int main(int argc, char** argv) {
     else if (a == "--sigma") o.sigma = next();
     else {
       std::fprintf(stderr, "unknown option %s\nusage: %s [--size N] [--map-size N] [--directions N] [--threads N] "
-                           "[--march-cache DIR] [--csv FILE]\n", a.c_str(), argv[0]);
+                           "[--march-cache DIR] [--csv FILE] [--ref-step STEP] [--sigma S] [--diagnose]\n", a.c_str(), argv[0]);
       return 2;
     }
   }
