@@ -88,17 +88,22 @@ Scene benchScene(const char* file, int size) {
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-void BM_CpuOverGl(benchmark::State& state, const char* file) {
-  const int size = int(state.range(0)), threads = int(state.range(1));
-  const Scene scene = benchScene(file, size);
-  GlSetup* setup = nullptr;
+// The GL context for a thread count, or nullptr with the benchmark marked skipped (no EGL device).
+GlSetup* glSetupOrSkip(benchmark::State& state, int threads) {
   try {
-    setup = &glSetup(threads);
+    return &glSetup(threads);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     for (auto _ : state) {}
-    return;
+    return nullptr;
   }
+}
+
+void BM_CpuOverGl(benchmark::State& state, const char* file) {
+  const int size = int(state.range(0)), threads = int(state.range(1));
+  const Scene scene = benchScene(file, size);
+  GlSetup* setup = glSetupOrSkip(state, threads);
+  if (!setup) return;
   const RaymapSampler raymap(tables().raymap);
   const LsmSampler lsm(tables().lsm, 1.0);
   const IlsmSampler ilsm(tables().ilsm, 1.0);
@@ -135,14 +140,8 @@ void BM_CpuOverGl(benchmark::State& state, const char* file) {
 
 void BM_GlFirstFrame(benchmark::State& state) {
   const int threads = int(state.range(0));
-  GlSetup* setup = nullptr;
-  try {
-    setup = &glSetup(threads);
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    for (auto _ : state) {}
-    return;
-  }
+  GlSetup* setup = glSetupOrSkip(state, threads);
+  if (!setup) return;
   const Scene scene = benchScene("bench-a.json", 256);
   double compile = 0, first = 0, second = 0;
   for (auto _ : state) {

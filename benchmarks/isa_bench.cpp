@@ -47,23 +47,14 @@ Points makePoints(float lo, float hi, bool unit, float yScale = 1.0f) {
   return p;
 }
 
-struct World {
-  TableSet tables;
-  RaymapSampler raymap;
-  LsmSampler lsm;
-  IlsmSampler ilsm;
-  FolarScene scene, plusScene;  // the thesis variant (default settings) and the plus variant
+struct World : bench::ThesisFolar {
+  FolarScene plusScene;  // scene (the thesis variant) with the plus variant's setting
   ParticleScene particles;
   Vec3f eye{0.0f, 1.472f, 0.910f};
   Points fragments, tile, noise, ball, directions;
   std::vector<float> bg, ax, mu, tau, L;
   std::vector<int32_t> group;
-  World() : tables(bench::thesisTables()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
-    scene.sigma = 1.0f;
-    scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-    scene.raymap = &raymap;
-    scene.lsm = &lsm;
-    scene.ilsm = &ilsm;
+  World() {
     plusScene = scene;
     plusScene.settings.variant = FolarVariant::Plus;
     particles.sigma = 1.0f;

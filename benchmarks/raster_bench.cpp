@@ -30,19 +30,9 @@ constexpr int kW = 8;
 using FL = FloatLanes<kW>;
 constexpr int kCount = 4096;
 
-struct World {
-  TableSet tables;
-  RaymapSampler raymap;
-  LsmSampler lsm;
-  IlsmSampler ilsm;
-  FolarScene scene;
+struct World : bench::ThesisFolar {
   std::vector<Vec3f> eyes, fragments;
-  World() : tables(bench::thesisTables()), raymap(tables.raymap), lsm(tables.lsm, 1.0), ilsm(tables.ilsm, 1.0) {
-    scene.sigma = 1.0f;
-    scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-    scene.raymap = &raymap;
-    scene.lsm = &lsm;
-    scene.ilsm = &ilsm;
+  World() {
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> u(-0.9f, 0.9f);
     const Vec3f eye{0.0f, 1.472f, 0.910f};
@@ -161,7 +151,7 @@ void BM_Frame(benchmark::State& state, const char* scenePath) {
   scene.width = scene.height = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   RenderStats stats;
-  for (auto _ : state) benchmark::DoNotOptimize(renderFolar(scene, {&w.raymap, &w.lsm, &w.ilsm}, threads, &stats));
+  for (auto _ : state) benchmark::DoNotOptimize(renderFolar(scene, w.frame(), threads, &stats));
   setCounters(state, stats.fragments);
   state.counters["fragments"] = double(stats.fragments);
 }
@@ -210,7 +200,7 @@ void BM_FolarOverParticle(benchmark::State& state, const char* scenePath) {
   double folar = 0, particle = 0;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(renderFolar(scene, {&w.raymap, &w.lsm, &w.ilsm}, threads));
+    benchmark::DoNotOptimize(renderFolar(scene, w.frame(), threads));
     auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(renderParticleViews(scene, {monoView(scene)}, w.lsm, threads));
     auto t2 = std::chrono::steady_clock::now();
@@ -243,7 +233,7 @@ int64_t renderJob(const StereoCase& c, const std::vector<View>& views) {
     return stats.samples;
   }
   RenderStats stats;
-  benchmark::DoNotOptimize(renderFolarViews(c.scene, views, {&w.raymap, &w.lsm, &w.ilsm}, c.threads, &stats));
+  benchmark::DoNotOptimize(renderFolarViews(c.scene, views, w.frame(), c.threads, &stats));
   return stats.fragments;
 }
 StereoCase stereoCase(const benchmark::State& state, const char* scenePath) {
@@ -339,9 +329,9 @@ void BM_ParticleCountOverSceneB(benchmark::State& state) {
   RenderStats spreadStats, bStats;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(renderFolar(spread, {&w.raymap, &w.lsm, &w.ilsm}, threads, &spreadStats));
+    benchmark::DoNotOptimize(renderFolar(spread, w.frame(), threads, &spreadStats));
     auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(renderFolar(sceneB, {&w.raymap, &w.lsm, &w.ilsm}, threads, &bStats));
+    benchmark::DoNotOptimize(renderFolar(sceneB, w.frame(), threads, &bStats));
     auto t2 = std::chrono::steady_clock::now();
     spreadSeconds += std::chrono::duration<double>(t1 - t0).count();
     bSeconds += std::chrono::duration<double>(t2 - t1).count();
