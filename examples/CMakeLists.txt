@@ -15,6 +15,8 @@ add_executable(folar
   reproduce/failure_map_section.cpp
   reproduce/head_motion.cpp
   reproduce/methods.cpp
+  reproduce/plus_targets.cpp
+  reproduce/plus_targets_section.cpp
   reproduce/report_html.cpp
   reproduce/speed_accuracy_section.cpp
   reproduce/sse_section.cpp
@@ -30,6 +32,14 @@ set_target_properties(folar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 # tree, share/folar next to an installed binary.
 target_compile_definitions(folar PRIVATE FOLAR_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS folar RUNTIME DESTINATION bin)
+
+# The study's verdict functions on given numbers (reproduce/plus_targets.h): a test of the
+# application's own code, so it lives here rather than in tests/ (which may not use examples/).
+include(GoogleTest)
+add_executable(plus_targets_test reproduce/plus_targets_test.cpp reproduce/plus_targets.cpp)
+target_include_directories(plus_targets_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
+target_link_libraries(plus_targets_test PRIVATE folar_core GTest::gtest_main)
+gtest_discover_tests(plus_targets_test DISCOVERY_TIMEOUT 60)
 install(DIRECTORY scenes DESTINATION share/folar)
 install(FILES reproduce/plot_study.py DESTINATION share/folar)
 

@@ -8,12 +8,15 @@
 #include "test_util.h"
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -139,16 +142,20 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   const fs::path out = dir / "report";
   const char* csvFiles[] = {"sse.csv", "beam.csv", "timing.csv", "timing_ratio.csv", "thesis_timing.csv", "speed_accuracy.csv",
                             "failure_views.csv", "failure_laser.csv", "head_roll.csv", "stereo.csv", "table_raymap.csv",
-                            "table_light.csv", "table_scenes.csv", "claims.csv"};
+                            "table_light.csv", "table_scenes.csv", "claims.csv", "plus_targets.csv"};
   for (const char* f : csvFiles) EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const char* f : {"report.md", "report.html", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
                         "images/stereo-group3-sigma1-anaglyph.png", "images/fail-folar-view.png",
-                        "images/fail-raymarch-laser-converged.png", "images/group1-sigma1-heat-L.png"})
+                        "images/fail-raymarch-laser-converged.png", "images/group1-sigma1-heat-L.png",
+                        "images/group1-sigma1-folar-plus.png", "images/group1-sigma1-folar-plus.exr",
+                        "images/group3-sigma1-converged.png", "images/group2-sigma1-heat-L-plus-converged.png",
+                        "images/fail-folar-plus-view.png", "images/fail-folar-plus-laser-converged.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // The charts need Debian's python3-matplotlib (.ci/setup installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
     for (const char* png : {"speed_accuracy.png", "timing.png", "failure-folar.png", "failure-folar-thesis.png",
-                            "failure-folar-exact.png", "failure-folar-thesis-exact.png", "failure-raymarch.png", "tables.png",
+                            "failure-folar-exact.png", "failure-folar-thesis-exact.png", "failure-raymarch.png",
+                            "failure-folar-plus.png", "failure-variants.png", "tables.png",
                             "head_roll.png", "stereo.png"})
       EXPECT_TRUE(fs::exists(out / png)) << png << "\n" << r.output;
   }
@@ -203,6 +210,115 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
     EXPECT_EQ(html.find(external), std::string::npos) << external;
   EXPECT_NE(html.find("<table>"), std::string::npos);
   EXPECT_NE(html.find("<h2>The thesis's claims against this reproduction</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<h2>The plus variant against its targets (issue 16)</h2>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// The plus variant in the same tiny run: its own rows in the SSE table, the speed chart's data and
+// the failure maps, and issue 16's targets evaluated from those numbers (not asserted): each
+// target's "met" follows its two numbers, the numbers are the SSE table's and the map's, and the
+// verdict follows the targets.
+TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
+  const fs::path dir = freshDir("reproduce_plus");
+  const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
+                              " --scenes " + FOLAR_SCENES_DIR + " --size 16 --budget 1 --raymap-res 16 --lsm-res 12" +
+                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 8 --map-size 8" +
+                              " --timing-frames 1 --plot-script \"\"");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const fs::path out = dir / "report";
+  const std::string report = readAll(out / "report.md");
+  for (const char* g : {"group1-sigma1", "group2-sigma1", "group3-sigma1", "group1-sigma5"}) {
+    EXPECT_NE(report.find(std::string("| ") + g + " | FOLAR plus vs converged |"), std::string::npos) << g;
+    EXPECT_NE(report.find(std::string("| ") + g + " | FOLAR plus vs step 0.01 |"), std::string::npos) << g;
+    EXPECT_NE(report.find(std::string("| ") + g + " | ![](images/" + g + "-folar.png) | ![](images/" + g +
+                          "-folar-plus.png) | ![](images/" + g + "-converged.png) |"),
+              std::string::npos)
+        << g;
+  }
+  // sse.csv: the SSE of each pair and channel by scene.
+  std::map<std::string, double> sse;  // "scene|pair|channel"
+  {
+    std::ifstream in(out / "sse.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const std::vector<std::string> f = csvFields(line);
+      sse[f[0] + "|" + f[1] + "|" + f[2]] = f[3] == "undefined" ? NAN : std::stod(f[3]);
+    }
+  }
+  // failure_views.csv: the view map's SSE(L) per method, for the median and 90th percentile.
+  std::map<std::string, std::vector<double>> mapL;
+  int plusRows = 0;
+  {
+    std::ifstream in(out / "failure_views.csv");
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> head = csvFields(line);
+    const size_t method = std::find(head.begin(), head.end(), "method") - head.begin();
+    const size_t sseL = std::find(head.begin(), head.end(), "sse_L") - head.begin();
+    ASSERT_LT(sseL, head.size());
+    while (std::getline(in, line)) {
+      const std::vector<std::string> f = csvFields(line);
+      plusRows += f[method] == "FOLAR plus";
+      if (f[sseL] != "undefined") mapL[f[method]].push_back(std::stod(f[sseL]));
+    }
+  }
+  EXPECT_EQ(plusRows, 8);
+  auto quantile = [](std::vector<double> v, double p) {
+    if (v.empty()) return double(NAN);
+    std::sort(v.begin(), v.end());
+    const double at = p * (v.size() - 1);
+    const size_t i = size_t(at);
+    return i + 1 < v.size() ? v[i] + (at - i) * (v[i + 1] - v[i]) : v.back();
+  };
+  // What each target must read, from the other files.
+  const std::pair<std::string, std::pair<double, double>> expected[] = {
+      {"Group 1 SSE(L)", {sse["group1-sigma1|FOLAR vs converged|G"], sse["group1-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 1 SSE(ln L)", {sse["group1-sigma1|FOLAR vs converged|B"], sse["group1-sigma1|FOLAR plus vs converged|B"]}},
+      {"Group 2 SSE(L)", {sse["group2-sigma1|FOLAR vs converged|G"], sse["group2-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 2 SSE(ln L)", {sse["group2-sigma1|FOLAR vs converged|B"], sse["group2-sigma1|FOLAR plus vs converged|B"]}},
+      {"Group 3 SSE(L)", {sse["group3-sigma1|FOLAR vs converged|G"], sse["group3-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 3 SSE(ln L)", {sse["group3-sigma1|FOLAR vs converged|B"], sse["group3-sigma1|FOLAR plus vs converged|B"]}},
+      {"failure map median SSE(L)", {quantile(mapL["FOLAR"], 0.5), quantile(mapL["FOLAR plus"], 0.5)}},
+      {"failure map 90th-percentile SSE(L)", {quantile(mapL["FOLAR"], 0.9), quantile(mapL["FOLAR plus"], 0.9)}}};
+  std::ifstream in(out / "plus_targets.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "target,thesis,plus,ratio,bound,met");
+  int rows = 0, met = 0;
+  for (const auto& [measure, numbers] : expected) {
+    ASSERT_TRUE(std::getline(in, line)) << measure;
+    const std::vector<std::string> f = csvFields(line);
+    ASSERT_EQ(f.size(), 6u) << line;
+    EXPECT_EQ(f[0], measure);
+    const double thesis = f[1] == "undefined" ? NAN : std::stod(f[1]), plus = f[2] == "undefined" ? NAN : std::stod(f[2]);
+    const double bound = std::stod(f[4]);
+    EXPECT_EQ(bound, measure.rfind("Group 2", 0) == 0 ? 1.0 : 0.5) << measure;
+    // The numbers are those of sse.csv (4 decimals there) and of the map's cases.
+    for (const auto& [got, want] : {std::pair{thesis, numbers.first}, std::pair{plus, numbers.second}}) {
+      EXPECT_EQ(std::isfinite(got), std::isfinite(want)) << measure;
+      if (std::isfinite(want)) {
+        EXPECT_NEAR(got, want, 6e-5 + 1e-5 * std::fabs(want)) << measure;
+      }
+    }
+    const bool shouldMeet = std::isfinite(thesis) && std::isfinite(plus) && plus <= bound * thesis;
+    EXPECT_EQ(f[5], shouldMeet ? "1" : "0") << line;
+    ++rows, met += shouldMeet;
+  }
+  EXPECT_EQ(rows, 8);
+  EXPECT_FALSE(std::getline(in, line)) << line;
+  const std::string verdict = std::string("**Verdict: issue 16's targets are ") + (met == 8 ? "met" : "not met") +
+                              "** (criterion: all 8 targets met; measured: " + std::to_string(met) + " of 8 met";
+  EXPECT_NE(report.find(verdict), std::string::npos) << report.substr(report.find("## The plus variant"), 3000);
+  // The speed chart's own series: every thesis-variant table set also with the plus variant.
+  const std::string speed = readAll(out / "speed_accuracy.csv");
+  for (const std::string scene : {"group1-sigma1", "group2-sigma1", "group3-sigma1"}) {
+    EXPECT_NE(speed.find("FOLAR,raymap 16," + scene + ",1,"), std::string::npos) << scene;
+    EXPECT_NE(speed.find("FOLAR plus,raymap 16," + scene + ",1,"), std::string::npos) << scene;
+    EXPECT_NE(speed.find("FOLAR plus,tables auto "), std::string::npos) << scene;
+  }
+  EXPECT_NE(report.find("### The plus variant beside the thesis variant"), std::string::npos);
+  EXPECT_NE(report.find("| view directions | FOLAR plus | 8 | "), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -1,18 +1,22 @@
-// Report section: where each method fails. FOLAR (both attenuations, both midpoints) and the
-// step-0.01 ray-march against the converged march, over view directions on a Fibonacci sphere
+// Report section: where each method fails. FOLAR (both attenuations, both midpoints, and its plus
+// variant) and the step-0.01 ray-march against the converged march, over view directions on a Fibonacci sphere
 // around Group 1's particle and over the laser's angle to the view and offset from the particle's
 // centre; which pixels carry the error (beam core, off the chord) and the thesis attenuation's
-// exponent, per case; the worst cases' images; overlapping particles; the reference's own
-// convergence.
+// exponent, per case; the plus variant's per-view SSE beside the thesis variant's and the march's,
+// with their statistics; the worst cases' images; overlapping particles; the reference's own
+// convergence. Every case's converged march is rendered once and scores every method.
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <stdexcept>
 #include <numbers>
 #include <sstream>
 
 #include "icosahedron.h"
 #include "image_compare.h"
 #include "image_preview.h"
+#include "plus_targets.h"
 #include "study_context.h"
 #include "study_util.h"
 
@@ -23,23 +27,36 @@ namespace {
 struct MethodSpec {
   std::string label, file;  // report label, file-name stem
   Method method;
-  MidpointMode midpoint;
-  AttenuationMode attenuation;
+  FolarSettings folar;  // FOLAR's variant and the thesis variant's two choices (the plus variant has neither)
+  Scene applied(Scene s) const {
+    s.folar = folar;
+    return s;
+  }
 };
 const std::vector<MethodSpec>& methods() {
+  using M = MidpointMode;
+  using A = AttenuationMode;
   static const std::vector<MethodSpec> m = {
-      {"FOLAR", "folar", Method::Folar, MidpointMode::Fragment, AttenuationMode::Scaled},
-      {"FOLAR midpoint exact", "folar-exact", Method::Folar, MidpointMode::Exact, AttenuationMode::Scaled},
-      {"FOLAR thesis attenuation", "folar-thesis", Method::Folar, MidpointMode::Fragment, AttenuationMode::Thesis},
-      {"FOLAR thesis attenuation + midpoint exact", "folar-thesis-exact", Method::Folar, MidpointMode::Exact,
-       AttenuationMode::Thesis},
-      {"ray-march step 0.01", "raymarch", Method::Raymarch, MidpointMode::Fragment, AttenuationMode::Scaled}};
+      {kFolarLabel, "folar", Method::Folar, {M::Fragment, A::Scaled, FolarVariant::Thesis}},
+      {kPlusLabel, "folar-plus", Method::Folar, {M::Fragment, A::Scaled, FolarVariant::Plus}},
+      {"FOLAR midpoint exact", "folar-exact", Method::Folar, {M::Exact, A::Scaled, FolarVariant::Thesis}},
+      {"FOLAR thesis attenuation", "folar-thesis", Method::Folar, {M::Fragment, A::Thesis, FolarVariant::Thesis}},
+      {"FOLAR thesis attenuation + midpoint exact", "folar-thesis-exact", Method::Folar,
+       {M::Exact, A::Thesis, FolarVariant::Thesis}},
+      {"ray-march step 0.01", "raymarch", Method::Raymarch, {}}};
   return m;
+}
+// The methods of the plus variant's comparison: the thesis variant, the plus variant, the march.
+const char* const kCompared[] = {kFolarLabel, kPlusLabel, "ray-march step 0.01"};
+size_t methodIndex(const std::string& label) {
+  for (size_t m = 0; m < methods().size(); ++m)
+    if (methods()[m].label == label) return m;
+  throw std::logic_error("failure map: no method " + label);
 }
 
 // One case (a view or a laser placement) scored for one method.
 struct Score {
-  double sseTau = NAN, sseL = NAN, shareCore = NAN, shareOff = NAN;
+  double sseTau = NAN, sseL = NAN, sseLnL = NAN, shareCore = NAN, shareOff = NAN;
 };
 struct Case {
   std::string id;       // "view 12" or "laser 30 deg, offset 0.45"
@@ -56,10 +73,11 @@ double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 std::string num(double v, const char* format = "%.4f") { return std::isfinite(v) ? fmt(v, format) : std::string("undefined"); }
 
 Score score(const ImageF& reference, const ImageF& image, const std::vector<uint8_t>& core, const std::vector<uint8_t>& off) {
-  const Comparison cmp = compareImages(reference, image, {"R", "G"}, 1e30);
+  const Comparison cmp = compareImages(reference, image, {"R", "G", "B"}, 1e30);
   Score s;
   s.sseTau = cmp.channels[0].sse.defined ? cmp.channels[0].sse.value : NAN;
   s.sseL = cmp.channels[1].sse.defined ? cmp.channels[1].sse.value : NAN;
+  s.sseLnL = cmp.channels[2].sse.defined ? cmp.channels[2].sse.value : NAN;
   s.shareCore = sseShare(reference, image, 1, core);
   s.shareOff = sseShare(reference, image, 1, off);
   return s;
@@ -82,11 +100,7 @@ void scoreCase(StudyContext& c, Case& k) {
   k.offFraction = chord ? double(nOff) / chord : NAN;
   k.attenuationFraction = chord ? double(nAtt) / chord : NAN;
   const ImageF reference = c.render(k.scene, Method::Raymarch, c.options.convergedStep);
-  for (const MethodSpec& m : methods()) {
-    Scene s = k.scene;
-    s.folar.midpoint = m.midpoint, s.folar.attenuation = m.attenuation;
-    k.scores.push_back(score(reference, c.render(s, m.method, 0.01), core, off));
-  }
+  for (const MethodSpec& m : methods()) k.scores.push_back(score(reference, c.render(m.applied(k.scene), m.method, 0.01), core, off));
 }
 
 // Group 1's scene seen along dir from 1.73 away.
@@ -114,10 +128,11 @@ Scene laserPlaced(const Scene& base, double angle, double offset, int size) {
 // Summary of one method over cases: failing cases, medians, and the angles where it fails.
 MapSummary summarise(const std::vector<Case>& cases, size_t m) {
   MapSummary s;
-  std::vector<double> tau, L;
+  std::vector<double> tau, L, lnL;
   for (const Case& k : cases) {
     const Score& sc = k.scores[m];
     if (std::isfinite(sc.sseTau)) tau.push_back(sc.sseTau);
+    if (std::isfinite(sc.sseLnL)) lnL.push_back(sc.sseLnL);
     if (!std::isfinite(sc.sseL)) continue;
     ++s.cases;
     L.push_back(sc.sseL);
@@ -129,6 +144,8 @@ MapSummary summarise(const std::vector<Case>& cases, size_t m) {
     }
   }
   s.medianTau = median(tau), s.medianL = median(L);
+  s.p90L = percentile(L, 0.9), s.maxL = percentile(L, 1.0);
+  s.medianLnL = median(lnL), s.p90LnL = percentile(lnL, 0.9);
   return s;
 }
 
@@ -215,21 +232,22 @@ Section failureMapSection(StudyContext& c) {
   const std::vector<MethodSpec>& ms = methods();
   std::ostringstream viewCsv, laserCsv;
   viewCsv << "view,x,y,z,angle_group_deg,angle_laser_deg,method,sse_tau,sse_L,share_core,share_off_chord,"
-             "share_attenuation_differs\n";
-  laserCsv << "angle_deg,offset,method,sse_tau,sse_L,share_core,share_off_chord,share_attenuation_differs\n";
+             "share_attenuation_differs,sse_lnL\n";
+  laserCsv << "angle_deg,offset,method,sse_tau,sse_L,share_core,share_off_chord,share_attenuation_differs,sse_lnL\n";
   for (size_t v = 0; v < views.size(); ++v) {
     const Case& k = views[v];
     const Vec3d d = Vec3d(k.scene.camera.forward);
     for (size_t m = 0; m < ms.size(); ++m)
       viewCsv << v << "," << fmt(d.x) << "," << fmt(d.y) << "," << fmt(d.z) << "," << fmt(k.angleGroup, "%.2f") << ","
               << fmt(k.angleLaser, "%.2f") << "," << ms[m].label << "," << num(k.scores[m].sseTau) << "," << num(k.scores[m].sseL)
-              << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << "," << num(k.attenuationFraction) << "\n";
+              << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << "," << num(k.attenuationFraction) << ","
+              << num(k.scores[m].sseLnL) << "\n";
   }
   for (const Case& k : lasers)
     for (size_t m = 0; m < ms.size(); ++m)
       laserCsv << fmt(k.angleLaser, "%g") << "," << fmt(k.offset, "%g") << "," << ms[m].label << "," << num(k.scores[m].sseTau)
                << "," << num(k.scores[m].sseL) << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << ","
-               << num(k.attenuationFraction) << "\n";
+               << num(k.attenuationFraction) << "," << num(k.scores[m].sseLnL) << "\n";
   // Summaries per method, the bands, and each method's worst cases with images.
   std::ostringstream summary, bands, groupBands, worst, why;
   summary << "| method | view directions failing (SSE(L) >= " << fmt(kFailSse, "%g") << ") | laser placements failing | "
@@ -241,6 +259,35 @@ Section failureMapSection(StudyContext& c) {
     summary << "| " << ms[m].label << " | " << sv.failing << " of " << sv.cases << " | " << sl.failing << " of " << sl.cases
             << " | " << num(sv.medianTau) << " | " << num(sv.medianL) << " | " << num(sl.medianL) << " | "
             << (sv.failing ? fmt(sv.maxAngleFailing, "%.1f") : std::string("-")) << " |\n";
+  }
+  // The plus variant beside the thesis variant and the step-0.01 march: each map's statistics, and
+  // the plus variant against the thesis variant case by case.
+  std::ostringstream versus, perCase;
+  versus << "| map | method | cases | failing | median SSE L | 90th percentile SSE L | max SSE L | median SSE ln L | "
+            "90th percentile SSE ln L | median SSE tau |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const auto& [mapName, map] : {std::pair<const char*, const std::map<std::string, MapSummary>*>{"view directions", &f.viewMap},
+                                     {"laser placements", &f.laserMap}})
+    for (const char* label : kCompared) {
+      const MapSummary& sm = map->at(label);
+      versus << "| " << mapName << " | " << label << " | " << sm.cases << " | " << sm.failing << " | " << num(sm.medianL) << " | "
+             << num(sm.p90L) << " | " << num(sm.maxL) << " | " << num(sm.medianLnL) << " | " << num(sm.p90LnL) << " | "
+             << num(sm.medianTau) << " |\n";
+    }
+  {
+    const size_t t = methodIndex(kFolarLabel), p = methodIndex(kPlusLabel);
+    for (const auto& [mapName, cases] : {std::pair<const char*, const std::vector<Case>*>{"view directions", &views},
+                                         {"laser placements", &lasers}}) {
+      int lower = 0, higher = 0, equal = 0, halved = 0, both = 0;
+      for (const Case& k : *cases) {
+        const double a = k.scores[t].sseL, b = k.scores[p].sseL;
+        if (!std::isfinite(a) || !std::isfinite(b)) continue;
+        ++both;
+        lower += b < a, higher += b > a, equal += b == a, halved += b <= 0.5 * a;
+      }
+      perCase << "- " << mapName << ": of the " << both << " cases where both have an SSE(L), the plus variant's is lower in "
+              << lower << ", higher in " << higher << ", equal in " << equal << "; at most half the thesis variant's in " << halved
+              << ".\n";
+    }
   }
   if (f.viewMap.count("FOLAR thesis attenuation") && f.viewMap["FOLAR thesis attenuation"].cases)
     f.viewSphereFailFraction = double(f.viewMap["FOLAR thesis attenuation"].failing) / f.viewMap["FOLAR thesis attenuation"].cases;
@@ -276,6 +323,14 @@ Section failureMapSection(StudyContext& c) {
   worst << "| method | worst case | SSE tau | SSE L | share of SSE(L): beam core / off the chord | the method | ray-march "
            "step 0.01 | converged march |\n| --- | --- | ---: | ---: | ---: | --- | --- | --- |\n";
   const int imageSize = std::max(o.mapSize, 64);
+  // The marches of the worst cases' images, by case and step: methods whose worst case is the same
+  // share its marches (each image is marched once).
+  std::map<std::pair<std::string, double>, std::vector<unsigned char>> marchPreview;
+  auto marched = [&](const Case& k, const Scene& s, double step) -> const std::vector<unsigned char>& {
+    auto [it, fresh] = marchPreview.try_emplace({k.id, step});
+    if (fresh) it->second = previewRgb(c.render(s, Method::Raymarch, step), false);
+    return it->second;
+  };
   for (size_t m = 0; m < ms.size(); ++m) {
     why << "- **" << ms[m].label << "**: fails in " << f.viewMap[ms[m].label].failing << " of " << f.viewMap[ms[m].label].cases
         << " view directions and " << f.laserMap[ms[m].label].failing << " of " << f.laserMap[ms[m].label].cases
@@ -288,14 +343,13 @@ Section failureMapSection(StudyContext& c) {
       for (const Case& k : *cases)
         if (std::isfinite(k.scores[m].sseL) && (!w || k.scores[m].sseL > w->scores[m].sseL)) w = &k;
       if (!w) continue;
-      Scene s = w->scene;
+      Scene s = ms[m].applied(w->scene);
       s.width = s.height = imageSize;
-      s.folar.midpoint = ms[m].midpoint, s.folar.attenuation = ms[m].attenuation;
       const std::string stem = "fail-" + ms[m].file + (cases == &views ? "-view" : "-laser");
-      writePng(c.imagePath(stem + ".png"), imageSize, imageSize, 3, previewRgb(c.render(s, ms[m].method, 0.01), false));
-      writePng(c.imagePath(stem + "-raymarch.png"), imageSize, imageSize, 3, previewRgb(c.render(s, Method::Raymarch, 0.01), false));
-      writePng(c.imagePath(stem + "-converged.png"), imageSize, imageSize, 3,
-               previewRgb(c.render(s, Method::Raymarch, o.convergedStep), false));
+      writePng(c.imagePath(stem + ".png"), imageSize, imageSize, 3,
+               ms[m].method == Method::Raymarch ? marched(*w, s, 0.01) : previewRgb(c.render(s, ms[m].method, 0.01), false));
+      writePng(c.imagePath(stem + "-raymarch.png"), imageSize, imageSize, 3, marched(*w, s, 0.01));
+      writePng(c.imagePath(stem + "-converged.png"), imageSize, imageSize, 3, marched(*w, s, o.convergedStep));
       worst << "| " << ms[m].label << " | " << w->id << " | " << num(w->scores[m].sseTau) << " | " << num(w->scores[m].sseL)
             << " | " << num(w->scores[m].shareCore, "%.2f") << " / " << num(w->scores[m].shareOff, "%.2f") << " | ![](images/"
             << stem << ".png) | ![](images/" << stem << "-raymarch.png) | ![](images/" << stem << "-converged.png) |\n";
@@ -369,7 +423,15 @@ Section failureMapSection(StudyContext& c) {
      << "exp(-sigma lambda_max) differs from the default exp(-sigma s lambda_max) by more than a factor e, "
      << "|sigma lambda_max (1 - s)| > 1 with s the sine of the ray-laser angle (lambda_max from the ray's point nearest the "
      << "laser to the chord's eye-side end). Numbers: `failure_views.csv`, `failure_laser.csv`.\n\n"
-     << summary.str() << "\nMedian SSE(L) (failing cases in brackets) by view-laser angle, over the view directions:\n\n"
+     << summary.str() << "\n### The plus variant beside the thesis variant\n\nThe same cases with " << kPlusLabel
+     << " (the plus variant, docs/method.md section 8), " << kFolarLabel << " (the thesis variant) and the step-0.01 "
+     << "march, every one against the case's one converged march; percentiles interpolate linearly between the sorted "
+     << "cases, SSE(ln L) over the cases where it is defined. Per case: `failure_views.csv`, `failure_laser.csv`; the chart "
+     << "puts each view direction's plus SSE(L) against its thesis SSE(L), and each method's SSE(L) over the views in "
+     << "increasing order.\n\n"
+     << versus.str() << "\n" << perCase.str() << "\n"
+     << (views.empty() ? std::string() : "![the plus variant beside the thesis variant](failure-variants.png)\n\n")
+     << "Median SSE(L) (failing cases in brackets) by view-laser angle, over the view directions:\n\n"
      << bands.str() << "\nBy angle to the nearest parallel-group direction, over the view directions:\n\n" << groupBands.str()
      << "\nOver the laser placements, by the laser's angle to the view:\n\n" << laserBands.str() << "\nand by its offset:\n\n"
      << offsetBands.str() << "\nWhere each breaks, from the pixels of its cases:\n\n" << why.str() << "\n";
@@ -384,6 +446,8 @@ Section failureMapSection(StudyContext& c) {
   if (!views.empty())
     for (const MethodSpec& m : ms)
       s.charts.push_back({"failure", {"failure_views.csv", "failure_laser.csv"}, "failure-" + m.file + ".png", {m.label}});
+  if (!views.empty())
+    s.charts.push_back({"variants", {"failure_views.csv"}, "failure-variants.png", {kFolarLabel, kPlusLabel, kCompared[2]}});
   return s;
 }
 

@@ -4,18 +4,24 @@
 usage: plot_study.py speed speed_accuracy.csv out.png
        plot_study.py timing timing.csv thesis_timing.csv timing_ratio.csv out.png
        plot_study.py failure failure_views.csv failure_laser.csv out.png METHOD
+       plot_study.py variants failure_views.csv out.png THESIS PLUS MARCH
        plot_study.py tables table_raymap.csv table_light.csv out.png
        plot_study.py roll head_roll.csv out.png
        plot_study.py stereo stereo.csv out.png
 
 speed: one panel per scene (rows) and channel (columns); x = median ms per frame (log, bars min-max),
-y = normalised SSE against the converged march (log); each variant its own marker and colour, one
-legend; the line joins the Pareto front (no other variant is both faster and more accurate).
+y = normalised SSE against the converged march (log); each method (FOLAR's thesis variant, its plus
+variant, the ray-march) its own colour and series, each of its points its own marker, one legend; a
+dotted line joins a method's ray-mapped texture resolutions, the black line the Pareto front (no other
+point is both faster and more accurate).
 timing: frame time against size for scenes A and B, this run (median, bars min-max) and the
 thesis's 20-frame means (hollow, bars min-max); and the ray-march / FOLAR ratio against size.
 failure: one method: SSE(L) against the converged march over view directions (a sky map coloured by
 log SSE(L), and against the view-laser angle and the angle to the nearest group direction) and over
 the laser's angle and offset (a grid); the colour scale is the same for every method.
+variants: over the view directions, each one's SSE(L) of the plus variant against the thesis
+variant's (log-log; the lines plus = thesis and plus = thesis / 2), and each method's SSE(L) over the
+views in increasing order with its median and 90th percentile marked.
 tables: max relative error of tau against ray-mapped texture resolution per render size, SSE(tau)
 likewise, per noise amplitude and frequency, and max relative error of L against light-model
 resolution per density; the bound as a line, the rule's pick as a star.
@@ -65,8 +71,13 @@ def pareto(points):
 def speed(csv_path, png_path):
     rows = rows_of(csv_path)
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
-    variants = list(dict.fromkeys((r["method"], r["variant"]) for r in rows))
-    style = {v: (MARKERS[i % len(MARKERS)], f"C{i % 10}") for i, v in enumerate(variants)}
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    color = {m: f"C{i % 10}" for i, m in enumerate(methods)}
+    style = {}
+    for m in methods:
+        labels = list(dict.fromkeys(r["variant"] for r in rows if r["method"] == m))
+        for i, lab in enumerate(labels):
+            style[(m, lab)] = (MARKERS[i % len(MARKERS)], color[m])
     fig, axes = plt.subplots(max(1, len(scenes)), 2, figsize=(12, 3.6 * max(1, len(scenes))), squeeze=False)
     for si, scene in enumerate(scenes):
         for ci, (metric, title) in enumerate((("sse_L", "L (G)"), ("sse_tau", "tau (R)"))):
@@ -82,6 +93,12 @@ def speed(csv_path, png_path):
                             mfc="none" if r["method"] == "ray-march" else color, capsize=2,
                             label=f"{r['method']}: {r['variant']}")
                 pts.append((x, y))
+            for m in methods:  # a method's series over the ray-mapped texture resolutions
+                series = sorted((float(r["median_ms"]), max(FLOOR, float(r[metric]))) for r in rows
+                                if r["scene"] == scene and r["method"] == m and r["variant"].startswith("raymap ")
+                                and number(r[metric]) is not None and number(r["median_ms"]) is not None)
+                if len(series) > 1:
+                    ax.plot([p[0] for p in series], [p[1] for p in series], ":", color=color[m], lw=1)
             front = pareto(pts)
             if len(front) > 1:
                 ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=0.8, alpha=0.6)
@@ -199,6 +216,56 @@ def failure(views_csv, laser_csv, png_path, method):
     ax.set_ylabel("laser angle to the view (deg)")
     ax.set_title("laser placements (Group 1's camera)", fontsize=8)
     fig.suptitle(f"where it fails: {method} against the converged march")
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=90)
+
+
+def variants(views_csv, png_path, thesis, plus, march):
+    rows = rows_of(views_csv)
+    by = {}
+    for r in rows:
+        v = number(r["sse_L"])
+        if v is not None:
+            by.setdefault(r["method"], {})[r["view"]] = v
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.8))
+    ax = axes[0]
+    common = [k for k in by.get(thesis, {}) if k in by.get(plus, {})]
+    xs = [max(FLOOR, by[thesis][k]) for k in common]
+    ys = [max(FLOOR, by[plus][k]) for k in common]
+    angle = {r["view"]: float(r["angle_laser_deg"]) for r in rows}
+    if common:
+        sc = ax.scatter(xs, ys, c=[angle[k] for k in common], cmap="viridis", s=12, vmin=0, vmax=90)
+        fig.colorbar(sc, ax=ax, label="view-laser angle (deg)")
+        lo, hi = min(xs + ys), max(xs + ys)
+        ax.plot([lo, hi], [lo, hi], "k-", lw=0.8, label="plus = thesis")
+        ax.plot([lo, hi], [lo / 2, hi / 2], "k--", lw=0.8, label="plus = thesis / 2")
+        ax.legend(fontsize=7)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(f"SSE(L), {thesis}")
+    ax.set_ylabel(f"SSE(L), {plus}")
+    ax.set_title(f"per view direction ({len(common)}), against the converged march", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax = axes[1]
+    for i, m in enumerate((thesis, plus, march)):
+        vals = sorted(by.get(m, {}).values())
+        if not vals:
+            continue
+        n = len(vals)
+        ax.plot([(k + 0.5) / n for k in range(n)], [max(FLOOR, v) for v in vals], color=f"C{i}", label=m)
+        for q, ls in ((0.5, "o"), (0.9, "s")):
+            at = q * (n - 1)
+            j = int(at)
+            v = vals[j] + (at - j) * (vals[j + 1] - vals[j]) if j + 1 < n else vals[-1]
+            ax.plot([q], [max(FLOOR, v)], ls, color=f"C{i}", ms=6)
+    ax.axhline(1.0, color="r", lw=0.8, ls="--", label="fails above (SSE(L) >= 1)")
+    ax.set_yscale("log")
+    ax.set_xlabel("share of the view directions (circle: median, square: 90th percentile)")
+    ax.set_ylabel("SSE(L) vs converged march")
+    ax.set_title("each method's SSE(L) over the views, increasing", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.suptitle(f"{plus} beside {thesis} and {march}, over the failure map's view directions")
     fig.tight_layout()
     fig.savefig(png_path, dpi=90)
 
@@ -333,5 +400,6 @@ def stereo(csv_path, png_path):
 
 
 if __name__ == "__main__":
-    kinds = {"speed": speed, "timing": timing, "failure": failure, "tables": tables, "roll": roll, "stereo": stereo}
+    kinds = {"speed": speed, "timing": timing, "failure": failure, "variants": variants, "tables": tables, "roll": roll,
+             "stereo": stereo}
     kinds[sys.argv[1]](*sys.argv[2:])

@@ -1,17 +1,22 @@
 // Report section: the thesis's scenes with both methods, their images and per-channel difference
 // heat maps, the normalised SSE of FOLAR against the step-0.01 march and the converged one
-// (docs/method.md section 6), and the beam's width, axis and profile in each.
+// (docs/method.md section 6), and the beam's width, axis and profile in each. On groups 1-3 also
+// FOLAR's plus variant (docs/method.md section 8): its SSE against the same marches and its images
+// beside the thesis variant's and the converged march's.
 #include <cmath>
 #include <sstream>
 
 #include "image_compare.h"
 #include "image_preview.h"
+#include "plus_targets.h"
 #include "study_context.h"
 #include "study_util.h"
 
 namespace folar::study {
 
 namespace {
+
+std::string num(double v) { return std::isfinite(v) ? fmt(v) : std::string("undefined"); }
 
 Sse3 sse3(const ImageF& reference, const ImageF& image) {
   const Comparison cmp = compareImages(reference, image, {"R", "G", "B"}, 1e30);
@@ -33,10 +38,12 @@ ImageF luminance(const ImageF& rgb) {
 Section sseSection(StudyContext& c) {
   const StudyOptions& o = c.options;
   Findings& f = c.findings;
-  std::ostringstream sseCsv, images, sseTable, beamCsv, beamTable;
+  std::ostringstream sseCsv, images, sseTable, beamCsv, beamTable, variants;
   sseCsv << "scene,pair,channel,sse,pixels\n";
   sseTable << "| scene | pair | SSE tau (R) | SSE L (G) | SSE ln L (B) (pixels) |\n| --- | --- | ---: | ---: | --- |\n";
   images << "| scene | FOLAR | ray-march (step 0.01) | tau or luminance | L | ln L |\n| --- | --- | --- | --- | --- | --- |\n";
+  variants << "| scene | FOLAR (thesis variant) | FOLAR plus | converged march | SSE L (G): thesis / plus | SSE ln L (B): "
+              "thesis / plus | L, thesis vs converged | L, plus vs converged |\n| --- | --- | --- | --- | ---: | ---: | --- | --- |\n";
   beamCsv << "scene,method,total_L,half_light_distance,glow_share,printed_share,share_L_off_chord,mean_tau,elongated,axis_deg,"
              "length_px\n";
   beamTable << "| scene | glow area FOLAR / converged | L >= 1 area FOLAR / converged | half-light distance FOLAR / "
@@ -73,12 +80,31 @@ Section sseSection(StudyContext& c) {
     const ImageF converged = c.render(scene, Method::Raymarch, o.convergedStep);
     writeExr(base + "-converged.exr", converged);
     c.convergedOf[name] = converged;
+    const ImageF plus = c.render(withVariant(scene, FolarVariant::Plus), Method::Folar);
+    writeExr(base + "-folar-plus.exr", plus);
+    writePng(base + "-folar-plus.png", c.size, c.size, 3, previewRgb(plus, false));
+    writePng(base + "-converged.png", c.size, c.size, 3, previewRgb(converged, false));
+    writePng(base + "-heat-L-converged.png", c.size, c.size, 3, channelHeatmap(converged, folar, 1));
+    writePng(base + "-heat-L-plus-converged.png", c.size, c.size, 3, channelHeatmap(converged, plus, 1));
     f.sseStep[name] = sse3(march, folar);
     f.sseConverged[name] = sse3(converged, folar);
     f.sseMarch[name] = sse3(converged, march);
+    f.sseStepPlus[name] = sse3(march, plus);
+    f.sseConvergedPlus[name] = sse3(converged, plus);
+    {
+      const Sse3 &t = f.sseConverged[name], &p = f.sseConvergedPlus[name];
+      auto pair = [](double thesis, double plusValue) {
+        return num(thesis) + " / " + num(plusValue) + " (plus " + comparedWord(thesis, plusValue) + ")";
+      };
+      variants << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name << "-folar-plus.png) | ![](images/"
+               << name << "-converged.png) | " << pair(t[1], p[1]) << " | " << pair(t[2], p[2]) << " | ![](images/" << name
+               << "-heat-L-converged.png) | ![](images/" << name << "-heat-L-plus-converged.png) |\n";
+    }
     const std::pair<const char*, std::pair<const ImageF*, const ImageF*>> pairs[] = {
         {"FOLAR vs step 0.01", {&march, &folar}},
         {"FOLAR vs converged", {&converged, &folar}},
+        {"FOLAR plus vs step 0.01", {&march, &plus}},
+        {"FOLAR plus vs converged", {&converged, &plus}},
         {"step 0.01 vs converged", {&converged, &march}}};
     for (const auto& [label, imgs] : pairs) {
       const Comparison cmp = compareImages(*imgs.first, *imgs.second, {"R", "G", "B"}, 1e30);
@@ -143,8 +169,15 @@ Section sseSection(StudyContext& c) {
         << "| 3-2 | group 5, one method at sigma 3 vs the same at 5 | " << fmt(f.displayDiff["3-2"], "%.2f") << " |\n";
   std::ostringstream md;
   md << "## Normalised SSE (docs/method.md section 6)\n\n0 = identical up to a positive affine map, 2 = uncorrelated, "
-     << "4 = inverted. ln L is compared where both images have L > 0 (pixel count in brackets). Numbers: `sse.csv`.\n\n"
+     << "4 = inverted. ln L is compared where both images have L > 0 (pixel count in brackets). FOLAR is the thesis "
+     << "variant; FOLAR plus the plus variant (docs/method.md section 8, `\"folar\": {\"variant\": \"plus\"}`), scored "
+     << "against the same marches. Numbers: `sse.csv`.\n\n"
      << sseTable.str()
+     << "\n### The two FOLAR variants beside the converged march\n\nGroups 1-3 at " << c.size << "^2: the thesis variant, "
+     << "the plus variant and the converged march (step " << o.convergedStep << ") of the SSE table above (previews as in "
+     << "section \"Images\": each scaled to its own maximum); SSE against the converged march, with how plus compares; "
+     << "heat maps of L against the converged march (as in section \"Images\").\n\n"
+     << variants.str()
      << "\n### The beam\n\nOver the same pixel rays (`beam.csv`): the glow area (the share of the particle's pixels "
      << "with L at least " << fmt(kGlowLevel, "%g") << " of the image's 99th percentile of L, a measure of the flare's "
      << "range that ignores L's scale); the area with L >= 1 (what the thesis's printed raw images show saturated: they clamp "

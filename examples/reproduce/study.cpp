@@ -110,7 +110,8 @@ double StudyContext::elapsed() const { return secondsSince(start); }
 
 void runStudy(const StudyOptions& o, std::ostream& log) {
   study::StudyContext c(o, log);
-  // Measured in this order (the claims read what the others found); reported with the claims first.
+  // Measured in this order (the claims and the plus variant's targets read what the others found);
+  // reported with the claims first, then the targets.
   std::vector<study::Section> measured;
   measured.push_back(study::sseSection(c));
   measured.push_back(study::timingSection(c));
@@ -118,8 +119,9 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
   measured.push_back(study::failureMapSection(c));
   measured.push_back(study::headMotionSection(c));
   measured.push_back(study::tableSizeSection(c));
-  const study::Section claims = study::claimsSection(c), limitations = study::limitationsSection(c);
-  std::vector<const study::Section*> order = {&claims};
+  const study::Section claims = study::claimsSection(c), plusTargets = study::plusTargetsSection(c),
+                       limitations = study::limitationsSection(c);
+  std::vector<const study::Section*> order = {&claims, &plusTargets};
   for (const study::Section& s : measured) order.push_back(&s);
   order.push_back(&limitations);
   std::string chartFailures;

@@ -44,6 +44,8 @@ void heatColor(double t, unsigned char* rgb) {
   rgb[2] = static_cast<unsigned char>(std::lround(255 * b));
 }
 
+}  // namespace
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -51,8 +53,6 @@ double percentile(std::vector<double> v, double p) {
   const size_t i = static_cast<size_t>(at);
   return i + 1 < v.size() ? v[i] + (at - i) * (v[i + 1] - v[i]) : v.back();
 }
-
-}  // namespace
 
 PixelGeometry pixelGeometry(const Scene& scene) {
   const View view = monoView(scene);

@@ -64,6 +64,8 @@ struct Timing {
 };
 Timing summarize(std::vector<double> ms, int64_t work);
 double median(std::vector<double> v);  // NaN for none
+// The p-quantile (p in [0, 1]) interpolated linearly between the sorted values; NaN for none.
+double percentile(std::vector<double> v, double p);
 
 // 8-bit display difference of two RGB previews: mean |a - b| over pixels and channels, in 1/255.
 double meanDisplayDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b);

@@ -54,15 +54,30 @@ using Sse3 = std::array<double, 3>;
 struct MapSummary {
   int cases = 0, failing = 0;           // cases, and those with SSE(L) >= kFailSse
   double medianTau = NAN, medianL = NAN;
+  double p90L = NAN, maxL = NAN;        // 90th percentile (study_analysis.h's percentile) and largest SSE(L)
+  double medianLnL = NAN, p90LnL = NAN;  // the same for SSE(ln L), over the cases where it is defined
   double maxAngleFailing = NAN;         // largest view-laser angle among failing view directions
   double minAngleOk = NAN;              // smallest view-laser angle among the others
 };
 inline constexpr double kFailSse = 1.0;  // SSE(L) >= 1: correlation 0.5 or less
 
+// The report's names of FOLAR's two variants (scene.folar.variant; both render with Method::Folar).
+inline constexpr const char* kFolarLabel = "FOLAR";      // the thesis variant, default settings
+inline constexpr const char* kPlusLabel = "FOLAR plus";  // the plus variant
+
+// The scene with FOLAR's variant set (the only way the study selects a variant: the scene's own
+// setting, as a scene file's "folar": {"variant": ...} does).
+inline Scene withVariant(Scene scene, FolarVariant variant) {
+  scene.folar.variant = variant;
+  return scene;
+}
+
 // What the sections measured, for the claims table and the limitations (study.cpp).
 struct Findings {
   // Groups 1-3 (every density): FOLAR vs step 0.01, FOLAR vs converged, step 0.01 vs converged.
   std::map<std::string, Sse3> sseStep, sseConverged, sseMarch;
+  // The same scenes with FOLAR's plus variant (docs/method.md section 8): vs step 0.01, vs converged.
+  std::map<std::string, Sse3> sseStepPlus, sseConvergedPlus;
   std::map<std::string, BeamMetrics> beamFolar, beamConverged;
   // User-study proxy: mean 8-bit display difference of image pairs (thesis test sets).
   std::map<std::string, double> displayDiff;
@@ -71,7 +86,7 @@ struct Findings {
   Timing stereoMono, stereoEyes;
   int stereoSize = 0;
   double marchSamplesPerPixelA = NAN;
-  // Failure maps (method label -> summary), overlapping particles.
+  // Failure maps (method label -> summary; kFolarLabel and kPlusLabel the two variants), overlapping particles.
   std::map<std::string, MapSummary> viewMap, laserMap;
   double viewSphereFailFraction = NAN;  // thesis attenuation: share of view directions failing
   std::map<std::string, Sse3> overlap;  // "one particle" / "two overlapping": FOLAR vs converged
@@ -120,6 +135,7 @@ Section sseSection(StudyContext& c);             // SSE against step 0.01 and co
 Section timingSection(StudyContext& c);          // frame-time sweeps of scenes A and B, stereo
 Section speedAccuracySection(StudyContext& c);   // FOLAR variants and ray-march steps against time
 Section failureMapSection(StudyContext& c);      // both methods over view, laser angle and offset
+Section plusTargetsSection(StudyContext& c);     // the plus variant against issue 16's targets
 Section headMotionSection(StudyContext& c);      // head roll and stereo eyes, against the converged march
 Section tableSizeSection(StudyContext& c);       // tables sized to the scene: error against resolution
 Section claimsSection(StudyContext& c);          // the thesis's claims against the findings

@@ -1,0 +1,64 @@
+// Report section: FOLAR's plus variant (docs/method.md section 8) against issue 16's targets,
+// evaluated from this run's numbers (plus_targets.h): the SSE of groups 1-3 at sigma 1 against the
+// converged march (section "Normalised SSE") and the failure map's view directions (section "Where
+// each method fails"), the plus variant against the thesis variant with its default settings.
+#include <sstream>
+
+#include "plus_targets.h"
+#include "study_context.h"
+#include "study_util.h"
+
+namespace folar::study {
+
+namespace {
+
+std::string num(double v, const char* format = "%.4f") { return std::isfinite(v) ? fmt(v, format) : std::string("undefined"); }
+
+}  // namespace
+
+Section plusTargetsSection(StudyContext& c) {
+  const Findings& f = c.findings;
+  PlusMeasurements m;
+  std::string missing;
+  for (int g = 0; g < 3; ++g) {
+    const std::string name = "group" + std::to_string(g + 1) + "-sigma1";
+    if (!f.sseConverged.count(name) || !f.sseConvergedPlus.count(name)) {
+      missing += (missing.empty() ? "" : ", ") + name;
+      continue;
+    }
+    m.thesisL[g] = f.sseConverged.at(name)[1], m.thesisLnL[g] = f.sseConverged.at(name)[2];
+    m.plusL[g] = f.sseConvergedPlus.at(name)[1], m.plusLnL[g] = f.sseConvergedPlus.at(name)[2];
+  }
+  if (f.viewMap.count(kFolarLabel) && f.viewMap.count(kPlusLabel)) {
+    const MapSummary &t = f.viewMap.at(kFolarLabel), &p = f.viewMap.at(kPlusLabel);
+    m.thesisMapMedianL = t.medianL, m.plusMapMedianL = p.medianL;
+    m.thesisMapP90L = t.p90L, m.plusMapP90L = p.p90L;
+  }
+  const std::vector<Target> targets = plusTargets(m);
+  std::ostringstream table, csv;
+  table << "| # | target | thesis variant | plus variant | plus / thesis | plus is | criterion | met? |\n"
+           "| ---: | --- | ---: | ---: | ---: | --- | --- | --- |\n";
+  csv << "target,thesis,plus,ratio,bound,met\n";
+  int k = 0;
+  for (const Target& t : targets) {
+    const double r = targetRatio(t);
+    table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis) << " | " << num(t.plus) << " | " << num(r, "%.3g")
+          << " | " << comparedWord(t.thesis, t.plus) << " | " << criterionWords(t.bound) << " | "
+          << (targetMet(t) ? "**met**" : "**not met**") << " |\n";
+    csv << t.measure << "," << num(t.thesis, "%.6g") << "," << num(t.plus, "%.6g") << "," << num(r, "%.6g") << ","
+        << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "\n";
+  }
+  std::ostringstream md;
+  md << "## The plus variant against its targets (issue 16)\n\nFOLAR's plus variant (docs/method.md section 8, "
+     << "`\"folar\": {\"variant\": \"plus\"}`) against its thesis variant (default settings), both against the converged "
+     << "march (step " << c.options.convergedStep << "): SSE(L) and SSE(ln L) of Groups 1 and 3 at most half the thesis "
+     << "variant's and of Group 2 no higher (the groups' sigma-1 scenes at " << c.size << "^2, section \"Normalised SSE\"); "
+     << "the median and 90th-percentile SSE(L) over the failure map's " << (f.viewMap.count(kPlusLabel) ? f.viewMap.at(kPlusLabel).cases : 0)
+     << " view directions at most half (section \"Where each method fails\"). Every number below is this run's; "
+     << "`plus_targets.csv`.\n\n"
+     << (missing.empty() ? std::string() : "Not measured in this run (missing from the scenes folder): " + missing + ".\n\n")
+     << table.str() << "\n" << plusVerdict(targets) << "\n";
+  return {md.str() + "\n", {{"plus_targets.csv", csv.str()}}, {}};
+}
+
+}  // namespace folar::study
