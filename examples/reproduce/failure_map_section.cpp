@@ -269,9 +269,10 @@ Section failureMapSection(StudyContext& c) {
                                      {"laser placements", &f.laserMap}})
     for (const char* label : kCompared) {
       const MapSummary& sm = map->at(label);
-      versus << "| " << mapName << " | " << label << " | " << sm.cases << " | " << sm.failing << " | " << num(sm.medianL) << " | "
-             << num(sm.p90L) << " | " << num(sm.maxL) << " | " << num(sm.medianLnL) << " | " << num(sm.p90LnL) << " | "
-             << num(sm.medianTau) << " |\n";
+      const char* g = "%.4g";  // the plus variant's errors reach below 1e-3
+      versus << "| " << mapName << " | " << label << " | " << sm.cases << " | " << sm.failing << " | " << num(sm.medianL, g)
+             << " | " << num(sm.p90L, g) << " | " << num(sm.maxL, g) << " | " << num(sm.medianLnL, g) << " | "
+             << num(sm.p90LnL, g) << " | " << num(sm.medianTau, g) << " |\n";
     }
   {
     const size_t t = methodIndex(kFolarLabel), p = methodIndex(kPlusLabel);

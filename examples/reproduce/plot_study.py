@@ -72,12 +72,12 @@ def speed(csv_path, png_path):
     rows = rows_of(csv_path)
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    color = {m: f"C{i % 10}" for i, m in enumerate(methods)}
+    method_color = {m: f"C{i % 10}" for i, m in enumerate(methods)}
     style = {}
     for m in methods:
         labels = list(dict.fromkeys(r["variant"] for r in rows if r["method"] == m))
         for i, lab in enumerate(labels):
-            style[(m, lab)] = (MARKERS[i % len(MARKERS)], color[m])
+            style[(m, lab)] = (MARKERS[i % len(MARKERS)], method_color[m])
     fig, axes = plt.subplots(max(1, len(scenes)), 2, figsize=(12, 3.6 * max(1, len(scenes))), squeeze=False)
     for si, scene in enumerate(scenes):
         for ci, (metric, title) in enumerate((("sse_L", "L (G)"), ("sse_tau", "tau (R)"))):
@@ -98,7 +98,7 @@ def speed(csv_path, png_path):
                                 if r["scene"] == scene and r["method"] == m and r["variant"].startswith("raymap ")
                                 and number(r[metric]) is not None and number(r["median_ms"]) is not None)
                 if len(series) > 1:
-                    ax.plot([p[0] for p in series], [p[1] for p in series], ":", color=color[m], lw=1)
+                    ax.plot([p[0] for p in series], [p[1] for p in series], ":", color=method_color[m], lw=1)
             front = pareto(pts)
             if len(front) > 1:
                 ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=0.8, alpha=0.6)

@@ -42,7 +42,7 @@ Section plusTargetsSection(StudyContext& c) {
   int k = 0;
   for (const Target& t : targets) {
     const double r = targetRatio(t);
-    table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis) << " | " << num(t.plus) << " | " << num(r, "%.3g")
+    table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis, "%.4g") << " | " << num(t.plus, "%.4g") << " | " << num(r, "%.3g")
           << " | " << comparedWord(t.thesis, t.plus) << " | " << criterionWords(t.bound) << " | "
           << (targetMet(t) ? "**met**" : "**not met**") << " |\n";
     csv << t.measure << "," << num(t.thesis, "%.6g") << "," << num(t.plus, "%.6g") << "," << num(r, "%.6g") << ","
