@@ -210,12 +210,12 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
     EXPECT_EQ(html.find(external), std::string::npos) << external;
   EXPECT_NE(html.find("<table>"), std::string::npos);
   EXPECT_NE(html.find("<h2>The thesis's claims against this reproduction</h2>"), std::string::npos);
-  EXPECT_NE(html.find("<h2>The plus variant against its targets (issue 16)</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<h2>The plus variant against its targets</h2>"), std::string::npos);
   fs::remove_all(dir);
 }
 
 // The plus variant in the same tiny run: its own rows in the SSE table, the speed chart's data and
-// the failure maps, and issue 16's targets evaluated from those numbers (not asserted): each
+// the failure maps, and the plus variant's targets evaluated from those numbers (not asserted): each
 // target's "met" follows its two numbers, the numbers are the SSE table's and the map's, and the
 // verdict follows the targets.
 TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
@@ -307,7 +307,7 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
   }
   EXPECT_EQ(rows, 8);
   EXPECT_FALSE(std::getline(in, line)) << line;
-  const std::string verdict = std::string("**Verdict: issue 16's targets are ") + (met == 8 ? "met" : "not met") +
+  const std::string verdict = std::string("**Verdict: the plus variant's targets are ") + (met == 8 ? "met" : "not met") +
                               "** (criterion: all 8 targets met; measured: " + std::to_string(met) + " of 8 met";
   EXPECT_NE(report.find(verdict), std::string::npos) << report.substr(report.find("## The plus variant"), 3000);
   // The speed chart's own series: every thesis-variant table set also with the plus variant.

@@ -65,7 +65,7 @@ std::string plusVerdict(const std::vector<Target>& targets) {
               criterionWords(t.bound) + ")";
   }
   const bool all = allTargetsMet(targets);
-  std::string out = std::string("**Verdict: issue 16's targets are ") + (all ? "met" : "not met") +
+  std::string out = std::string("**Verdict: the plus variant's targets are ") + (all ? "met" : "not met") +
                     "** (criterion: all " + std::to_string(targets.size()) + " targets met; measured: " +
                     std::to_string(met) + " of " + std::to_string(targets.size()) + " met";
   if (std::isfinite(lo)) out += ", plus / thesis from " + fmt(lo, "%.3g") + " to " + fmt(hi, "%.3g");

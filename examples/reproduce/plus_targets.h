@@ -40,7 +40,7 @@ struct PlusMeasurements {
   double thesisMapMedianL = NAN, plusMapMedianL = NAN, thesisMapP90L = NAN, plusMapP90L = NAN;
 };
 
-// The eight targets, in order: Group 1 SSE(L), SSE(ln L); Group 2 SSE(L), SSE(ln L)
+// The plus variant's eight targets, in order: Group 1 SSE(L), SSE(ln L); Group 2 SSE(L), SSE(ln L)
 // (bound 1); Group 3 SSE(L), SSE(ln L); the view map's median and 90th-percentile SSE(L) (bound 0.5
 // unless said).
 std::vector<Target> plusTargets(const PlusMeasurements& m);

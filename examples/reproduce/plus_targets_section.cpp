@@ -1,4 +1,4 @@
-// Report section: FOLAR's plus variant (docs/method.md section 8) against issue 16's targets,
+// Report section: FOLAR's plus variant (docs/method.md section 8) against its design targets,
 // evaluated from this run's numbers (plus_targets.h): the SSE of groups 1-3 at sigma 1 against the
 // converged march (section "Normalised SSE") and the failure map's view directions (section "Where
 // each method fails"), the plus variant against the thesis variant with its default settings.
@@ -49,7 +49,7 @@ Section plusTargetsSection(StudyContext& c) {
         << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "\n";
   }
   std::ostringstream md;
-  md << "## The plus variant against its targets (issue 16)\n\nFOLAR's plus variant (docs/method.md section 8, "
+  md << "## The plus variant against its targets\n\nFOLAR's plus variant (docs/method.md section 8, "
      << "`\"folar\": {\"variant\": \"plus\"}`) against its thesis variant (default settings), both against the converged "
      << "march (step " << c.options.convergedStep << "): SSE(L) and SSE(ln L) of Groups 1 and 3 at most half the thesis "
      << "variant's and of Group 2 no higher (the groups' sigma-1 scenes at " << c.size << "^2, section \"Normalised SSE\"); "

@@ -135,7 +135,7 @@ Section sseSection(StudyContext& c);             // SSE against step 0.01 and co
 Section timingSection(StudyContext& c);          // frame-time sweeps of scenes A and B, stereo
 Section speedAccuracySection(StudyContext& c);   // FOLAR variants and ray-march steps against time
 Section failureMapSection(StudyContext& c);      // both methods over view, laser angle and offset
-Section plusTargetsSection(StudyContext& c);     // the plus variant against issue 16's targets
+Section plusTargetsSection(StudyContext& c);     // the plus variant against its design targets
 Section headMotionSection(StudyContext& c);      // head roll and stereo eyes, against the converged march
 Section tableSizeSection(StudyContext& c);       // tables sized to the scene: error against resolution
 Section claimsSection(StudyContext& c);          // the thesis's claims against the findings
