@@ -239,15 +239,15 @@ Section failureMapSection(StudyContext& c) {
     const Vec3d d = Vec3d(k.scene.camera.forward);
     for (size_t m = 0; m < ms.size(); ++m)
       viewCsv << v << "," << fmt(d.x) << "," << fmt(d.y) << "," << fmt(d.z) << "," << fmt(k.angleGroup, "%.2f") << ","
-              << fmt(k.angleLaser, "%.2f") << "," << ms[m].label << "," << num(k.scores[m].sseTau) << "," << num(k.scores[m].sseL)
+              << fmt(k.angleLaser, "%.2f") << "," << ms[m].label << "," << num(k.scores[m].sseTau, "%.6g") << "," << num(k.scores[m].sseL, "%.6g")
               << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << "," << num(k.attenuationFraction) << ","
-              << num(k.scores[m].sseLnL) << "\n";
+              << num(k.scores[m].sseLnL, "%.6g") << "\n";
   }
   for (const Case& k : lasers)
     for (size_t m = 0; m < ms.size(); ++m)
-      laserCsv << fmt(k.angleLaser, "%g") << "," << fmt(k.offset, "%g") << "," << ms[m].label << "," << num(k.scores[m].sseTau)
-               << "," << num(k.scores[m].sseL) << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << ","
-               << num(k.attenuationFraction) << "," << num(k.scores[m].sseLnL) << "\n";
+      laserCsv << fmt(k.angleLaser, "%g") << "," << fmt(k.offset, "%g") << "," << ms[m].label << "," << num(k.scores[m].sseTau, "%.6g")
+               << "," << num(k.scores[m].sseL, "%.6g") << "," << num(k.scores[m].shareCore) << "," << num(k.scores[m].shareOff) << ","
+               << num(k.attenuationFraction) << "," << num(k.scores[m].sseLnL, "%.6g") << "\n";
   // Summaries per method, the bands, and each method's worst cases with images.
   std::ostringstream summary, bands, groupBands, worst, why;
   summary << "| method | view directions failing (SSE(L) >= " << fmt(kFailSse, "%g") << ") | laser placements failing | "
