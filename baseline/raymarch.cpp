@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "coloring.h"
-#include "errors.h"
 #include "density.h"
+#include "errors.h"
 #include "kernels.h"
 #include "parallel.h"
 #include "view.h"
@@ -35,7 +35,8 @@ std::vector<SampleRange> occupiedSamples(const Scene& scene, const Vec3d& eye, c
     const int64_t last = std::min(lastSample, static_cast<int64_t>(std::ceil((b + h) / step)) + 1);
     if (first <= last) ranges.push_back({first, last});
   }
-  std::sort(ranges.begin(), ranges.end(), [](const SampleRange& a, const SampleRange& b) { return a.first < b.first; });
+  std::sort(ranges.begin(), ranges.end(),
+            [](const SampleRange& a, const SampleRange& b) { return a.first < b.first; });
   std::vector<SampleRange> merged;
   for (const SampleRange& r : ranges) {
     if (!merged.empty() && r.first <= merged.back().last + 1)
@@ -48,19 +49,20 @@ std::vector<SampleRange> occupiedSamples(const Scene& scene, const Vec3d& eye, c
 
 }  // namespace
 
-MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye, const Vec3d& dir, double maxDistance,
-                     const RaymarchSettings& settings) {
+MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye, const Vec3d& dir,
+                     double maxDistance, const RaymarchSettings& settings) {
   const double step = settings.step;
   const int64_t lastSample = static_cast<int64_t>(std::floor(maxDistance / step));
-  const std::vector<SampleRange> ranges =
-      settings.skipEmptySpace ? occupiedSamples(scene, eye, dir, step, lastSample)
-                              : std::vector<SampleRange>{{0, lastSample}};
+  const std::vector<SampleRange> ranges = settings.skipEmptySpace
+                                              ? occupiedSamples(scene, eye, dir, step, lastSample)
+                                              : std::vector<SampleRange>{{0, lastSample}};
   const float sigma = static_cast<float>(scene.sigma), stepF = static_cast<float>(step);
   // The particles as the kernels read them: centres and R = size / 2.
   thread_local std::vector<float> cx, cy, cz, radius;
   cx.clear(), cy.clear(), cz.clear(), radius.clear();
   for (const Particle& p : scene.particles)
-    cx.push_back(p.center.x), cy.push_back(p.center.y), cz.push_back(p.center.z), radius.push_back(0.5f * p.size);
+    cx.push_back(p.center.x), cy.push_back(p.center.y), cz.push_back(p.center.z),
+        radius.push_back(0.5f * p.size);
   const ParticleList particles{static_cast<int>(cx.size()), cx.data(), cy.data(), cz.data(), radius.data()};
   const CoreKernels& kernels = coreKernels();
   // Samples go through the kernels a chunk at a time (the density sum, the sample's laser-space z
@@ -79,7 +81,8 @@ MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye
         const double t = static_cast<double>(first + k) * step;
         x[k] = float(eye.x + dir.x * t), y[k] = float(eye.y + dir.y * t), z[k] = float(eye.z + dir.z * t);
       }
-      kernels.marchSamples(scene.fog, sigma, particles, scene.laser, lsm, n, x, y, z, sigmaI, laserZ, radiance);
+      kernels.marchSamples(scene.fog, sigma, particles, scene.laser, lsm, n, x, y, z, sigmaI, laserZ,
+                           radiance);
       for (int k = 0; k < n; ++k) {
         tau += 0.5f * (sigmaPrev + sigmaI[k]) * stepF;
         negTau[k] = -tau;
@@ -94,7 +97,8 @@ MarchResult marchRay(const Scene& scene, const LsmSampler& lsm, const Vec3d& eye
   return {tau, L, evaluated};
 }
 
-int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views, const RaymarchSettings& settings) {
+int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views,
+                             const RaymarchSettings& settings) {
   double total = 0;
   const double particles = double(scene.particles.size());
   for (const View& v : views) {
@@ -107,10 +111,12 @@ int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views,
     for (int py = sy / 2; py < proj.height; py += sy)
       for (int px = sx / 2; px < proj.width; px += sx) {
         const Vec3d dir = proj.pixelDirection(px, py);
-        const double maxDistance = std::min(settings.renderDistance, backgroundDistance(scene.background, eye, dir));
+        const double maxDistance =
+            std::min(settings.renderDistance, backgroundDistance(scene.background, eye, dir));
         const int64_t last = static_cast<int64_t>(std::floor(maxDistance / settings.step));
-        for (const SampleRange& r : settings.skipEmptySpace ? occupiedSamples(scene, eye, dir, settings.step, last)
-                                                            : std::vector<SampleRange>{{0, last}})
+        for (const SampleRange& r : settings.skipEmptySpace
+                                        ? occupiedSamples(scene, eye, dir, settings.step, last)
+                                        : std::vector<SampleRange>{{0, last}})
           samples += double(r.last - r.first + 1);
         rays += 1;
       }
@@ -119,21 +125,25 @@ int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views,
   return static_cast<int64_t>(std::min(total, 9e18));
 }
 
-std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
-                                        const RaymarchSettings& settings, int threads, RaymarchStats* stats) {
+std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views,
+                                        const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
+                                        RaymarchStats* stats) {
   if (settings.workLimit > 0) {
     const int64_t estimate = estimateRaymarchWork(scene, views, settings);
     if (estimate > settings.workLimit)
-      throw InputError(scene.path + ": this ray-march would evaluate the density about " + std::to_string(estimate) +
+      throw InputError(scene.path + ": this ray-march would evaluate the density about " +
+                       std::to_string(estimate) +
                        " times (samples times particles), more than the work limit of " +
-                       std::to_string(settings.workLimit) + " (docs/reliability.md); raise it with --work-limit N, or 0 "
+                       std::to_string(settings.workLimit) +
+                       " (docs/reliability.md); raise it with --work-limit N, or 0 "
                        "for none");
   }
   std::vector<ImageF> images;
   std::vector<int64_t> firstRow;
   int64_t rows = 0;
   for (const View& v : views) {
-    images.emplace_back(v.projection.width, v.projection.height, std::vector<std::string>{"R", "G", "B", "A"});
+    images.emplace_back(v.projection.width, v.projection.height,
+                        std::vector<std::string>{"R", "G", "B", "A"});
     firstRow.push_back(rows);
     rows += v.projection.height;
   }
@@ -156,11 +166,13 @@ std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<Vi
         const MarchResult m = marchRay(scene, lsm, eye, dir, maxDistance, settings);
         local += m.evaluated;
         if (realistic) {
-          const Rgba<float> bg = hitsBackground ? Rgba<float>{scene.background->color.x, scene.background->color.y,
-                                                              scene.background->color.z, 1.0f}
-                                                : Rgba<float>{0, 0, 0, 0};
+          const Rgba<float> bg = hitsBackground
+                                     ? Rgba<float>{scene.background->color.x, scene.background->color.y,
+                                                   scene.background->color.z, 1.0f}
+                                     : Rgba<float>{0, 0, 0, 0};
           const Rgba<float> c = blendOver(realisticColor(scene.realistic, m.tau, m.L), bg);
-          image.at(0, px, y) = c.r, image.at(1, px, y) = c.g, image.at(2, px, y) = c.b, image.at(3, px, y) = c.a;
+          image.at(0, px, y) = c.r, image.at(1, px, y) = c.g, image.at(2, px, y) = c.b,
+                          image.at(3, px, y) = c.a;
         } else {
           image.at(0, px, y) = m.tau;
           image.at(1, px, y) = m.L;
@@ -176,8 +188,8 @@ std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<Vi
   return images;
 }
 
-ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
-                      RaymarchStats* stats) {
+ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings,
+                      int threads, RaymarchStats* stats) {
   std::vector<ImageF> images = renderRaymarchViews(scene, {monoView(scene)}, lsm, settings, threads, stats);
   return std::move(images.front());
 }

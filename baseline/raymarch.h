@@ -30,7 +30,8 @@ struct RaymarchSettings {
 // An estimate of the density evaluations (a sample's position times each particle) a frame of
 // these views costs, from the occupied samples of up to 64 x 64 rays per view (fewer with many
 // particles: at most about 1e7 ray-particle tests) scaled to its pixels.
-int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views, const RaymarchSettings& settings);
+int64_t estimateRaymarchWork(const Scene& scene, const std::vector<View>& views,
+                             const RaymarchSettings& settings);
 
 // One ray's result.
 struct MarchResult {
@@ -47,12 +48,13 @@ struct RaymarchStats {
 };
 
 // Renders the scene by ray marching: the same channels as renderFolar (raw or realistic).
-ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
-                      RaymarchStats* stats = nullptr);
+ImageF renderRaymarch(const Scene& scene, const LsmSampler& lsm, const RaymarchSettings& settings,
+                      int threads, RaymarchStats* stats = nullptr);
 
 // Renders several views (core/view.h; each marches from its own eye through its own
 // pixels) in one job: the rows of all views are shared among the workers. One image per view.
-std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
-                                        const RaymarchSettings& settings, int threads, RaymarchStats* stats = nullptr);
+std::vector<ImageF> renderRaymarchViews(const Scene& scene, const std::vector<View>& views,
+                                        const LsmSampler& lsm, const RaymarchSettings& settings, int threads,
+                                        RaymarchStats* stats = nullptr);
 
 }  // namespace folar

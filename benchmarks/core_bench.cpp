@@ -42,7 +42,8 @@ void setCounters(benchmark::State& state) {
       benchmark::Counter(kCount, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-template <class Fn> void runScalar(benchmark::State& state, const Points& p, Fn fn) {
+template <class Fn>
+void runScalar(benchmark::State& state, const Points& p, Fn fn) {
   for (auto _ : state) {
     float acc = 0;
     for (int i = 0; i < kCount; ++i) acc += fn(Vec3f{p.x[i], p.y[i], p.z[i]});
@@ -51,7 +52,8 @@ template <class Fn> void runScalar(benchmark::State& state, const Points& p, Fn 
   setCounters(state);
 }
 
-template <class Fn> void runLanes(benchmark::State& state, const Points& p, Fn fn) {
+template <class Fn>
+void runLanes(benchmark::State& state, const Points& p, Fn fn) {
   for (auto _ : state) {
     FL acc(0.0f);
     for (int i = 0; i < kCount; i += kW)
@@ -74,8 +76,12 @@ const Points& directions() {
   return p;
 }
 
-void BM_Snoise_Scalar(benchmark::State& s) { runScalar(s, noisePoints(), [](const Vec3f& v) { return snoise(v); }); }
-void BM_Snoise_Lanes8(benchmark::State& s) { runLanes(s, noisePoints(), [](const Vec3T<FL>& v) { return snoise(v); }); }
+void BM_Snoise_Scalar(benchmark::State& s) {
+  runScalar(s, noisePoints(), [](const Vec3f& v) { return snoise(v); });
+}
+void BM_Snoise_Lanes8(benchmark::State& s) {
+  runLanes(s, noisePoints(), [](const Vec3T<FL>& v) { return snoise(v); });
+}
 
 const FogParams kFog{};
 void BM_Density_Scalar(benchmark::State& s) {
@@ -105,8 +111,12 @@ void BM_FacetWeights_Lanes8(benchmark::State& s) {
   });
 }
 
-void BM_Exp_Scalar(benchmark::State& s) { runScalar(s, noisePoints(), [](const Vec3f& v) { return expLane(v.x); }); }
-void BM_Exp_Lanes8(benchmark::State& s) { runLanes(s, noisePoints(), [](const Vec3T<FL>& v) { return expLane(v.x); }); }
+void BM_Exp_Scalar(benchmark::State& s) {
+  runScalar(s, noisePoints(), [](const Vec3f& v) { return expLane(v.x); });
+}
+void BM_Exp_Lanes8(benchmark::State& s) {
+  runLanes(s, noisePoints(), [](const Vec3T<FL>& v) { return expLane(v.x); });
+}
 void BM_Log_Scalar(benchmark::State& s) {
   runScalar(s, noisePoints(), [](const Vec3f& v) { return logLane(absLane(v.x)); });
 }

@@ -18,7 +18,8 @@
 // llvmpipe reads LP_NUM_THREADS when the EGL display is initialised, so each thread count gets its
 // own context (the previous one is terminated first); the benchmarks are registered grouped by
 // thread count. The tables are the thesis defaults (raymap 512^2, LSM 256^2, ILSM 256^3,
-// sigma = 1's samples), built into or reused from the table cache ($FOLAR_CACHE_DIR, else ~/.cache/folar/lut-cache).
+// sigma = 1's samples), built into or reused from the table cache ($FOLAR_CACHE_DIR, else
+// ~/.cache/folar/lut-cache).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -28,13 +29,13 @@
 #include <memory>
 #include <string>
 
+#include "bench_tables.h"
 #include "gl_context.h"
 #include "gl_renderer.h"
 #include "lut_sampling.h"
 #include "parallel.h"
 #include "pipeline.h"
 #include "scene.h"
-#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -73,8 +74,10 @@ GlSetup& glSetup(int threads) {
     s.context.reset();
     s.context = std::make_unique<gl::GlContext>(threads);
     const TableSet& t = tables();
-    s.exact = std::make_unique<gl::Renderer>(t.raymap, t.lsm, t.ilsm, 1.0, gl::Filtering::Exact, gl::Raster::Exact);
-    s.engine = std::make_unique<gl::Renderer>(t.raymap, t.lsm, t.ilsm, 1.0, gl::Filtering::Hardware, gl::Raster::Gl);
+    s.exact =
+        std::make_unique<gl::Renderer>(t.raymap, t.lsm, t.ilsm, 1.0, gl::Filtering::Exact, gl::Raster::Exact);
+    s.engine =
+        std::make_unique<gl::Renderer>(t.raymap, t.lsm, t.ilsm, 1.0, gl::Filtering::Hardware, gl::Raster::Gl);
     s.threads = threads;
   }
   return s;
@@ -86,7 +89,9 @@ Scene benchScene(const char* file, int size) {
   return s;
 }
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // The GL context for a thread count, or nullptr with the benchmark marked skipped (no EGL device).
 GlSetup* glSetupOrSkip(benchmark::State& state, int threads) {
@@ -94,7 +99,8 @@ GlSetup* glSetupOrSkip(benchmark::State& state, int threads) {
     return &glSetup(threads);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
-    for (auto _ : state) {}
+    for (auto _ : state) {
+    }
     return nullptr;
   }
 }
@@ -146,7 +152,8 @@ void BM_GlFirstFrame(benchmark::State& state) {
   double compile = 0, first = 0, second = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    gl::Renderer r(tables().raymap, tables().lsm, tables().ilsm, 1.0, gl::Filtering::Exact, gl::Raster::Exact);
+    gl::Renderer r(tables().raymap, tables().lsm, tables().ilsm, 1.0, gl::Filtering::Exact,
+                   gl::Raster::Exact);
     const auto t1 = Clock::now();
     r.drawMono(scene);
     const auto t2 = Clock::now();
@@ -162,14 +169,24 @@ void BM_GlFirstFrame(benchmark::State& state) {
 }
 
 // Grouped by thread count: one context each.
-#define FOLAR_GL_CASES(THREADS)                                                                              \
-  BENCHMARK(BM_GlFirstFrame)->Name("BM_GlFirstFrame/threads:" #THREADS)->Arg(THREADS)->Iterations(3)        \
-      ->Unit(benchmark::kMillisecond)->UseRealTime();                                                        \
-  BENCHMARK_CAPTURE(BM_CpuOverGl, SceneA_threads_##THREADS, "bench-a.json")                                  \
-      ->Args({256, THREADS})->Args({512, THREADS})->Args({1024, THREADS})->Unit(benchmark::kMillisecond)     \
-      ->UseRealTime();                                                                                       \
-  BENCHMARK_CAPTURE(BM_CpuOverGl, SceneB_threads_##THREADS, "bench-b.json")                                  \
-      ->Args({256, THREADS})->Args({512, THREADS})->Args({1024, THREADS})->Unit(benchmark::kMillisecond)     \
+#define FOLAR_GL_CASES(THREADS)                                             \
+  BENCHMARK(BM_GlFirstFrame)                                                \
+      ->Name("BM_GlFirstFrame/threads:" #THREADS)                           \
+      ->Arg(THREADS)                                                        \
+      ->Iterations(3)                                                       \
+      ->Unit(benchmark::kMillisecond)                                       \
+      ->UseRealTime();                                                      \
+  BENCHMARK_CAPTURE(BM_CpuOverGl, SceneA_threads_##THREADS, "bench-a.json") \
+      ->Args({256, THREADS})                                                \
+      ->Args({512, THREADS})                                                \
+      ->Args({1024, THREADS})                                               \
+      ->Unit(benchmark::kMillisecond)                                       \
+      ->UseRealTime();                                                      \
+  BENCHMARK_CAPTURE(BM_CpuOverGl, SceneB_threads_##THREADS, "bench-b.json") \
+      ->Args({256, THREADS})                                                \
+      ->Args({512, THREADS})                                                \
+      ->Args({1024, THREADS})                                               \
+      ->Unit(benchmark::kMillisecond)                                       \
       ->UseRealTime();
 FOLAR_GL_CASES(1)
 FOLAR_GL_CASES(2)

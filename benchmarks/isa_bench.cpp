@@ -6,11 +6,13 @@
 // Fragments: 4096 fixed random fragments of a Group-1 view of the unit particle (as
 // raster_bench's stage benchmarks: random table reads, mostly cache misses), and "Tile": the
 // 64 x 64 fragments a rasterizer shades together at the centre of a 512^2 Group-1 frame
-// (coherent reads). Thesis-default tables from the table cache ($FOLAR_CACHE_DIR, else ~/.cache/folar/lut-cache). A table of medians with min and
-// max over the repetitions: benchmarks/isa_table.py (benchmarks/RESULTS.md). FOLAR's plus variant
-// against the thesis variant, alternately in one run:
+// (coherent reads). Thesis-default tables from the table cache ($FOLAR_CACHE_DIR, else
+// ~/.cache/folar/lut-cache). A table of medians with min and max over the repetitions:
+// benchmarks/isa_table.py (benchmarks/RESULTS.md). FOLAR's plus variant against the thesis variant,
+// alternately in one run:
 //   build/benchmarks/folar_isa_bench --benchmark_filter='PlusOverThesis|FolarPlus|FolarFragment'
-//       --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_format=json > plus.json
+//       --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_format=json >
+//       plus.json
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -19,12 +21,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "bench_tables.h"
 #include "isa.h"
 #include "kernels.h"
 #include "parallel.h"
 #include "pipeline.h"
 #include "shade.h"
-#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -106,12 +108,12 @@ const World& world() {
 
 void setCounters(benchmark::State& state, int64_t perIteration) {
   state.SetItemsProcessed(state.iterations() * perIteration);
-  state.counters["time_per_fragment"] = benchmark::Counter(double(perIteration),
-                                                         benchmark::Counter::kIsIterationInvariantRate |
-                                                             benchmark::Counter::kInvert);
+  state.counters["time_per_fragment"] = benchmark::Counter(
+      double(perIteration), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-template <class Body> void run(benchmark::State& state, Body body) {
+template <class Body>
+void run(benchmark::State& state, Body body) {
   world();
   for (auto _ : state) body();
   setCounters(state, kCount);
@@ -128,7 +130,8 @@ void registerIsa(Isa isa) {
   const CoreKernels& k = coreKernels(isa);
   const ShadeKernels& sk = shadeKernels(isa);
   auto reg = [&](const std::string& name, auto body) {
-    benchmark::RegisterBenchmark(("BM_" + name + suffix).c_str(), [body](benchmark::State& st) { run(st, body); });
+    benchmark::RegisterBenchmark(("BM_" + name + suffix).c_str(),
+                                 [body](benchmark::State& st) { run(st, body); });
   };
   reg("Noise", [&k] {
     const World& w = world();
@@ -140,29 +143,33 @@ void registerIsa(Isa isa) {
     k.fbm(kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
     benchmark::ClobberMemory();
   });
-  for (NoiseForm form : {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
+  for (NoiseForm form :
+       {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
     static const char* names[] = {"Table", "Arithmetic", "Gradient49", "TableGradient49"};
     reg(std::string("FbmForm") + names[static_cast<int>(form)], [&k, form] {
       const World& w = world();
-      k.fbmAs(form, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+      k.fbmAs(form, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(),
+              scratch(0).data());
       benchmark::ClobberMemory();
     });
   }
   reg("Density", [&k] {
     const World& w = world();
-    k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data());
+    k.density(w.scene.fog, kCount, w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(),
+              scratch(0).data());
     benchmark::ClobberMemory();
   });
   reg("FacetTracing", [&k] {
     const World& w = world();
     static thread_local std::vector<int32_t> facet(kCount);
-    k.facets(kCount, w.directions.x.data(), w.directions.y.data(), w.directions.z.data(), facet.data(), scratch(0).data());
+    k.facets(kCount, w.directions.x.data(), w.directions.y.data(), w.directions.z.data(), facet.data(),
+             scratch(0).data());
     benchmark::ClobberMemory();
   });
   reg("RaymapSample", [&k] {
     const World& w = world();
-    k.raymapSample(w.raymap, kCount, w.group.data(), w.fragments.x.data(), w.fragments.y.data(), scratch(0).data(),
-                   scratch(1).data());
+    k.raymapSample(w.raymap, kCount, w.group.data(), w.fragments.x.data(), w.fragments.y.data(),
+                   scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
   reg("FacetSample", [&sk] {
@@ -202,8 +209,8 @@ void registerIsa(Isa isa) {
   });
   reg("LaserStagesTile", [&sk] {
     const World& w = world();
-    sk.laserStages(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
-                   w.bg.data(), scratch(0).data(), scratch(1).data());
+    sk.laserStages(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(),
+                   w.tile.z.data(), w.bg.data(), scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
   reg("DensityTile", [&k] {
@@ -214,32 +221,34 @@ void registerIsa(Isa isa) {
   reg("ParticleFragment", [&sk] {
     const World& w = world();
     sk.particle(w.particles, Vec3f{0, 0, 0}, 1.0f, Vec3f{1, 0, 0}, Vec3f{0, 0.526f, -0.851f}, kCount,
-                w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data(), scratch(1).data());
+                w.fragments.x.data(), w.fragments.y.data(), w.fragments.z.data(), scratch(0).data(),
+                scratch(1).data());
     benchmark::ClobberMemory();
   });
   // The complete fragment over one density evaluation at the same points, alternating in every
   // iteration (so this VM's drift affects both alike): random fragments, and the tile.
   for (bool tile : {false, true}) {
-    benchmark::RegisterBenchmark(("BM_FragmentOverDensity" + std::string(tile ? "Tile" : "") + suffix).c_str(),
-                                 [&k, &sk, tile](benchmark::State& st) {
-      const World& w = world();
-      const Points& p = tile ? w.tile : w.fragments;
-      double dens = 0, frag = 0;
-      for (auto _ : st) {
-        const auto t0 = std::chrono::steady_clock::now();
-        k.density(w.scene.fog, kCount, p.x.data(), p.y.data(), p.z.data(), scratch(0).data());
-        const auto t1 = std::chrono::steady_clock::now();
-        sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(), w.bg.data(),
-                 scratch(1).data(), scratch(2).data());
-        const auto t2 = std::chrono::steady_clock::now();
-        benchmark::ClobberMemory();
-        dens += std::chrono::duration<double>(t1 - t0).count();
-        frag += std::chrono::duration<double>(t2 - t1).count();
-      }
-      st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
-      st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
-      st.counters["fragment_over_density"] = frag / dens;
-    });
+    benchmark::RegisterBenchmark(
+        ("BM_FragmentOverDensity" + std::string(tile ? "Tile" : "") + suffix).c_str(),
+        [&k, &sk, tile](benchmark::State& st) {
+          const World& w = world();
+          const Points& p = tile ? w.tile : w.fragments;
+          double dens = 0, frag = 0;
+          for (auto _ : st) {
+            const auto t0 = std::chrono::steady_clock::now();
+            k.density(w.scene.fog, kCount, p.x.data(), p.y.data(), p.z.data(), scratch(0).data());
+            const auto t1 = std::chrono::steady_clock::now();
+            sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(),
+                     w.bg.data(), scratch(1).data(), scratch(2).data());
+            const auto t2 = std::chrono::steady_clock::now();
+            benchmark::ClobberMemory();
+            dens += std::chrono::duration<double>(t1 - t0).count();
+            frag += std::chrono::duration<double>(t2 - t1).count();
+          }
+          st.counters["density_ns"] = 1e9 * dens / (double(st.iterations()) * kCount);
+          st.counters["fragment_ns"] = 1e9 * frag / (double(st.iterations()) * kCount);
+          st.counters["fragment_over_density"] = frag / dens;
+        });
   }
   reg("FolarPlusFragment", [&sk] {
     const World& w = world();
@@ -249,49 +258,51 @@ void registerIsa(Isa isa) {
   });
   reg("FolarPlusFragmentTile", [&sk] {
     const World& w = world();
-    sk.folar(w.plusScene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
-             w.bg.data(), scratch(0).data(), scratch(1).data());
+    sk.folar(w.plusScene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(),
+             w.tile.z.data(), w.bg.data(), scratch(0).data(), scratch(1).data());
     benchmark::ClobberMemory();
   });
   // The plus variant's complete fragment over the thesis variant's at the same fragments, timed
   // alternately in every iteration (which goes first alternates too): random fragments and the tile.
   for (bool tile : {false, true}) {
-    benchmark::RegisterBenchmark(("BM_PlusOverThesis" + std::string(tile ? "Tile" : "") + suffix).c_str(),
-                                 [&sk, tile](benchmark::State& st) {
-      const World& w = world();
-      const Points& p = tile ? w.tile : w.fragments;
-      double thesis = 0, plus = 0;
-      int64_t i = 0;
-      auto time = [&](const FolarScene& scene, int out) {
-        const auto t0 = std::chrono::steady_clock::now();
-        sk.folar(scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(), w.bg.data(),
-                 scratch(out).data(), scratch(out + 1).data());
-        benchmark::ClobberMemory();
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      };
-      for (auto _ : st) {
-        if (i++ % 2) {
-          thesis += time(w.scene, 0);
-          plus += time(w.plusScene, 2);
-        } else {
-          plus += time(w.plusScene, 2);
-          thesis += time(w.scene, 0);
-        }
-      }
-      st.counters["thesis_ns"] = 1e9 * thesis / (double(st.iterations()) * kCount);
-      st.counters["plus_ns"] = 1e9 * plus / (double(st.iterations()) * kCount);
-      st.counters["plus_over_thesis"] = plus / thesis;
-    });
+    benchmark::RegisterBenchmark(
+        ("BM_PlusOverThesis" + std::string(tile ? "Tile" : "") + suffix).c_str(),
+        [&sk, tile](benchmark::State& st) {
+          const World& w = world();
+          const Points& p = tile ? w.tile : w.fragments;
+          double thesis = 0, plus = 0;
+          int64_t i = 0;
+          auto time = [&](const FolarScene& scene, int out) {
+            const auto t0 = std::chrono::steady_clock::now();
+            sk.folar(scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, p.x.data(), p.y.data(), p.z.data(),
+                     w.bg.data(), scratch(out).data(), scratch(out + 1).data());
+            benchmark::ClobberMemory();
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          };
+          for (auto _ : st) {
+            if (i++ % 2) {
+              thesis += time(w.scene, 0);
+              plus += time(w.plusScene, 2);
+            } else {
+              plus += time(w.plusScene, 2);
+              thesis += time(w.scene, 0);
+            }
+          }
+          st.counters["thesis_ns"] = 1e9 * thesis / (double(st.iterations()) * kCount);
+          st.counters["plus_ns"] = 1e9 * plus / (double(st.iterations()) * kCount);
+          st.counters["plus_over_thesis"] = plus / thesis;
+        });
   }
   // The complete fragment on 2 threads (each shading its half of 16 x 4096 tile fragments), wall time.
-  benchmark::RegisterBenchmark(("BM_FolarFragmentTile2Threads" + suffix).c_str(), [&sk](benchmark::State& st) {
+  benchmark::RegisterBenchmark(("BM_FolarFragmentTile2Threads" + suffix).c_str(), [&sk](
+                                                                                      benchmark::State& st) {
     const World& w = world();
     constexpr int kRepeat = 16;
     for (auto _ : st) {
       parallelFor(2 * kRepeat, 1, 2, [&](int64_t b, int64_t e) {
         for (int64_t j = b; j < e; ++j)
-          sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(), w.tile.z.data(),
-                   w.bg.data(), scratch(4).data(), scratch(5).data());
+          sk.folar(w.scene, w.eye, Vec3f{0, 0, 0}, 1.0f, kCount, w.tile.x.data(), w.tile.y.data(),
+                   w.tile.z.data(), w.bg.data(), scratch(4).data(), scratch(5).data());
       });
       benchmark::ClobberMemory();
     }
@@ -305,8 +316,8 @@ void registerIsa(Isa isa) {
 int main(int argc, char** argv) {
   for (folar::Isa isa : {folar::Isa::Scalar, folar::Isa::Sse4, folar::Isa::Avx2, folar::Isa::Avx512}) {
     if (!folar::isaSupported(isa)) {
-      std::cerr << "folar_isa_bench: this CPU lacks " << folar::isaMissingFeatures(isa) << ": " << folar::isaName(isa)
-                << " left out\n";
+      std::cerr << "folar_isa_bench: this CPU lacks " << folar::isaMissingFeatures(isa) << ": "
+                << folar::isaName(isa) << " left out\n";
       continue;
     }
     folar::registerIsa(isa);

@@ -23,7 +23,8 @@ void buildSet(const std::vector<double>& sigmas) {
   benchmark::DoNotOptimize(buildRaymap(raymap, {threads, nullptr}));
   std::map<double, LsmRow> rows;
   benchmark::DoNotOptimize(buildLsm(lsm, sigmaSamplesFor(sigmas, lsm.resolution), {threads, nullptr}, &rows));
-  benchmark::DoNotOptimize(buildIlsm(ilsm, sigmaSamplesFor(sigmas, ilsm.resolution), {threads, nullptr}, &rows));
+  benchmark::DoNotOptimize(
+      buildIlsm(ilsm, sigmaSamplesFor(sigmas, ilsm.resolution), {threads, nullptr}, &rows));
 }
 
 void BM_Precompute_FullDefaultSet(benchmark::State& state) {

@@ -2,17 +2,19 @@
 // time_per_item the time of one fragment (SI prefix: 120n = 120 ns).
 //   build/benchmarks/folar_raster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Stereo against two mono frames:
-//   build/benchmarks/folar_raster_bench --benchmark_filter='Stereo|TwoMono' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/benchmarks/folar_raster_bench --benchmark_filter='Stereo|TwoMono' --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 // The tables are the thesis defaults (raymap 512, LSM and ILSM 256, whatever a scene file says),
 // built into (or reused from) $FOLAR_CACHE_DIR or the default cache (~/.cache/folar/lut-cache).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <iostream>
+#include <numbers>
 #include <random>
 
+#include "bench_tables.h"
 #include "coloring.h"
 #include "folar_shader.h"
 #include "lut_sampling.h"
@@ -20,7 +22,6 @@
 #include "pipeline.h"
 #include "raymarch.h"
 #include "scene.h"
-#include "bench_tables.h"
 #include "tables.h"
 
 namespace folar {
@@ -49,8 +50,8 @@ const World& world() {
 
 void setCounters(benchmark::State& state, int64_t perIteration) {
   state.SetItemsProcessed(state.iterations() * perIteration);
-  state.counters["time_per_item"] =
-      benchmark::Counter(double(perIteration), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_item"] = benchmark::Counter(
+      double(perIteration), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 Vec3T<FL> lanesOf(const std::vector<Vec3f>& v, int i) {
@@ -60,7 +61,8 @@ Vec3T<FL> lanesOf(const std::vector<Vec3f>& v, int i) {
 }
 
 // A stage over all fragments, scalar (Lanes = false) or 8 lanes; fn(eye, fragment) -> value.
-template <bool Lanes, class Fn> void runStage(benchmark::State& state, Fn fn) {
+template <bool Lanes, class Fn>
+void runStage(benchmark::State& state, Fn fn) {
   const World& w = world();
   for (auto _ : state) {
     if constexpr (Lanes) {
@@ -76,17 +78,18 @@ template <bool Lanes, class Fn> void runStage(benchmark::State& state, Fn fn) {
   setCounters(state, kCount);
 }
 
-#define FOLAR_STAGE_BENCH(NAME, BODY)                                                  \
-  void BM_##NAME##_Scalar(benchmark::State& s) {                                      \
-    runStage<false>(s, [](const auto& eye, const auto& frag) { BODY });               \
-  }                                                                                   \
-  void BM_##NAME##_Lanes8(benchmark::State& s) {                                      \
-    runStage<true>(s, [](const auto& eye, const auto& frag) { BODY });                \
-  }                                                                                   \
-  BENCHMARK(BM_##NAME##_Scalar);                                                      \
+#define FOLAR_STAGE_BENCH(NAME, BODY)                                   \
+  void BM_##NAME##_Scalar(benchmark::State& s) {                        \
+    runStage<false>(s, [](const auto& eye, const auto& frag) { BODY }); \
+  }                                                                     \
+  void BM_##NAME##_Lanes8(benchmark::State& s) {                        \
+    runStage<true>(s, [](const auto& eye, const auto& frag) { BODY });  \
+  }                                                                     \
+  BENCHMARK(BM_##NAME##_Scalar);                                        \
   BENCHMARK(BM_##NAME##_Lanes8);
 
-template <class V> using FOf = std::remove_cvref_t<decltype(std::declval<V>().x)>;
+template <class V>
+using FOf = std::remove_cvref_t<decltype(std::declval<V>().x)>;
 
 FOLAR_STAGE_BENCH(Stage_FacetTracing, {
   using F = FOf<decltype(eye)>;
@@ -98,7 +101,9 @@ FOLAR_STAGE_BENCH(Stage_TableSampling, {
 })
 FOLAR_STAGE_BENCH(Stage_FacetInterpolation, {
   using F = FOf<decltype(eye)>;
-  return sampleFacets(world().raymap, rayOffset(eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0})), F(1.0f)).tau;
+  return sampleFacets(world().raymap,
+                      rayOffset(eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0})), F(1.0f))
+      .tau;
 })
 FOLAR_STAGE_BENCH(Stage_LaserRange, {
   using F = FOf<decltype(eye)>;
@@ -121,7 +126,9 @@ FOLAR_STAGE_BENCH(Stage_Coloring, {
 })
 FOLAR_STAGE_BENCH(Fragment_Complete, {
   using F = FOf<decltype(eye)>;
-  return folarFragment(world().scene, eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0}), F(1.0f), F(INFINITY)).L;
+  return folarFragment(world().scene, eye, frag, std::remove_cvref_t<decltype(eye)>(Vec3f{0, 0, 0}), F(1.0f),
+                       F(INFINITY))
+      .L;
 })
 
 // The complete fragment against one density (fBm) evaluation, timed in the same run.
@@ -134,7 +141,8 @@ void BM_Fragment_RatioToDensity(benchmark::State& state) {
     for (int i = 0; i < kCount; ++i) a += density(w.scene.fog, w.fragments[i]);
     auto t1 = std::chrono::steady_clock::now();
     float b = 0;
-    for (int i = 0; i < kCount; ++i) b += folarFragment(w.scene, w.eyes[i], w.fragments[i], Vec3f{0, 0, 0}, 1.0f, INFINITY).L;
+    for (int i = 0; i < kCount; ++i)
+      b += folarFragment(w.scene, w.eyes[i], w.fragments[i], Vec3f{0, 0, 0}, 1.0f, INFINITY).L;
     auto t2 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(a + b);
     densitySeconds += std::chrono::duration<double>(t1 - t0).count();
@@ -156,10 +164,21 @@ void BM_Frame(benchmark::State& state, const char* scenePath) {
   state.counters["fragments"] = double(stats.fragments);
 }
 BENCHMARK_CAPTURE(BM_Frame, SceneA, "bench-a.json")
-    ->Args({128, 2})->Args({256, 2})->Args({512, 1})->Args({512, 2})->Args({1024, 1})->Args({1024, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({128, 2})
+    ->Args({256, 2})
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Args({1024, 1})
+    ->Args({1024, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Frame, SceneB, "bench-b.json")
-    ->Args({64, 2})->Args({128, 2})->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({64, 2})
+    ->Args({128, 2})
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The ray-march baseline (step 0.01) on the same scenes, sizes and threads; items are density samples.
 void BM_RaymarchFrame(benchmark::State& state, const char* scenePath) {
@@ -167,13 +186,21 @@ void BM_RaymarchFrame(benchmark::State& state, const char* scenePath) {
   Scene scene = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
   scene.width = scene.height = static_cast<int>(state.range(0));
   RaymarchStats stats;
-  for (auto _ : state) benchmark::DoNotOptimize(renderRaymarch(scene, w.lsm, {}, static_cast<int>(state.range(1)), &stats));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(renderRaymarch(scene, w.lsm, {}, static_cast<int>(state.range(1)), &stats));
   setCounters(state, stats.samples);
 }
 BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneA, "bench-a.json")
-    ->Args({128, 1})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({128, 1})
+    ->Args({128, 2})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_RaymarchFrame, SceneB, "bench-b.json")
-    ->Args({64, 2})->Args({128, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({64, 2})
+    ->Args({128, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The classic particle fog on the same scenes and sizes (items: fragments), for the cost of a
 // FOLAR fragment against the card it replaces.
@@ -183,12 +210,19 @@ void BM_ParticleFrame(benchmark::State& state, const char* scenePath) {
   scene.width = scene.height = static_cast<int>(state.range(0));
   RenderStats stats;
   for (auto _ : state)
-    benchmark::DoNotOptimize(renderParticleViews(scene, {monoView(scene)}, w.lsm, static_cast<int>(state.range(1)), &stats));
+    benchmark::DoNotOptimize(
+        renderParticleViews(scene, {monoView(scene)}, w.lsm, static_cast<int>(state.range(1)), &stats));
   setCounters(state, stats.fragments);
 }
 BENCHMARK_CAPTURE(BM_ParticleFrame, SceneA, "bench-a.json")
-    ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ParticleFrame, SceneB, "bench-b.json")->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ParticleFrame, SceneB, "bench-b.json")
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // FOLAR and the classic fog alternating in every iteration (same fragments), so this VM's drift
 // affects both alike: the ratio is FOLAR's cost per fragment over the card's.
@@ -212,8 +246,14 @@ void BM_FolarOverParticle(benchmark::State& state, const char* scenePath) {
   state.counters["folar_over_particle"] = folar / particle;
 }
 BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneA, "bench-a.json")
-    ->Args({512, 1})->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneB, "bench-b.json")->Args({512, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneB, "bench-b.json")
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Stereo: the two eyes (ipd 0.064, the camera's frustum and resolution per eye) rendered as one
 // job (the tiles or rows of both eyes shared among the workers) against the same two eyes as two
@@ -229,7 +269,8 @@ int64_t renderJob(const StereoCase& c, const std::vector<View>& views) {
   const World& w = world();
   if (c.raymarch) {
     RaymarchStats stats;
-    benchmark::DoNotOptimize(renderRaymarchViews(c.scene, views, w.lsm, RaymarchSettings{}, c.threads, &stats));
+    benchmark::DoNotOptimize(
+        renderRaymarchViews(c.scene, views, w.lsm, RaymarchSettings{}, c.threads, &stats));
     return stats.samples;
   }
   RenderStats stats;
@@ -248,7 +289,9 @@ StereoCase stereoCase(const benchmark::State& state, const char* scenePath) {
   return c;
 }
 int64_t renderStereoJob(const StereoCase& c) { return renderJob(c, {c.eyes[0], c.eyes[1]}); }
-int64_t renderTwoMonoFrames(const StereoCase& c) { return renderJob(c, {c.eyes[0]}) + renderJob(c, {c.eyes[1]}); }
+int64_t renderTwoMonoFrames(const StereoCase& c) {
+  return renderJob(c, {c.eyes[0]}) + renderJob(c, {c.eyes[1]});
+}
 void BM_StereoFrame(benchmark::State& state, const char* scenePath) {
   const StereoCase c = stereoCase(state, scenePath);
   int64_t work = 0;
@@ -278,17 +321,24 @@ void BM_StereoOverTwoMono(benchmark::State& state, const char* scenePath) {
   state.counters["two_mono_ms"] = 1e3 * mono / state.iterations();
   state.counters["stereo_over_two_mono"] = stereo / mono;
 }
-#define FOLAR_STEREO_BENCH(FN)                                                                                     \
-  BENCHMARK_CAPTURE(FN, SceneA, "bench-a.json")                                                                    \
-      ->Args({512, 1, 0})->Args({512, 2, 0})->Args({128, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();     \
-  BENCHMARK_CAPTURE(FN, SceneB, "bench-b.json")->Args({512, 2, 0})->Args({64, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+#define FOLAR_STEREO_BENCH(FN)                  \
+  BENCHMARK_CAPTURE(FN, SceneA, "bench-a.json") \
+      ->Args({512, 1, 0})                       \
+      ->Args({512, 2, 0})                       \
+      ->Args({128, 2, 1})                       \
+      ->Unit(benchmark::kMillisecond)           \
+      ->UseRealTime();                          \
+  BENCHMARK_CAPTURE(FN, SceneB, "bench-b.json") \
+      ->Args({512, 2, 0})                       \
+      ->Args({64, 2, 1})                        \
+      ->Unit(benchmark::kMillisecond)           \
+      ->UseRealTime();
 FOLAR_STEREO_BENCH(BM_StereoFrame)
 FOLAR_STEREO_BENCH(BM_TwoMonoFrames)
 FOLAR_STEREO_BENCH(BM_StereoOverTwoMono)
 
 }  // namespace
 }  // namespace folar
-
 
 namespace folar {
 namespace {
@@ -345,8 +395,13 @@ void BM_ParticleCountOverSceneB(benchmark::State& state) {
   state.counters["over_sceneB"] = spreadNs / bNs;
 }
 BENCHMARK(BM_ParticleCountOverSceneB)
-    ->Args({10, 512, 2})->Args({100, 512, 2})->Args({1000, 512, 2})->Args({10000, 512, 2})->Args({100000, 512, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({10, 512, 2})
+    ->Args({100, 512, 2})
+    ->Args({1000, 512, 2})
+    ->Args({10000, 512, 2})
+    ->Args({100000, 512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace folar

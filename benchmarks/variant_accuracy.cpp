@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_tables.h"
 #include "icosahedron.h"
 #include "image_compare.h"
 #include "image_io.h"
@@ -32,7 +33,6 @@
 #include "pipeline.h"
 #include "raymarch.h"
 #include "scene.h"
-#include "bench_tables.h"
 #include "tables.h"
 #include "view.h"
 
@@ -65,13 +65,14 @@ void diagnose(const char* name, const ImageF& a, const ImageF& b) {
   const std::vector<double> na = norm(A), nb = norm(B);
   std::vector<std::pair<double, int>> c;
   double total = 0;
-  for (size_t i = 0; i < na.size(); ++i) c.push_back({(na[i] - nb[i]) * (na[i] - nb[i]), int(i)}), total += c.back().first;
+  for (size_t i = 0; i < na.size(); ++i)
+    c.push_back({(na[i] - nb[i]) * (na[i] - nb[i]), int(i)}), total += c.back().first;
   std::sort(c.rbegin(), c.rend());
   std::printf("%s: SSE %.4f; top pixels:\n", name, total);
   for (int k = 0; k < 8; ++k) {
     const int i = c[k].second;
-    std::printf("  (%d,%d) share %.4f  ref %.4g (n %.4f)  folar %.4g (n %.4f)\n", i % a.width, i / a.width, c[k].first,
-                A[i], na[i], B[i], nb[i]);
+    std::printf("  (%d,%d) share %.4f  ref %.4g (n %.4f)  folar %.4g (n %.4f)\n", i % a.width, i / a.width,
+                c[k].first, A[i], na[i], B[i], nb[i]);
   }
 }
 
@@ -125,7 +126,10 @@ struct Tables {
   LsmSampler lsm;
   IlsmSampler ilsm;
   explicit Tables(const Scene& scene, int threads)
-      : set(load(scene, threads)), raymap(set.raymap), lsm(set.lsm, scene.sigma), ilsm(set.ilsm, scene.sigma) {}
+      : set(load(scene, threads)),
+        raymap(set.raymap),
+        lsm(set.lsm, scene.sigma),
+        ilsm(set.ilsm, scene.sigma) {}
   static TableSet load(const Scene& scene, int threads) {
     return bench::cachedTables(tableRequestFor(scene, threads));
   }
@@ -138,7 +142,9 @@ ImageF convergedMarch(const Scene& scene, const Tables& t, const Options& o, con
   if (!o.marchCache.empty()) {
     char step[32];
     std::snprintf(step, sizeof step, "%g", o.refStep);
-    path = (fs::path(o.marchCache) / (name + (o.refStep == 0.001 ? std::string() : std::string("-step") + step) + ".exr")).string();
+    path = (fs::path(o.marchCache) /
+            (name + (o.refStep == 0.001 ? std::string() : std::string("-step") + step) + ".exr"))
+               .string();
     if (fs::exists(path)) return readExr(path);
   }
   RaymarchSettings rs;
@@ -176,8 +182,11 @@ int run(const Options& o) {
     csv << "case,variant,sse_tau,sse_L,sse_lnL,finite\n";
   }
   bool allFinite = true;
-  std::printf("SSE against the ray-march at step %g, sigma %s, %d^2:\n\n", o.refStep, o.sigma.c_str(), o.size);
-  std::printf("| scene | variant | SSE(tau) | SSE(L) | SSE(ln L) | finite |\n| --- | --- | ---: | ---: | ---: | --- |\n");
+  std::printf("SSE against the ray-march at step %g, sigma %s, %d^2:\n\n", o.refStep, o.sigma.c_str(),
+              o.size);
+  std::printf(
+      "| scene | variant | SSE(tau) | SSE(L) | SSE(ln L) | finite |\n| --- | --- | ---: | ---: | ---: | --- "
+      "|\n");
   std::vector<std::string> groups;
   for (const char* g : {"group1", "group2", "group3"}) groups.push_back(std::string(g) + "-sigma" + o.sigma);
   for (const std::string& gs : groups) {
@@ -191,8 +200,11 @@ int run(const Options& o) {
       if (o.diagnose) diagnose((std::string(g) + " " + kVariantNames[v]).c_str(), march, img);
       const Scores s = score(march, img);
       allFinite = allFinite && s.finite;
-      std::printf("| %s | %s | %.4f | %.4f | %.4f | %s |\n", g, kVariantNames[v], s.tau, s.L, s.lnL, s.finite ? "yes" : "NO");
-      if (csv) csv << g << "," << kVariantNames[v] << "," << s.tau << "," << s.L << "," << s.lnL << "," << s.finite << "\n";
+      std::printf("| %s | %s | %.4f | %.4f | %.4f | %s |\n", g, kVariantNames[v], s.tau, s.L, s.lnL,
+                  s.finite ? "yes" : "NO");
+      if (csv)
+        csv << g << "," << kVariantNames[v] << "," << s.tau << "," << s.L << "," << s.lnL << "," << s.finite
+            << "\n";
     }
   }
   // The failure map's directions.
@@ -203,23 +215,28 @@ int run(const Options& o) {
   const std::vector<Vec3d> dirs = fibonacciDirections(o.directions);
   for (size_t k = 0; k < dirs.size(); ++k) {
     const Scene sc = viewAlong(base, dirs[k], o.mapSize);
-    const ImageF march = convergedMarch(sc, t, o, "map" + o.sigma + "-" + std::to_string(o.directions) + "-" + std::to_string(k) + "-" +
-                                                      std::to_string(o.mapSize));
+    const ImageF march = convergedMarch(sc, t, o,
+                                        "map" + o.sigma + "-" + std::to_string(o.directions) + "-" +
+                                            std::to_string(k) + "-" + std::to_string(o.mapSize));
     angleLaser.push_back(degrees(std::acos(std::clamp(std::fabs(dot(dirs[k], laserDir)), 0.0, 1.0))));
     for (int v = 0; v < 2; ++v) {
       const Scores s = score(march, folarImage(sc, t, o, kVariants[v]));
       allFinite = allFinite && s.finite;
       sseL[v].push_back(s.L), sseLn[v].push_back(s.lnL);
       if (csv)
-        csv << "map" << k << "," << kVariantNames[v] << "," << s.tau << "," << s.L << "," << s.lnL << "," << s.finite << "\n";
+        csv << "map" << k << "," << kVariantNames[v] << "," << s.tau << "," << s.L << "," << s.lnL << ","
+            << s.finite << "\n";
     }
   }
-  std::printf("\nFailure map: %zu view directions, %d^2, against the same march:\n\n", dirs.size(), o.mapSize);
-  std::printf("| variant | median SSE(L) | 90th pct SSE(L) | max SSE(L) | median SSE(ln L) | 90th pct SSE(ln L) |\n"
-              "| --- | ---: | ---: | ---: | ---: | ---: |\n");
+  std::printf("\nFailure map: %zu view directions, %d^2, against the same march:\n\n", dirs.size(),
+              o.mapSize);
+  std::printf(
+      "| variant | median SSE(L) | 90th pct SSE(L) | max SSE(L) | median SSE(ln L) | 90th pct SSE(ln L) |\n"
+      "| --- | ---: | ---: | ---: | ---: | ---: |\n");
   for (int v = 0; v < 2; ++v)
     std::printf("| %s | %.4f | %.4f | %.4f | %.4f | %.4f |\n", kVariantNames[v], percentile(sseL[v], 0.5),
-                percentile(sseL[v], 0.9), percentile(sseL[v], 1.0), percentile(sseLn[v], 0.5), percentile(sseLn[v], 0.9));
+                percentile(sseL[v], 0.9), percentile(sseL[v], 1.0), percentile(sseLn[v], 0.5),
+                percentile(sseLn[v], 0.9));
   std::printf("\nBy angle to the laser (median SSE(L) thesis / plus):\n");
   for (double lo : {0.0, 10.0, 30.0, 60.0}) {
     const double hi = lo == 0 ? 10 : lo == 10 ? 30 : lo == 30 ? 60 : 90.01;
@@ -227,8 +244,8 @@ int run(const Options& o) {
     for (size_t k = 0; k < dirs.size(); ++k)
       if (angleLaser[k] >= lo && angleLaser[k] < hi)
         for (int v = 0; v < 2; ++v) a[v].push_back(sseL[v][k]);
-    std::printf("  %2.0f-%2.0f deg (%zu): %.4f / %.4f\n", lo, std::min(hi, 90.0), a[0].size(), percentile(a[0], 0.5),
-                percentile(a[1], 0.5));
+    std::printf("  %2.0f-%2.0f deg (%zu): %.4f / %.4f\n", lo, std::min(hi, 90.0), a[0].size(),
+                percentile(a[0], 0.5), percentile(a[1], 0.5));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("\nEvery image finite: %s (%.1f s)\n", allFinite ? "yes" : "NO", seconds);
@@ -249,18 +266,29 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--size") o.size = std::stoi(next());
-    else if (a == "--map-size") o.mapSize = std::stoi(next());
-    else if (a == "--directions") o.directions = std::stoi(next());
-    else if (a == "--threads") o.threads = std::stoi(next());
-    else if (a == "--march-cache") o.marchCache = next();
-    else if (a == "--csv") o.csv = next();
-    else if (a == "--diagnose") o.diagnose = true;
-    else if (a == "--ref-step") o.refStep = std::stod(next());
-    else if (a == "--sigma") o.sigma = next();
+    if (a == "--size")
+      o.size = std::stoi(next());
+    else if (a == "--map-size")
+      o.mapSize = std::stoi(next());
+    else if (a == "--directions")
+      o.directions = std::stoi(next());
+    else if (a == "--threads")
+      o.threads = std::stoi(next());
+    else if (a == "--march-cache")
+      o.marchCache = next();
+    else if (a == "--csv")
+      o.csv = next();
+    else if (a == "--diagnose")
+      o.diagnose = true;
+    else if (a == "--ref-step")
+      o.refStep = std::stod(next());
+    else if (a == "--sigma")
+      o.sigma = next();
     else {
-      std::fprintf(stderr, "unknown option %s\nusage: %s [--size N] [--map-size N] [--directions N] [--threads N] "
-                           "[--march-cache DIR] [--csv FILE] [--ref-step STEP] [--sigma S] [--diagnose]\n", a.c_str(), argv[0]);
+      std::fprintf(stderr,
+                   "unknown option %s\nusage: %s [--size N] [--map-size N] [--directions N] [--threads N] "
+                   "[--march-cache DIR] [--csv FILE] [--ref-step STEP] [--sigma S] [--diagnose]\n",
+                   a.c_str(), argv[0]);
       return 2;
     }
   }

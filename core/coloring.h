@@ -13,11 +13,13 @@ namespace folar {
 
 // A fragment's raw result, the input of both colorings: the world optical thickness tau along its
 // ray and the laser radiance L it scatters toward the eye.
-template <class F> struct RawFragment {
+template <class F>
+struct RawFragment {
   F tau, L;
 };
 
-template <class F> struct Rgba {
+template <class F>
+struct Rgba {
   F r, g, b, a;
 };
 
@@ -31,7 +33,8 @@ struct RealisticParams {
 // Eqs. 41-46: aa = lerp(alpha_fog, 0, exp(-tau)), Ca = (fog.rgb, aa); ar = 1 - 1/(1 + clamp(a L, 0, 1));
 // Cr = lerp((laser.rgb, ar), (1, 1, 1, ar), clamp(1 - (a L)^(-b), 0, 1)) (the whitening is 0 where
 // L = 0); C = Ca aa + Cr ar, all four components.
-template <class F> Rgba<F> realisticColor(const RealisticParams& p, F tau, F L) {
+template <class F>
+Rgba<F> realisticColor(const RealisticParams& p, F tau, F L) {
   const F aa = cg::lerp(F(p.fogOpacity), F(0), expLane(-tau));
   const F aL = F(p.a) * L;
   const F ar = F(1) - F(1) / (F(1) + cg::clamp(aL, F(0), F(1)));
@@ -44,7 +47,8 @@ template <class F> Rgba<F> realisticColor(const RealisticParams& p, F tau, F L) 
 }
 
 // Premultiplied over, back to front: dst = C + (1 - C.a) dst.
-template <class F> Rgba<F> blendOver(const Rgba<F>& c, const Rgba<F>& dst) {
+template <class F>
+Rgba<F> blendOver(const Rgba<F>& c, const Rgba<F>& dst) {
   const F k = F(1) - c.a;
   return {c.r + k * dst.r, c.g + k * dst.g, c.b + k * dst.b, c.a + k * dst.a};
 }

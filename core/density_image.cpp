@@ -19,9 +19,12 @@ SlicePlane parseSlicePlane(const std::string& name) {
 
 const char* slicePlaneName(SlicePlane plane) {
   switch (plane) {
-    case SlicePlane::XY: return "xy";
-    case SlicePlane::XZ: return "xz";
-    case SlicePlane::YZ: return "yz";
+    case SlicePlane::XY:
+      return "xy";
+    case SlicePlane::XZ:
+      return "xz";
+    case SlicePlane::YZ:
+      return "yz";
   }
   return "?";
 }
@@ -35,7 +38,8 @@ ImageF densitySlice(const FogParams& fog, SlicePlane plane, int resolution, int 
     std::vector<float> a(n), bl(n), zero(n, 0.0f), tex(n), dist(n);
     for (int64_t r = rowBegin; r < rowEnd; ++r) {
       const float b = (0.5f - (static_cast<float>(r) + 0.5f) / static_cast<float>(n)) * 2.5f;
-      for (int c = 0; c < n; ++c) a[c] = ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f;
+      for (int c = 0; c < n; ++c)
+        a[c] = ((static_cast<float>(c) + 0.5f) / static_cast<float>(n) - 0.5f) * 2.5f;
       std::fill(bl.begin(), bl.end(), b);
       const float* x = plane == SlicePlane::YZ ? zero.data() : a.data();
       const float* y = plane == SlicePlane::XY ? bl.data() : plane == SlicePlane::XZ ? zero.data() : a.data();

@@ -15,12 +15,14 @@ namespace folar {
 
 namespace detail {
 // 2^k as a float for k in [-126, 127], built from its exponent bits.
-template <class F> inline F pow2i(IntOf<F> k) {
+template <class F>
+inline F pow2i(IntOf<F> k) {
   using I = IntOf<F>;
   return asFloat((k + I(127)) << 23);
 }
 // Polynomial evaluation by Horner's rule, highest coefficient first, in the written order.
-template <class F, int N> inline F horner(F x, const double (&c)[N]) {
+template <class F, int N>
+inline F horner(F x, const double (&c)[N]) {
   F p(c[0]);
   for (int i = 1; i < N; ++i) p = p * x + F(c[i]);
   return p;
@@ -29,7 +31,8 @@ template <class F, int N> inline F horner(F x, const double (&c)[N]) {
 
 // e^x. Max error 1 ulp over all finite floats (tests/elementary_test.cpp); exp(+-0) = 1,
 // exp(-inf) = +0, exp(+inf) = +inf, results below 2^-149/2 flush to +0, NaN propagates.
-template <class F> inline F expLane(F x) {
+template <class F>
+inline F expLane(F x) {
   static_assert(LaneTraits<F>::kMantissaBits == 23, "expLane is a float function");
   using I = IntOf<F>;
   // Clamp so that k stays in [-150, 129]; exp overflows at 88.72 and is 0 below -103.98.
@@ -50,7 +53,8 @@ template <class F> inline F expLane(F x) {
 
 // Natural logarithm. Max error 1 ulp over all positive floats; log(+-0) = -inf, log(x < 0) =
 // NaN, log(+inf) = +inf, log(1) = +0, denormal inputs are exact-scaled first, NaN propagates.
-template <class F> inline F logLane(F x) {
+template <class F>
+inline F logLane(F x) {
   static_assert(LaneTraits<F>::kMantissaBits == 23, "logLane is a float function");
   using I = IntOf<F>;
   // Scale subnormals into the normal range (exact).
@@ -88,7 +92,8 @@ template <class F> inline F logLane(F x) {
 // expm1(+-0) = +-0, expm1(+inf) = +inf, expm1(-inf) = -1, NaN propagates. The result has the
 // sign of x (or is 0): expLane and logLane are monotone (checked on every float) with
 // expLane(0) = 1 and logLane(1) = 0, so u - 1 and ln u both have the sign of x.
-template <class F> inline F expm1Lane(F x) {
+template <class F>
+inline F expm1Lane(F x) {
   const F u = expLane(x);
   // Both branches are evaluated in every lane: the divisor is kept non-zero where u == 1 (the
   // result is x there), so no lane divides by zero (exact elsewhere: the same division).
@@ -97,7 +102,8 @@ template <class F> inline F expm1Lane(F x) {
 }
 
 // Arc tangent, result in [-pi/2, pi/2]. atan(+-0) = +-0, atan(+-inf) = +-pi/2.
-template <class F> inline F atanLane(F x) {
+template <class F>
+inline F atanLane(F x) {
   static_assert(LaneTraits<F>::kMantissaBits == 23, "atanLane is a float function");
   const F ax = absLane(x);
   // Reduce to |t| <= tan(pi/8) with offsets pi/2 (ax > tan 3pi/8) or pi/4 (ax > tan pi/8).
@@ -108,15 +114,15 @@ template <class F> inline F atanLane(F x) {
   F base = select(mid, F(std::numbers::pi / 4), F(0));
   base = select(far, F(std::numbers::pi / 2), base);
   const F z = t * t;
-  constexpr double kAtanPoly[] = {8.05374449538e-2, -1.38776856032e-1, 1.99777106478e-1,
-                                  -3.33329491539e-1};
+  constexpr double kAtanPoly[] = {8.05374449538e-2, -1.38776856032e-1, 1.99777106478e-1, -3.33329491539e-1};
   const F y = base + (detail::horner(z, kAtanPoly) * z * t + t);
   return select(x != x, x, copySign(y, x));
 }
 
 // atan2(y, x) with Cg's argument order (y first): the angle of the point (x, y), in [-pi, pi].
 // Signed zeros and infinities follow C99 Annex F; NaN in either argument gives NaN.
-template <class F> inline F atan2Lane(F y, F x) {
+template <class F>
+inline F atan2Lane(F y, F x) {
   const F pi(std::numbers::pi);
   const F halfPi(std::numbers::pi / 2);
   const F quarterPi(std::numbers::pi / 4);

@@ -1,11 +1,11 @@
 #include "frames.h"
 
-#include "errors.h"
-
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "errors.h"
 
 namespace folar {
 
@@ -43,7 +43,7 @@ CameraBasis makeCameraBasis(const Vec3d& position, const Vec3d& direction, const
   const double sinAngle = length(upRaw);
   if (!(sinAngle > 1e-6))
     throw InputError("camera up hint " + describe(upHint) + " is parallel to the view direction " +
-                                describe(direction) + "; it must make an angle with it");
+                     describe(direction) + "; it must make an angle with it");
   const Vec3d up = upRaw / sinAngle;
   const Vec3d right = cross(forward, up);
   return {toFloat(position), toFloat(forward), toFloat(up), toFloat(right)};

@@ -25,11 +25,13 @@ struct LaserFrame {
   Vec3f origin;
   Vec3f ex, ey, ez;  // laser-space axes in world space (rows of the rotation)
 
-  template <class F> Vec3T<F> pointToLaser(const Vec3T<F>& p) const {
+  template <class F>
+  Vec3T<F> pointToLaser(const Vec3T<F>& p) const {
     const Vec3T<F> q = p - Vec3T<F>(origin);
     return dirToLaser(q);
   }
-  template <class F> Vec3T<F> dirToLaser(const Vec3T<F>& v) const {
+  template <class F>
+  Vec3T<F> dirToLaser(const Vec3T<F>& v) const {
     return {dot(v, Vec3T<F>(ex)), dot(v, Vec3T<F>(ey)), dot(v, Vec3T<F>(ez))};
   }
 };

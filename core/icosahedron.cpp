@@ -12,9 +12,18 @@ const std::array<Vec3f, kGroupCount>& icosahedronVertices() {
   static const std::array<Vec3f, kGroupCount> vertices = [] {
     const double norm = std::sqrt(1.0 + kPhi * kPhi);
     const float A = static_cast<float>(kPhi / norm), B = static_cast<float>(1.0 / norm);
-    return std::array<Vec3f, kGroupCount>{{{-A, -B, 0}, {-A, B, 0}, {A, -B, 0}, {A, B, 0},
-                                           {0, -A, -B}, {0, -A, B}, {0, A, -B}, {0, A, B},
-                                           {-B, 0, -A}, {B, 0, -A}, {-B, 0, A}, {B, 0, A}}};
+    return std::array<Vec3f, kGroupCount>{{{-A, -B, 0},
+                                           {-A, B, 0},
+                                           {A, -B, 0},
+                                           {A, B, 0},
+                                           {0, -A, -B},
+                                           {0, -A, B},
+                                           {0, A, -B},
+                                           {0, A, B},
+                                           {-B, 0, -A},
+                                           {B, 0, -A},
+                                           {-B, 0, A},
+                                           {B, 0, A}}};
   }();
   return vertices;
 }
@@ -67,27 +76,26 @@ const std::array<GroupFrame, kGroupCount>& groupFrames() {
 }
 
 const int32_t kFacetTable[8][4] = {
-    {0, 8, 12, 16},  // X+Y+Z+
-    {1, 9, 13, 16},  // X-Y+Z+
-    {2, 8, 14, 17},  // X+Y-Z+
-    {3, 9, 15, 17},  // X-Y-Z+
-    {4, 10, 12, 18}, // X+Y+Z-
-    {5, 11, 13, 18}, // X-Y+Z-
-    {6, 10, 14, 19}, // X+Y-Z-
-    {7, 11, 15, 19}, // X-Y-Z-
+    {0, 8, 12, 16},   // X+Y+Z+
+    {1, 9, 13, 16},   // X-Y+Z+
+    {2, 8, 14, 17},   // X+Y-Z+
+    {3, 9, 15, 17},   // X-Y-Z+
+    {4, 10, 12, 18},  // X+Y+Z-
+    {5, 11, 13, 18},  // X-Y+Z-
+    {6, 10, 14, 19},  // X+Y-Z-
+    {7, 11, 15, 19},  // X-Y-Z-
 };
 
 constexpr int32_t N = kNullVertex;
 const int32_t kVertexTable[kFacetCount][kSlotCount] = {
-    {4, 8, N, 0},  {4, N, 2, 9},  {1, 8, 6, N},  {3, N, 6, 9},   {N, 5, 10, 0},
-    {N, 5, 2, 11}, {1, 7, 10, N}, {3, 7, N, 11}, {1, 8, N, 0},   {3, N, 2, 9},
-    {1, N, 10, 0}, {3, N, 2, 11}, {4, 5, N, 0},  {4, 5, 2, N},   {1, 7, 6, N},
-    {3, 7, 6, N},  {4, 8, N, 9},  {N, 8, 6, 9},  {N, 5, 10, 11}, {N, 7, 10, 11},
+    {4, 8, N, 0},  {4, N, 2, 9}, {1, 8, 6, N}, {3, N, 6, 9},  {N, 5, 10, 0},  {N, 5, 2, 11},  {1, 7, 10, N},
+    {3, 7, N, 11}, {1, 8, N, 0}, {3, N, 2, 9}, {1, N, 10, 0}, {3, N, 2, 11},  {4, 5, N, 0},   {4, 5, 2, N},
+    {1, 7, 6, N},  {3, 7, 6, N}, {4, 8, N, 9}, {N, 8, 6, 9},  {N, 5, 10, 11}, {N, 7, 10, 11},
 };
 
 const Vec3f kConditionNormals[3] = {
-    {static_cast<float>(-kPhi), static_cast<float>(kPhi * kPhi), 1.0f},
-    {1.0f, static_cast<float>(-kPhi), static_cast<float>(kPhi * kPhi)},
+    {static_cast<float>(-kPhi), static_cast<float>(kPhi* kPhi), 1.0f},
+    {1.0f, static_cast<float>(-kPhi), static_cast<float>(kPhi* kPhi)},
     {static_cast<float>(kPhi * kPhi), 1.0f, static_cast<float>(-kPhi)},
 };
 

@@ -52,10 +52,11 @@ extern const Vec3f kConditionNormals[3];
 // Facet hit by the ray from the centre along w = -d (d: unit vector toward the eye).
 // The octant is the sign pattern of d (a zero component counts as positive); the conditions
 // are tested on |d| (docs/method.md section 2's resolution).
-template <class F> IntOf<F> traceFacet(const Vec3T<F>& d) {
+template <class F>
+IntOf<F> traceFacet(const Vec3T<F>& d) {
   using I = IntOf<F>;
-  const I octant = select(d.x < F(0), I(1), I(0)) + select(d.y < F(0), I(2), I(0)) +
-                   select(d.z < F(0), I(4), I(0));
+  const I octant =
+      select(d.x < F(0), I(1), I(0)) + select(d.y < F(0), I(2), I(0)) + select(d.z < F(0), I(4), I(0));
   const Vec3T<F> a = absLane(d);
   const auto xMinus = dot(a, Vec3T<F>(kConditionNormals[0])) < F(0);
   const auto yMinus = dot(a, Vec3T<F>(kConditionNormals[1])) < F(0);
@@ -67,7 +68,8 @@ template <class F> IntOf<F> traceFacet(const Vec3T<F>& d) {
 }
 
 // The vertex table row of a facet, slot by slot.
-template <class F> std::array<IntOf<F>, kSlotCount> facetSlots(IntOf<F> facet) {
+template <class F>
+std::array<IntOf<F>, kSlotCount> facetSlots(IntOf<F> facet) {
   std::array<IntOf<F>, kSlotCount> slots;
   for (int s = 0; s < kSlotCount; ++s) slots[s] = lookup32(icosahedronLookup().slot[s], facet);
   return slots;

@@ -1,15 +1,16 @@
 #include "image_compare.h"
 
-#include "errors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
+#include "errors.h"
+
 namespace folar {
 
-NormalisedSse normalisedSse(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask) {
+NormalisedSse normalisedSse(const std::vector<float>& a, const std::vector<float>& b,
+                            const std::vector<uint8_t>& mask) {
   auto use = [&](size_t i) { return mask.empty() || mask[i]; };
   double sumA = 0, sumB = 0;
   int64_t n = 0;
@@ -31,8 +32,8 @@ NormalisedSse normalisedSse(const std::vector<float>& a, const std::vector<float
   return {true, sse, n};
 }
 
-double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask, int width,
-                 int height) {
+double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask,
+                 int width, int height) {
   double lo = INFINITY, hi = -INFINITY;
   for (size_t i = 0; i < a.size(); ++i)
     if (mask.empty() || mask[i]) lo = std::min(lo, double(a[i])), hi = std::max(hi, double(a[i]));
@@ -48,28 +49,33 @@ double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const
         for (int x = bx; x < std::min(width, bx + 8); ++x) {
           const size_t i = size_t(y) * width + x;
           if (!mask.empty() && !mask[i]) continue;
-          sa += a[i], sb += b[i], saa += double(a[i]) * a[i], sbb += double(b[i]) * b[i], sab += double(a[i]) * b[i];
+          sa += a[i], sb += b[i], saa += double(a[i]) * a[i], sbb += double(b[i]) * b[i],
+              sab += double(a[i]) * b[i];
           ++n;
         }
       if (n == 0) continue;
       const double ma = sa / n, mb = sb / n;
-      const double va = std::max(0.0, saa / n - ma * ma), vb = std::max(0.0, sbb / n - mb * mb), cov = sab / n - ma * mb;
+      const double va = std::max(0.0, saa / n - ma * ma), vb = std::max(0.0, sbb / n - mb * mb),
+                   cov = sab / n - ma * mb;
       total += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
       ++blocks;
     }
   return blocks ? total / blocks : 1.0;
 }
 
-Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, double threshold) {
+Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+                         double threshold) {
   if (a.width != b.width || a.height != b.height)
     throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                                " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
+                     " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
   Comparison result;
   const size_t n = size_t(a.width) * a.height;
   const int ga = a.channelIndex("G"), gb = b.channelIndex("G");
   for (const std::string& name : channels) {
     const int ca = a.channelIndex(name), cb = b.channelIndex(name);
-    if (ca < 0 || cb < 0) throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") + " image");
+    if (ca < 0 || cb < 0)
+      throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") +
+                       " image");
     const std::vector<float>&va = a.channels[ca], &vb = b.channels[cb];
     // ln L (channel B next to an L channel G): -inf allowed where L = 0; compared where both L > 0.
     const bool lnL = name == "B" && ga >= 0 && gb >= 0;
@@ -80,8 +86,9 @@ Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std
         const bool allowed = lnL && v == -INFINITY && (side ? b.channels[gb][i] : a.channels[ga][i]) == 0.0f;
         if (!std::isfinite(v) && !allowed) {
           if (result.nonFinite++ == 0)
-            result.firstNonFinite = std::string(side ? "second" : "first") + " image, channel " + name + ", pixel (" +
-                                    std::to_string(i % a.width) + ", " + std::to_string(i / a.width) + ")";
+            result.firstNonFinite = std::string(side ? "second" : "first") + " image, channel " + name +
+                                    ", pixel (" + std::to_string(i % a.width) + ", " +
+                                    std::to_string(i / a.width) + ")";
         }
         if (!std::isfinite(v)) mask[i] = 0;
       }
@@ -123,19 +130,22 @@ const char* verdictName(Verdict v) {
   return v == Verdict::Pass ? "PASS" : v == Verdict::Warning ? "WARNING" : "FAILURE";
 }
 
-ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, const Tolerance& tol) {
+ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+                      const Tolerance& tol) {
   if (a.width != b.width || a.height != b.height)
-    throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
-                     std::to_string(b.width) + "x" + std::to_string(b.height));
+    throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                     " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
   ToleranceResult result;
   const size_t n = size_t(a.width) * a.height;
   result.pixels = static_cast<int64_t>(n);
   const int ga = a.channelIndex("G"), gb = b.channelIndex("G");
-  const double allowedByPercentFail = tol.failPercent / 100.0 * double(n), allowedByPercentWarn = tol.warnPercent / 100.0 * double(n);
+  const double allowedByPercentFail = tol.failPercent / 100.0 * double(n),
+               allowedByPercentWarn = tol.warnPercent / 100.0 * double(n);
   for (const std::string& name : channels) {
     const int ca = a.channelIndex(name), cb = b.channelIndex(name);
     if (ca < 0 || cb < 0)
-      throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") + " image");
+      throw InputError("channel '" + name + "' is missing in " + (ca < 0 ? "the first" : "the second") +
+                       " image");
     const ChannelThresholds& t = tol.of(name);
     const bool lnL = name == "B" && ga >= 0 && gb >= 0;
     ChannelVerdict c;
@@ -148,13 +158,13 @@ ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::s
       if (!okA || !okB) {
         if (c.nonFinite++ == 0) {
           char buf[96];
-          std::snprintf(buf, sizeof buf, "%s image, pixel (%d, %d): %g", okA ? "second" : "first", int(i % a.width),
-                        int(i / a.width), double(okA ? vb : va));
+          std::snprintf(buf, sizeof buf, "%s image, pixel (%d, %d): %g", okA ? "second" : "first",
+                        int(i % a.width), int(i / a.width), double(okA ? vb : va));
           c.firstNonFinite = buf;
         }
         continue;
       }
-      if (va == vb) continue;  // also both -inf
+      if (va == vb) continue;                               // also both -inf
       const double d = std::fabs(double(va) - double(vb));  // +inf when only one is -inf
       const double m = std::max(std::fabs(double(va)), std::fabs(double(vb)));
       const double rel = m > 0 ? d / m : 0;

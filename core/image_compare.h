@@ -12,20 +12,21 @@
 
 namespace folar {
 
-// docs/method.md section 6: I' = (I - mean) / sqrt(sum (I - mean)^2), SSE = sum (I'_a - I'_b)^2 = 2 - 2 corr, in
-// [0, 4], over the pixels where mask is 1 (all if mask is empty). defined = false for a constant
-// channel (no SSE exists), never NaN.
+// docs/method.md section 6: I' = (I - mean) / sqrt(sum (I - mean)^2), SSE = sum (I'_a - I'_b)^2 = 2 - 2 corr,
+// in [0, 4], over the pixels where mask is 1 (all if mask is empty). defined = false for a constant channel
+// (no SSE exists), never NaN.
 struct NormalisedSse {
   bool defined;
   double value;
   int64_t count;
 };
-NormalisedSse normalisedSse(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask);
+NormalisedSse normalisedSse(const std::vector<float>& a, const std::vector<float>& b,
+                            const std::vector<uint8_t>& mask);
 
 // Mean SSIM over non-overlapping 8 x 8 blocks (constants (0.01 D)^2, (0.03 D)^2, D = a's
 // dynamic range over the mask), using only masked pixels; 1 for identical images.
-double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask, int width,
-                 int height);
+double blockSsim(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& mask,
+                 int width, int height);
 
 struct ChannelComparison {
   std::string name;
@@ -46,7 +47,8 @@ struct Comparison {
 // channels (throws std::invalid_argument otherwise). The raw images' B channel (ln L) may be -inf
 // where the same image's G (L) is 0, as the format says; it is compared where both L > 0. Any
 // other non-finite value is counted in nonFinite.
-Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, double threshold);
+Comparison compareImages(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+                         double threshold);
 
 // Pass, warn and fail tiers in the manner of OpenImageIO's idiff, per channel (tau and L have
 // different scales). A pixel's channel "fails" when its difference d = |a - b| exceeds `fail` and
@@ -60,7 +62,7 @@ struct ChannelThresholds {
   double hardFail = INFINITY, hardWarn = INFINITY;
 };
 struct Tolerance {
-  ChannelThresholds all;                                        // every channel's, unless
+  ChannelThresholds all;                                             // every channel's, unless
   std::vector<std::pair<std::string, ChannelThresholds>> byChannel;  // a channel's own
   double failPercent = 0, warnPercent = 0;
   int64_t allowFailures = 0;
@@ -85,6 +87,7 @@ struct ToleranceResult {
   Verdict verdict = Verdict::Pass;  // the worst channel's
 };
 // Judges b against the reference a on the named channels (same size; throws InputError otherwise).
-ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels, const Tolerance& tolerance);
+ToleranceResult judge(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+                      const Tolerance& tolerance);
 
 }  // namespace folar

@@ -1,30 +1,28 @@
 #include "image_io.h"
 
-#include "errors.h"
-
 #include <ImfChannelList.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFloatAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
-#include <ImfOutputFile.h>
-#include <ImfDoubleAttribute.h>
-#include <ImfFloatAttribute.h>
 #include <ImfIntAttribute.h>
 #include <ImfMatrixAttribute.h>
+#include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfVecAttribute.h>
 #include <png.h>
 #include <signal.h>
 #include <unistd.h>
 
-#include <cerrno>
-
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <filesystem>
-#include <stdexcept>
+
+#include "errors.h"
 
 namespace folar {
 
@@ -47,11 +45,16 @@ std::string attributeText(const AttributeValue& value) {
   return std::visit(
       [&](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::string>) return v;
-        else if constexpr (std::is_same_v<T, int>) return std::to_string(v);
-        else if constexpr (std::is_same_v<T, float>) return number(v, "%.9g");
-        else if constexpr (std::is_same_v<T, double>) return number(v, "%.17g");
-        else return list(v.data(), int(v.size()));
+        if constexpr (std::is_same_v<T, std::string>)
+          return v;
+        else if constexpr (std::is_same_v<T, int>)
+          return std::to_string(v);
+        else if constexpr (std::is_same_v<T, float>)
+          return number(v, "%.9g");
+        else if constexpr (std::is_same_v<T, double>)
+          return number(v, "%.17g");
+        else
+          return list(v.data(), int(v.size()));
       },
       value);
 }
@@ -115,7 +118,8 @@ std::string temporaryPath(const std::string& path) {
   const fs::path target(path);
   removeStaleTemporaries(target);
   // Hidden temporary beside the target (same file system, so the rename is atomic).
-  return (target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid())))
+      .string();
 }
 
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
@@ -134,7 +138,8 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   }
 }
 
-void writeExrFile(const std::string& temp, const ImageF& image, const Attributes& attributes, const std::string& path) {
+void writeExrFile(const std::string& temp, const ImageF& image, const Attributes& attributes,
+                  const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.channels.empty())
     throw std::runtime_error(path + ": refusing to write an empty image");
   {
@@ -145,13 +150,20 @@ void writeExrFile(const std::string& temp, const ImageF& image, const Attributes
         std::visit(
             [&, &name = name](const auto& v) {
               using T = std::decay_t<decltype(v)>;
-              if constexpr (std::is_same_v<T, std::string>) header.insert(name, Imf::StringAttribute(v));
-              else if constexpr (std::is_same_v<T, int>) header.insert(name, Imf::IntAttribute(v));
-              else if constexpr (std::is_same_v<T, float>) header.insert(name, Imf::FloatAttribute(v));
-              else if constexpr (std::is_same_v<T, double>) header.insert(name, Imf::DoubleAttribute(v));
-              else if constexpr (std::is_same_v<T, std::array<float, 3>>) header.insert(name, Imf::V3fAttribute(Imath::V3f(v[0], v[1], v[2])));
-              else header.insert(name, Imf::M44fAttribute(Imath::M44f(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9],
-                                                                     v[10], v[11], v[12], v[13], v[14], v[15])));
+              if constexpr (std::is_same_v<T, std::string>)
+                header.insert(name, Imf::StringAttribute(v));
+              else if constexpr (std::is_same_v<T, int>)
+                header.insert(name, Imf::IntAttribute(v));
+              else if constexpr (std::is_same_v<T, float>)
+                header.insert(name, Imf::FloatAttribute(v));
+              else if constexpr (std::is_same_v<T, double>)
+                header.insert(name, Imf::DoubleAttribute(v));
+              else if constexpr (std::is_same_v<T, std::array<float, 3>>)
+                header.insert(name, Imf::V3fAttribute(Imath::V3f(v[0], v[1], v[2])));
+              else
+                header.insert(
+                    name, Imf::M44fAttribute(Imath::M44f(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
+                                                         v[9], v[10], v[11], v[12], v[13], v[14], v[15])));
             },
             value);
       Imf::FrameBuffer frame;
@@ -179,11 +191,14 @@ namespace {
 // The bytes of the attribute types OpenEXR 3.1 reads with a fixed layout (0: the declared size).
 int fixedAttributeBytes(const std::string& type) {
   static const std::pair<const char*, int> kFixed[] = {
-      {"box2i", 16},         {"box2f", 16},  {"chromaticities", 32}, {"compression", 1}, {"double", 8},
-      {"envmap", 1},         {"float", 4},   {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
-      {"m33f", 36},          {"m33d", 72},   {"m44f", 64},           {"m44d", 128},      {"rational", 8},
-      {"tiledesc", 9},       {"timecode", 8}, {"v2i", 8},            {"v2f", 8},         {"v2d", 16},
-      {"v3i", 12},           {"v3f", 12},    {"v3d", 24},            {"deepImageState", 1}};
+      {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+      {"compression", 1}, {"double", 8},   {"envmap", 1},
+      {"float", 4},       {"int", 4},      {"keycode", 28},
+      {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+      {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+      {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+      {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+      {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
   for (const auto& [name, bytes] : kFixed)
     if (type == name) return bytes;
   return 0;
@@ -194,7 +209,9 @@ int fixedAttributeBytes(const std::string& type) {
 // declared size does not fit in the file, so no parser allocates from a size the file lacks.
 void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
   std::ifstream in(path, std::ios::binary);
-  auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": cannot read OpenEXR: " + what); };
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path + ": cannot read OpenEXR: " + what);
+  };
   unsigned char head[8];
   if (!in.read(reinterpret_cast<char*>(head), 8)) fail("shorter than its 8-byte magic and version");
   if (!(head[0] == 0x76 && head[1] == 0x2f && head[2] == 0x31 && head[3] == 0x01)) fail("wrong magic number");
@@ -224,7 +241,8 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
       unsigned char sz[4];
       if (!in.read(reinterpret_cast<char*>(sz), 4)) fail("truncated in attribute '" + name + "'");
       at += 4;
-      const int32_t size = int32_t(uint32_t(sz[0]) | uint32_t(sz[1]) << 8 | uint32_t(sz[2]) << 16 | uint32_t(sz[3]) << 24);
+      const int32_t size =
+          int32_t(uint32_t(sz[0]) | uint32_t(sz[1]) << 8 | uint32_t(sz[2]) << 16 | uint32_t(sz[3]) << 24);
       if (size < 0 || uintmax_t(size) > fileBytes - at)
         fail("attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the " +
              std::to_string(fileBytes - at) + " left in the file");
@@ -232,10 +250,11 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
       // size: where the two disagree its reading leaves the walk above, and a later size it trusts
       // is one this walk never saw. So each such value must fill its declared size exactly.
       if (const int fixed = fixedAttributeBytes(type); fixed > 0 && size != fixed)
-        fail("attribute '" + name + "' of type " + type + " declares " + std::to_string(size) + " bytes (its type has " +
-             std::to_string(fixed) + ")");
+        fail("attribute '" + name + "' of type " + type + " declares " + std::to_string(size) +
+             " bytes (its type has " + std::to_string(fixed) + ")");
       if (type == "floatvector" && size % 4 != 0)
-        fail("attribute '" + name + "' (floatvector) declares " + std::to_string(size) + " bytes, not a multiple of 4");
+        fail("attribute '" + name + "' (floatvector) declares " + std::to_string(size) +
+             " bytes, not a multiple of 4");
       if (type == "chlist") {
         uintmax_t used = 0;
         for (;;) {
@@ -249,18 +268,21 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
           if (used > uintmax_t(size)) break;
         }
         if (used != uintmax_t(size))
-          fail("attribute '" + name + "' (chlist) declares " + std::to_string(size) + " bytes but its channels take " +
-               (used > uintmax_t(size) ? "more" : std::to_string(used)));
+          fail("attribute '" + name + "' (chlist) declares " + std::to_string(size) +
+               " bytes but its channels take " + (used > uintmax_t(size) ? "more" : std::to_string(used)));
         if (++attributes > 10000) fail("more than 10000 header attributes");
         continue;
       }
       if (type == "preview") {
         unsigned char wh[8];
         if (size < 8 || !in.read(reinterpret_cast<char*>(wh), 8)) fail("preview attribute too short");
-        const uint64_t w = uint32_t(wh[0]) | uint32_t(wh[1]) << 8 | uint32_t(wh[2]) << 16 | uint32_t(wh[3]) << 24;
-        const uint64_t h = uint32_t(wh[4]) | uint32_t(wh[5]) << 8 | uint32_t(wh[6]) << 16 | uint32_t(wh[7]) << 24;
-        if (8 + 4 * w * h != uint64_t(size)) fail("preview image of " + std::to_string(w) + "x" + std::to_string(h) +
-                                                  " does not match its " + std::to_string(size) + " bytes");
+        const uint64_t w =
+            uint32_t(wh[0]) | uint32_t(wh[1]) << 8 | uint32_t(wh[2]) << 16 | uint32_t(wh[3]) << 24;
+        const uint64_t h =
+            uint32_t(wh[4]) | uint32_t(wh[5]) << 8 | uint32_t(wh[6]) << 16 | uint32_t(wh[7]) << 24;
+        if (8 + 4 * w * h != uint64_t(size))
+          fail("preview image of " + std::to_string(w) + "x" + std::to_string(h) + " does not match its " +
+               std::to_string(size) + " bytes");
         in.seekg(size - 8, std::ios::cur);
       } else {
         in.seekg(size, std::ios::cur);
@@ -276,7 +298,8 @@ void checkExrBytes(const std::string& path, uintmax_t fileBytes) {
 
 }  // namespace
 
-ImageF readExr(const std::string& path, Attributes* attributes, const std::function<void(const ExrHeader&)>& checkHeader) {
+ImageF readExr(const std::string& path, Attributes* attributes,
+               const std::function<void(const ExrHeader&)>& checkHeader) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -292,12 +315,17 @@ ImageF readExr(const std::string& path, Attributes* attributes, const std::funct
     Imf::InputFile file(path.c_str());
     for (auto it = file.header().begin(); it != file.header().end(); ++it) {
       const Imf::Attribute& a = it.attribute();
-      if (const auto* t = dynamic_cast<const Imf::StringAttribute*>(&a)) info.attributes.emplace_back(it.name(), t->value());
-      else if (const auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) info.attributes.emplace_back(it.name(), i->value());
-      else if (const auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) info.attributes.emplace_back(it.name(), f->value());
-      else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&a)) info.attributes.emplace_back(it.name(), d->value());
+      if (const auto* t = dynamic_cast<const Imf::StringAttribute*>(&a))
+        info.attributes.emplace_back(it.name(), t->value());
+      else if (const auto* i = dynamic_cast<const Imf::IntAttribute*>(&a))
+        info.attributes.emplace_back(it.name(), i->value());
+      else if (const auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a))
+        info.attributes.emplace_back(it.name(), f->value());
+      else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&a))
+        info.attributes.emplace_back(it.name(), d->value());
       else if (const auto* v = dynamic_cast<const Imf::V3fAttribute*>(&a))
-        info.attributes.emplace_back(it.name(), std::array<float, 3>{v->value().x, v->value().y, v->value().z});
+        info.attributes.emplace_back(it.name(),
+                                     std::array<float, 3>{v->value().x, v->value().y, v->value().z});
       else if (const auto* m = dynamic_cast<const Imf::M44fAttribute*>(&a)) {
         Matrix44f values;
         for (int r = 0; r < 4; ++r)
@@ -309,21 +337,24 @@ ImageF readExr(const std::string& path, Attributes* attributes, const std::funct
     info.width = dw.max.x - dw.min.x + 1, info.height = dw.max.y - dw.min.y + 1;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
       info.channelNames.emplace_back(it.name());
-    const uintmax_t pixelBytes = uintmax_t(info.width) * uintmax_t(info.height) * info.channelNames.size() * sizeof(float);
+    const uintmax_t pixelBytes =
+        uintmax_t(info.width) * uintmax_t(info.height) * info.channelNames.size() * sizeof(float);
     const uintmax_t allowed = std::max(kExrFloorBytes, kExrMaxExpansion * info.fileBytes);
     if (pixelBytes > allowed)
-      throw std::runtime_error("its " + std::to_string(info.width) + "x" + std::to_string(info.height) + " pixels of " +
-                               std::to_string(info.channelNames.size()) + " channels would take " +
-                               std::to_string(pixelBytes >> 20) + " MiB, more than " + std::to_string(kExrMaxExpansion) +
-                               " times the file's " + std::to_string(info.fileBytes) + " bytes (and more than " +
-                               std::to_string(kExrFloorBytes >> 20) + " MiB): refused as a decompression bomb");
+      throw std::runtime_error(
+          "its " + std::to_string(info.width) + "x" + std::to_string(info.height) + " pixels of " +
+          std::to_string(info.channelNames.size()) + " channels would take " +
+          std::to_string(pixelBytes >> 20) + " MiB, more than " + std::to_string(kExrMaxExpansion) +
+          " times the file's " + std::to_string(info.fileBytes) + " bytes (and more than " +
+          std::to_string(kExrFloorBytes >> 20) + " MiB): refused as a decompression bomb");
     if (checkHeader) checkHeader(info);
     ImageF image(info.width, info.height, info.channelNames);
     Imf::FrameBuffer frame;
     for (size_t c = 0; c < info.channelNames.size(); ++c) {
-      char* base = (char*)(image.channels[c].data() - dw.min.x - static_cast<ptrdiff_t>(dw.min.y) * info.width);
-      frame.insert(info.channelNames[c],
-                   Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(info.width)));
+      char* base =
+          (char*)(image.channels[c].data() - dw.min.x - static_cast<ptrdiff_t>(dw.min.y) * info.width);
+      frame.insert(info.channelNames[c], Imf::Slice(Imf::FLOAT, base, sizeof(float),
+                                                    sizeof(float) * static_cast<size_t>(info.width)));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
@@ -336,8 +367,8 @@ ImageF readExr(const std::string& path, Attributes* attributes, const std::funct
   }
 }
 
-void writePngFile(const std::string& temp, int width, int height, int channels, const std::vector<unsigned char>& pixels,
-                  const std::string& path) {
+void writePngFile(const std::string& temp, int width, int height, int channels,
+                  const std::vector<unsigned char>& pixels, const std::string& path) {
   if (channels != 1 && channels != 3 && channels != 4)
     throw std::runtime_error(path + ": PNG needs 1, 3 or 4 channels, got " + std::to_string(channels));
   if (pixels.size() != static_cast<size_t>(width) * height * channels)
@@ -356,8 +387,10 @@ void writePngFile(const std::string& temp, int width, int height, int channels, 
   }
 }
 
-void writePng(const std::string& path, int width, int height, int channels, const std::vector<unsigned char>& pixels) {
-  writeAtomically(path, [&](const std::string& temp) { writePngFile(temp, width, height, channels, pixels, path); });
+void writePng(const std::string& path, int width, int height, int channels,
+              const std::vector<unsigned char>& pixels) {
+  writeAtomically(
+      path, [&](const std::string& temp) { writePngFile(temp, width, height, channels, pixels, path); });
 }
 
 }  // namespace folar

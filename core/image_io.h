@@ -84,8 +84,9 @@ void writeAtomically(const std::string& path, const std::function<void(const std
 std::string temporaryPath(const std::string& path);
 
 // The writers without the rename: into file directly (messages name path).
-void writeExrFile(const std::string& file, const ImageF& image, const Attributes& attributes, const std::string& path);
-void writePngFile(const std::string& file, int width, int height, int channels, const std::vector<unsigned char>& pixels,
+void writeExrFile(const std::string& file, const ImageF& image, const Attributes& attributes,
                   const std::string& path);
+void writePngFile(const std::string& file, int width, int height, int channels,
+                  const std::vector<unsigned char>& pixels, const std::string& path);
 
 }  // namespace folar

@@ -1,16 +1,18 @@
 #include "image_preview.h"
 
-#include "errors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "errors.h"
 
 namespace folar {
 
 namespace {
 
-unsigned char to8(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+unsigned char to8(double v) {
+  return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+}
 
 }  // namespace
 
@@ -40,8 +42,8 @@ std::vector<unsigned char> previewRgb(const ImageF& img, bool realistic) {
   return rgb;
 }
 
-std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
-                                             ImageF* diff) {
+std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b,
+                                             const std::vector<std::string>& channels, ImageF* diff) {
   const size_t n = size_t(a.width) * a.height;
   if (diff) *diff = ImageF(a.width, a.height, channels);
   std::vector<float> worst(n, 0.0f);
@@ -89,18 +91,20 @@ std::vector<unsigned char> anaglyphRgb(const std::vector<unsigned char>& rgb, in
   return out;
 }
 
-std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned char>>& tiles, int tileWidth, int tileHeight,
-                                      int columns, int gap, int& width, int& height) {
+std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned char>>& tiles, int tileWidth,
+                                      int tileHeight, int columns, int gap, int& width, int& height) {
   const int count = static_cast<int>(tiles.size());
   const int rows = (count + columns - 1) / columns;
   width = columns * tileWidth + (columns - 1) * gap;
   height = rows * tileHeight + (rows - 1) * gap;
   std::vector<unsigned char> out(size_t(3) * width * height, 40);
   for (int t = 0; t < count; ++t) {
-    if (tiles[t].size() != size_t(3) * tileWidth * tileHeight) throw InputError("montageRgb: a tile has the wrong size");
+    if (tiles[t].size() != size_t(3) * tileWidth * tileHeight)
+      throw InputError("montageRgb: a tile has the wrong size");
     const int ox = (t % columns) * (tileWidth + gap), oy = (t / columns) * (tileHeight + gap);
     for (int y = 0; y < tileHeight; ++y)
-      std::copy_n(&tiles[t][3 * size_t(y) * tileWidth], 3 * tileWidth, &out[3 * (size_t(oy + y) * width + ox)]);
+      std::copy_n(&tiles[t][3 * size_t(y) * tileWidth], 3 * tileWidth,
+                  &out[3 * (size_t(oy + y) * width + ox)]);
   }
   return out;
 }

@@ -17,16 +17,18 @@ std::vector<unsigned char> previewRgb(const ImageF& image, bool realistic);
 // |a - b| per named channel (into diff if given) and an RGB heat map of the largest difference
 // over the channels, scaled to its maximum: black -> red -> yellow -> white. Non-finite pairs
 // count as 0 where equal, else are left out of the scale and shown white.
-std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b, const std::vector<std::string>& channels,
+std::vector<unsigned char> differenceHeatmap(const ImageF& a, const ImageF& b,
+                                             const std::vector<std::string>& channels,
                                              ImageF* diff = nullptr);
 
 // A red-cyan anaglyph of a side-by-side RGB pair (left eye in columns [0, width/2)): the left
 // eye's luma (Rec. 601 weights) in red, the right eye's in green and blue. width must be even.
-std::vector<unsigned char> anaglyphRgb(const std::vector<unsigned char>& sideBySideRgb, int width, int height);
+std::vector<unsigned char> anaglyphRgb(const std::vector<unsigned char>& sideBySideRgb, int width,
+                                       int height);
 
 // RGB tiles of one size in a grid (row by row, `columns` per row) with `gap` pixels of dark grey
 // between them; the montage's size goes to width and height.
-std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned char>>& tiles, int tileWidth, int tileHeight,
-                                      int columns, int gap, int& width, int& height);
+std::vector<unsigned char> montageRgb(const std::vector<std::vector<unsigned char>>& tiles, int tileWidth,
+                                      int tileHeight, int columns, int gap, int& width, int& height);
 
 }  // namespace folar

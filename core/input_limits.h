@@ -12,7 +12,8 @@
 namespace folar::limits {
 
 // A closed interval [lo, hi] and its text for messages.
-template <class T> struct Range {
+template <class T>
+struct Range {
   T lo, hi;
   constexpr bool contains(T v) const { return v >= lo && v <= hi; }
   std::string text() const;
@@ -52,14 +53,17 @@ inline constexpr int64_t kDefaultWorkLimit = 20'000'000'000;
 // The ray-march step (world units).
 inline constexpr Range<double> kMarchStep{1e-4, 1};
 
-static_assert(kSigma.lo > 0 && kSigma.lo < kSigma.hi, "the density axis is logarithmic: sigma must stay positive");
+static_assert(kSigma.lo > 0 && kSigma.lo < kSigma.hi,
+              "the density axis is logarithmic: sigma must stay positive");
 static_assert(kRaymapResolution.lo >= 2 && kLsmResolution.lo >= 2 && kIlsmResolution.lo >= 2,
               "every table axis needs two samples to interpolate between");
 static_assert(kIlsmResolution.hi <= kLsmResolution.hi, "the ILSM integrates LSM rows of its own resolution");
-static_assert(kImageSize.hi <= (1 << 13), "fixed-point screen coordinates (raster/raster_limits.h) assume 2^13 pixels at most");
+static_assert(kImageSize.hi <= (1 << 13),
+              "fixed-point screen coordinates (raster/raster_limits.h) assume 2^13 pixels at most");
 
 // "[lo, hi]" with the numbers as an ostream writes them (0.01, 100, 1e-06).
-template <class T> std::string Range<T>::text() const {
+template <class T>
+std::string Range<T>::text() const {
   std::ostringstream s;
   s << "[" << lo << ", " << hi << "]";
   return s.str();

@@ -15,10 +15,13 @@ bool cpuHas(Isa isa) {
   __builtin_cpu_init();
   switch (isa) {
     case Isa::Auto:
-    case Isa::Scalar: return true;
+    case Isa::Scalar:
+      return true;
     case Isa::Sse4:
-      return __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt");
-    case Isa::Avx2: return cpuHas(Isa::Sse4) && __builtin_cpu_supports("avx") && __builtin_cpu_supports("avx2");
+      return __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("sse4.2") &&
+             __builtin_cpu_supports("popcnt");
+    case Isa::Avx2:
+      return cpuHas(Isa::Sse4) && __builtin_cpu_supports("avx") && __builtin_cpu_supports("avx2");
     case Isa::Avx512:
       return cpuHas(Isa::Avx2) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
              __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
@@ -28,10 +31,14 @@ bool cpuHas(Isa isa) {
 
 const char* featureText(Isa isa) {
   switch (isa) {
-    case Isa::Sse4: return "SSE4 (SSE4.1, SSE4.2, POPCNT)";
-    case Isa::Avx2: return "AVX2 (AVX, AVX2)";
-    case Isa::Avx512: return "AVX-512 (F, VL, DQ, BW)";
-    default: return "";
+    case Isa::Sse4:
+      return "SSE4 (SSE4.1, SSE4.2, POPCNT)";
+    case Isa::Avx2:
+      return "AVX2 (AVX, AVX2)";
+    case Isa::Avx512:
+      return "AVX-512 (F, VL, DQ, BW)";
+    default:
+      return "";
   }
 }
 
@@ -44,8 +51,8 @@ std::string supportedList() {
 Isa resolve(Isa isa, const char* origin) {
   if (isa == Isa::Auto) return bestIsa();
   if (!isaSupported(isa))
-    throw std::runtime_error(std::string(origin) + isaName(isa) + ": this CPU lacks " + isaMissingFeatures(isa) +
-                             "; it supports " + supportedList());
+    throw std::runtime_error(std::string(origin) + isaName(isa) + ": this CPU lacks " +
+                             isaMissingFeatures(isa) + "; it supports " + supportedList());
   return isa;
 }
 
@@ -56,11 +63,16 @@ std::once_flag gFromEnvironment;
 
 const char* isaName(Isa isa) {
   switch (isa) {
-    case Isa::Auto: return "auto";
-    case Isa::Scalar: return "scalar";
-    case Isa::Sse4: return "sse4";
-    case Isa::Avx2: return "avx2";
-    case Isa::Avx512: return "avx512";
+    case Isa::Auto:
+      return "auto";
+    case Isa::Scalar:
+      return "scalar";
+    case Isa::Sse4:
+      return "sse4";
+    case Isa::Avx2:
+      return "avx2";
+    case Isa::Avx512:
+      return "avx512";
   }
   return "?";
 }
@@ -74,11 +86,16 @@ Isa parseIsa(std::string_view name) {
 
 int isaWidth(Isa isa) {
   switch (isa) {
-    case Isa::Auto: return isaWidth(bestIsa());
-    case Isa::Scalar: return 1;
-    case Isa::Sse4: return 4;
-    case Isa::Avx2: return 8;
-    case Isa::Avx512: return 16;
+    case Isa::Auto:
+      return isaWidth(bestIsa());
+    case Isa::Scalar:
+      return 1;
+    case Isa::Sse4:
+      return 4;
+    case Isa::Avx2:
+      return 8;
+    case Isa::Avx512:
+      return 16;
   }
   return 1;
 }
@@ -86,10 +103,14 @@ int isaWidth(Isa isa) {
 bool isaSupported(Isa isa) {
   static const bool sse4 = cpuHas(Isa::Sse4), avx2 = cpuHas(Isa::Avx2), avx512 = cpuHas(Isa::Avx512);
   switch (isa) {
-    case Isa::Sse4: return sse4;
-    case Isa::Avx2: return avx2;
-    case Isa::Avx512: return avx512;
-    default: return true;
+    case Isa::Sse4:
+      return sse4;
+    case Isa::Avx2:
+      return avx2;
+    case Isa::Avx512:
+      return avx512;
+    default:
+      return true;
   }
 }
 

@@ -22,8 +22,36 @@ namespace folar {
 // 1024-entry table at asInt(a) & 1023.
 enum class UnaryOp { Neg, Abs, Floor, Sqrt, Exp, Log, Atan, Trunc, ToFloat, Gather, GatherInt };
 enum class BinaryOp {
-  Add, Sub, Mul, Div, Min, Max, CopySign, Atan2, Lt, Le, Gt, Ge, Eq, Ne, Select,
-  IntAdd, IntSub, IntMul, IntAnd, IntOr, IntShl, IntShr, IntLt, IntEq, IntMin, IntMax, AndMask, OrMask, NotMask, Any
+  Add,
+  Sub,
+  Mul,
+  Div,
+  Min,
+  Max,
+  CopySign,
+  Atan2,
+  Lt,
+  Le,
+  Gt,
+  Ge,
+  Eq,
+  Ne,
+  Select,
+  IntAdd,
+  IntSub,
+  IntMul,
+  IntAnd,
+  IntOr,
+  IntShl,
+  IntShr,
+  IntLt,
+  IntEq,
+  IntMin,
+  IntMax,
+  AndMask,
+  OrMask,
+  NotMask,
+  Any
 };
 
 // A list of particles for densitySum: centres and the radii R = size / 2 (as float).
@@ -44,21 +72,23 @@ struct CoreKernels {
   void (*snoiseAs)(NoiseForm form, int count, const float* x, const float* y, const float* z, float* out);
   void (*fbmAs)(NoiseForm form, int count, const float* x, const float* y, const float* z, float* out);
   // Density(v), and Texture(v) and Distrib(v) separately (v in units of R)
-  void (*density)(const FogParams& fog, int count, const float* x, const float* y, const float* z, float* out);
+  void (*density)(const FogParams& fog, int count, const float* x, const float* y, const float* z,
+                  float* out);
   void (*textureDistrib)(const FogParams& fog, int count, const float* x, const float* y, const float* z,
                          float* texture, float* distrib);
   // sum over particles in list order of sigma * Density((p - C) / R), starting from +0
-  void (*densitySum)(const FogParams& fog, float sigma, const ParticleList& particles, int count, const float* x,
-                     const float* y, const float* z, float* out);
+  void (*densitySum)(const FogParams& fog, float sigma, const ParticleList& particles, int count,
+                     const float* x, const float* y, const float* z, float* out);
   // The ray-march's samples (baseline/raymarch.cpp): sigma[i] as densitySum, and at the sample's
   // laser-space position q: laserZ[i] = q.z and radiance[i] = lsm.radiance(sqrt(q.x^2 + q.y^2)).
-  void (*marchSamples)(const FogParams& fog, float sigma, const ParticleList& particles, const LaserFrame& laser,
-                       const LsmSampler& lsm, int count, const float* x, const float* y, const float* z,
-                       float* sigmaOut, float* laserZ, float* radiance);
+  void (*marchSamples)(const FogParams& fog, float sigma, const ParticleList& particles,
+                       const LaserFrame& laser, const LsmSampler& lsm, int count, const float* x,
+                       const float* y, const float* z, float* sigmaOut, float* laserZ, float* radiance);
   // traceFacet(d) and the four slot weights facetWeights(-d, facetSlots(facet)); weights[4 i + s]
-  void (*facets)(int count, const float* dx, const float* dy, const float* dz, int32_t* facet, float* weights);
-  void (*raymapSample)(const RaymapSampler& sampler, int count, const int32_t* group, const float* a, const float* b,
-                       float* tau, float* r);
+  void (*facets)(int count, const float* dx, const float* dy, const float* dz, int32_t* facet,
+                 float* weights);
+  void (*raymapSample)(const RaymapSampler& sampler, int count, const int32_t* group, const float* a,
+                       const float* b, float* tau, float* r);
   void (*lsmRadiance)(const LsmSampler& sampler, int count, const float* x, float* out);
   void (*ilsmIntegrated)(const IlsmSampler& sampler, int count, const float* x, const float* mu, float* out);
 };

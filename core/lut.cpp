@@ -1,9 +1,5 @@
 #include "lut.h"
 
-#include "errors.h"
-#include "input_limits.h"
-#include "version.h"
-
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -12,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "errors.h"
 #include "icosahedron.h"
+#include "input_limits.h"
+#include "version.h"
 
 namespace folar {
 
@@ -37,14 +36,18 @@ std::string joinDoubles(const std::vector<double>& v) {
 }
 
 const char* kRaymapUnits =
-    "gNN.tau: integral of Density along the chord, in units of the spheroid radius R (world optical depth = sigma R tau); "
+    "gNN.tau: integral of Density along the chord, in units of the spheroid radius R (world optical depth = "
+    "sigma R tau); "
     "gNN.r: the chord's half-length h in units of R";
 const char* kLsmUnits =
-    "L and LNN: in-scattered radiance L_sigma(x) per unit laser radiance (Llaser = 1); x and sigma in world units";
+    "L and LNN: in-scattered radiance L_sigma(x) per unit laser radiance (Llaser = 1); x and sigma in world "
+    "units";
 const char* kIlsmUnits =
-    "lnL: natural log of L_{sigma,x}(lambda), the radiance integrated along lambda (world units) per unit laser radiance";
+    "lnL: natural log of L_{sigma,x}(lambda), the radiance integrated along lambda (world units) per unit "
+    "laser radiance";
 
-const char* kSampleConvention = "sample n of N at t = n/(N-1); lookup index t*(N-1), linear, t clamped to [0,1]";
+const char* kSampleConvention =
+    "sample n of N at t = n/(N-1); lookup index t*(N-1), linear, t clamped to [0,1]";
 
 std::string groupChannel(int g, const char* what) {
   char buf[16];
@@ -66,17 +69,20 @@ Attributes describe(const RaymapParams& p) {
           {"folar.schema", kLutSchemaVersion},
           {"raymap.resolution", p.resolution},
           {"raymap.step", p.step},
-          {"raymap.texels", "col c, row r (row 0 at the top): a = ((c+0.5)/N - 0.5)*2.5, b = (0.5 - (r+0.5)/N)*2.5, "
-                            "offset v = a*right_k + b*up_k, units of the spheroid radius"},
-          {"raymap.quadrature", "|v| >= 1: (0, 0); else h = sqrt(1-|v|^2), n = max(1, ceil(2h/step)) midpoint steps "
-                                "over [-h, h] along n_k; tau = integral of Density, r = h"},
+          {"raymap.texels",
+           "col c, row r (row 0 at the top): a = ((c+0.5)/N - 0.5)*2.5, b = (0.5 - (r+0.5)/N)*2.5, "
+           "offset v = a*right_k + b*up_k, units of the spheroid radius"},
+          {"raymap.quadrature",
+           "|v| >= 1: (0, 0); else h = sqrt(1-|v|^2), n = max(1, ceil(2h/step)) midpoint steps "
+           "over [-h, h] along n_k; tau = integral of Density, r = h"},
           {"fog.alpha", p.fog.alpha},
           {"fog.s0", p.fog.s0},
           {"fog.v0", std::array<float, 3>{p.fog.v0.x, p.fog.v0.y, p.fog.v0.z}},
           {"fog.intensity", p.fog.intensity},
-          {"fog.noise", "Density = clamp(alpha*fBm(s0*v+v0)+1, 0, 2) * intensity*max(1-|v|^2, 0); "
-                        "fBm = sum_{i=1..5} 0.5^i snoise(2^i p); snoise = keijiro/NoiseShader SimplexNoise3D "
-                        "(float, exact gradient-tie test)"}};
+          {"fog.noise",
+           "Density = clamp(alpha*fBm(s0*v+v0)+1, 0, 2) * intensity*max(1-|v|^2, 0); "
+           "fBm = sum_{i=1..5} 0.5^i snoise(2^i p); snoise = keijiro/NoiseShader SimplexNoise3D "
+           "(float, exact gradient-tie test)"}};
 }
 
 Attributes describe(const LsmParams& p) {
@@ -88,25 +94,31 @@ Attributes describe(const LsmParams& p) {
           {"lsm.Nc", p.cells},
           {"lsm.M", p.layers},
           {"lsm.cellWidth", "l(v) = 0.5*exp(-4*v^2)/256"},
-          {"lsm.axes", "column n: x = exp(20u-10), u = t_n; row: sigma sample (see sigma.samples), sigma = 10^(4v-2), v = t_n"},
+          {"lsm.axes",
+           "column n: x = exp(20u-10), u = t_n; row: sigma sample (see sigma.samples), sigma = 10^(4v-2), v "
+           "= t_n"},
           {"lsm.sampleConvention", kSampleConvention},
-          {"lsm.regularisation", "L_e(X1) interpolated in u (X1 < exp(-10), X1 = 0 included, reads sample 0); "
-                                 "X2 floored at l/2"},
+          {"lsm.regularisation",
+           "L_e(X1) interpolated in u (X1 < exp(-10), X1 = 0 included, reads sample 0); "
+           "X2 floored at l/2"},
           {"lsm.source", "L_0(x) = sum_k exp(-sigma X)/(4 pi X^2), X = |(x,0,k l)|, Llaser = 1"}};
 }
 
 Attributes describe(const IlsmParams& p) {
-  Attributes a = {{"folar.table", "ilsm"},
-                  {"folar.schema", kLutSchemaVersion},
-                  {"ilsm.resolution", p.resolution},
-                  {"ilsm.subSteps", p.subSteps},
-                  {"ilsm.axes", "column: x = exp(20u-10); row within a slice: lambda = exp(20w-10); "
-                                "slice: sigma sample (see sigma.samples), sigma = 10^(4v-2)"},
-                  {"ilsm.sampleConvention", kSampleConvention},
-                  {"ilsm.layout", "tall image: slice s occupies rows s*N .. s*N+N-1"},
-                  {"ilsm.value", "ln(max(L, FLT_MIN)), L = integral_0^lambda L_sigma(sqrt(x^2+s^2)) exp(-sigma s) ds"},
-                  {"ilsm.quadrature", "L(X(0)) = L_sigma(x)*X(0); then per sample, subSteps equal steps in w, "
-                                      "trapezoid with midpoint attenuation exp(-sigma*(a+b)/2)"}};
+  Attributes a = {
+      {"folar.table", "ilsm"},
+      {"folar.schema", kLutSchemaVersion},
+      {"ilsm.resolution", p.resolution},
+      {"ilsm.subSteps", p.subSteps},
+      {"ilsm.axes",
+       "column: x = exp(20u-10); row within a slice: lambda = exp(20w-10); "
+       "slice: sigma sample (see sigma.samples), sigma = 10^(4v-2)"},
+      {"ilsm.sampleConvention", kSampleConvention},
+      {"ilsm.layout", "tall image: slice s occupies rows s*N .. s*N+N-1"},
+      {"ilsm.value", "ln(max(L, FLT_MIN)), L = integral_0^lambda L_sigma(sqrt(x^2+s^2)) exp(-sigma s) ds"},
+      {"ilsm.quadrature",
+       "L(X(0)) = L_sigma(x)*X(0); then per sample, subSteps equal steps in w, "
+       "trapezoid with midpoint attenuation exp(-sigma*(a+b)/2)"}};
   for (auto& kv : describe(p.lsm))
     if (kv.first.rfind("lsm.", 0) == 0) a.push_back(kv);
   return a;
@@ -116,7 +128,8 @@ Attributes describe(const IlsmParams& p) {
 
 void checkDensity(double sigma, const std::string& what) {
   if (!(std::isfinite(sigma) && limits::kSigma.contains(sigma)))
-    throw InputError(what + " " + formatDouble(sigma) + " is outside the tables' range " + limits::kSigma.text());
+    throw InputError(what + " " + formatDouble(sigma) + " is outside the tables' range " +
+                     limits::kSigma.text());
 }
 
 SigmaSamples sigmaSamplesFor(const std::vector<double>& sigmas, int resolution) {
@@ -142,17 +155,20 @@ namespace {
 int slotIn(const SigmaSamples& s, int sigmaIndex, const std::string& what) {
   const auto it = std::lower_bound(s.indices.begin(), s.indices.end(), sigmaIndex);
   if (it != s.indices.end() && *it == sigmaIndex) return static_cast<int>(it - s.indices.begin());
-  throw std::runtime_error(what + ": density sample " + std::to_string(sigmaIndex) +
-                           " is not in this table (built for sigma " +
-                           (s.requested.empty() ? std::string("all") : joinDoubles(s.requested)) + ", samples " +
-                           joinInts(s.indices) + "); rebuild it for this density (folar precompute --sigma ...)");
+  throw std::runtime_error(
+      what + ": density sample " + std::to_string(sigmaIndex) + " is not in this table (built for sigma " +
+      (s.requested.empty() ? std::string("all") : joinDoubles(s.requested)) + ", samples " +
+      joinInts(s.indices) + "); rebuild it for this density (folar precompute --sigma ...)");
 }
 
 }  // namespace
 
-int LsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "lsm" : source); }
-int IlsmTable::slotOf(int sigmaIndex) const { return slotIn(sigma, sigmaIndex, source.empty() ? "ilsm" : source); }
-
+int LsmTable::slotOf(int sigmaIndex) const {
+  return slotIn(sigma, sigmaIndex, source.empty() ? "lsm" : source);
+}
+int IlsmTable::slotOf(int sigmaIndex) const {
+  return slotIn(sigma, sigmaIndex, source.empty() ? "ilsm" : source);
+}
 
 // Files
 
@@ -169,10 +185,11 @@ void validateAttributes(const std::string& path, const Attributes& file, const A
   for (const auto& [key, value] : expected) {
     const AttributeValue* got = findAttribute(file, key);
     if (!got)
-      throw std::runtime_error(path + ": header attribute '" + key + "' is missing (expected '" + attributeText(value) + "')");
+      throw std::runtime_error(path + ": header attribute '" + key + "' is missing (expected '" +
+                               attributeText(value) + "')");
     if (*got != value)
-      throw std::runtime_error(path + ": parameter '" + key + "' is '" + attributeText(*got) + "', expected '" +
-                               attributeText(value) + "'");
+      throw std::runtime_error(path + ": parameter '" + key + "' is '" + attributeText(*got) +
+                               "', expected '" + attributeText(value) + "'");
   }
 }
 
@@ -187,7 +204,8 @@ std::string dataChecksum(const ImageF& img) {
   };
   std::vector<size_t> order(img.channels.size());
   for (size_t c = 0; c < order.size(); ++c) order[c] = c;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return img.channelNames[a] < img.channelNames[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return img.channelNames[a] < img.channelNames[b]; });
   for (size_t c : order) {
     add(img.channelNames[c].data(), img.channelNames[c].size() + 1);
     add(img.channels[c].data(), img.channels[c].size() * sizeof(float));
@@ -210,8 +228,8 @@ void checkChecksum(const std::string& path, const ImageF& img, const Attributes&
   if (stored.empty()) throw std::runtime_error(path + ": header attribute 'folar.checksum' is missing");
   const std::string actual = dataChecksum(img);
   if (stored != actual)
-    throw std::runtime_error(path + ": the data does not match its checksum (" + stored + " in the header, " + actual +
-                             " computed): the file was changed after it was written");
+    throw std::runtime_error(path + ": the data does not match its checksum (" + stored + " in the header, " +
+                             actual + " computed): the file was changed after it was written");
 }
 
 const std::vector<float>& channel(const std::string& path, const ImageF& img, const std::string& name) {
@@ -220,7 +238,8 @@ const std::vector<float>& channel(const std::string& path, const ImageF& img, co
   return img.channels[c];
 }
 
-void checkFinite(const std::string& path, const std::string& name, const std::vector<float>& values, int width) {
+void checkFinite(const std::string& path, const std::string& name, const std::vector<float>& values,
+                 int width) {
   for (size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
       throw std::runtime_error(path + ": channel '" + name + "' holds a non-finite value at column " +
@@ -229,9 +248,9 @@ void checkFinite(const std::string& path, const std::string& name, const std::ve
 
 void checkSize(const std::string& path, const ExrHeader& img, int width, int height) {
   if (img.width != width || img.height != height)
-    throw std::runtime_error(path + ": image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                             ", expected " + std::to_string(width) + "x" + std::to_string(height) +
-                             " for the resolution in its header");
+    throw std::runtime_error(path + ": image is " + std::to_string(img.width) + "x" +
+                             std::to_string(img.height) + ", expected " + std::to_string(width) + "x" +
+                             std::to_string(height) + " for the resolution in its header");
 }
 
 Attributes withSigma(Attributes a, const SigmaSamples& s) {
@@ -242,7 +261,8 @@ Attributes withSigma(Attributes a, const SigmaSamples& s) {
 
 SigmaSamples readSigma(const std::string& path, const Attributes& attrs, int resolution) {
   SigmaSamples s;
-  const std::string requested = attribute(attrs, "sigma.requested"), samples = attribute(attrs, "sigma.samples");
+  const std::string requested = attribute(attrs, "sigma.requested"),
+                    samples = attribute(attrs, "sigma.samples");
   if (requested.empty() || samples.empty())
     throw std::runtime_error(path + ": header attributes 'sigma.requested' and 'sigma.samples' are missing");
   std::istringstream in(samples);
@@ -264,8 +284,8 @@ SigmaSamples readSigma(const std::string& path, const Attributes& attrs, int res
 void requireSamples(const std::string& path, const SigmaSamples& s, const std::vector<int>& need) {
   for (int i : need)
     if (!std::binary_search(s.indices.begin(), s.indices.end(), i))
-      throw std::runtime_error(path + ": density sample " + std::to_string(i) + " is not in this table (samples " +
-                               joinInts(s.indices) + ")");
+      throw std::runtime_error(path + ": density sample " + std::to_string(i) +
+                               " is not in this table (samples " + joinInts(s.indices) + ")");
 }
 
 }  // namespace
@@ -362,13 +382,15 @@ LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::
   t.source = path;
   t.sigma = f.sigma;
   t.total = f.finiteChannel(path, "L");
-  for (int e = 0; e <= expected.iterations; ++e) t.iterates.push_back(f.finiteChannel(path, iterateChannel(e)));
+  for (int e = 0; e <= expected.iterations; ++e)
+    t.iterates.push_back(f.finiteChannel(path, iterateChannel(e)));
   checkChecksum(path, f.img, f.attributes);
   return t;
 }
 
 IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected, const std::vector<int>& need) {
-  const SampledFile f = readSampledFile(path, describe(expected), expected.resolution, need, expected.resolution);
+  const SampledFile f =
+      readSampledFile(path, describe(expected), expected.resolution, need, expected.resolution);
   IlsmTable t;
   t.params = expected;
   t.source = path;

@@ -106,8 +106,10 @@ void saveRaymap(const std::string& path, const RaymapTable& table);
 void saveLsm(const std::string& path, const LsmTable& table);
 void saveIlsm(const std::string& path, const IlsmTable& table);
 RaymapTable loadRaymap(const std::string& path, const RaymapParams& expected);
-LsmTable loadLsm(const std::string& path, const LsmParams& expected, const std::vector<int>& needSigmaIndices);
-IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected, const std::vector<int>& needSigmaIndices);
+LsmTable loadLsm(const std::string& path, const LsmParams& expected,
+                 const std::vector<int>& needSigmaIndices);
+IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected,
+                   const std::vector<int>& needSigmaIndices);
 
 // Helpers shared by the formats
 std::string formatDouble(double v);  // shortest text that reads back to the same double

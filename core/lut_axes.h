@@ -11,10 +11,10 @@
 
 namespace folar::lut {
 
-inline constexpr double kXLogMin = -10.0;  // X(0) = e^-10
-inline constexpr double kXLogSpan = 20.0;  // X(1) = e^10
-inline constexpr double kSigmaMin = 0.01;  // D(0)
-inline constexpr double kSigmaMax = 100.0; // D(1)
+inline constexpr double kXLogMin = -10.0;   // X(0) = e^-10
+inline constexpr double kXLogSpan = 20.0;   // X(1) = e^10
+inline constexpr double kSigmaMin = 0.01;   // D(0)
+inline constexpr double kSigmaMax = 100.0;  // D(1)
 
 // Sample position t_n in [0, 1].
 inline double sampleT(int n, int count) { return count > 1 ? static_cast<double>(n) / (count - 1) : 0.0; }
@@ -25,11 +25,13 @@ inline double axisSigma(double v) { return std::pow(10.0, 4.0 * v - 2.0); }
 inline double coordOfX(double x) { return (std::log(x) - kXLogMin) / kXLogSpan; }
 inline double coordOfSigma(double sigma) { return (std::log10(sigma) + 2.0) / 4.0; }
 
-// Cell width of the 2D model at density coordinate v: l(v) = 0.5 exp(-4 v^2) / 256 (docs/method.md section 3.2).
+// Cell width of the 2D model at density coordinate v: l(v) = 0.5 exp(-4 v^2) / 256 (docs/method.md
+// section 3.2).
 inline double cellWidth(double v) { return 0.5 * std::exp(-4.0 * v * v) / 256.0; }
 
 // Linear interpolation of a sampled function at a continuous sample index (clamped to the ends).
-template <class T> double interpolateAt(const T* samples, int count, double index) {
+template <class T>
+double interpolateAt(const T* samples, int count, double index) {
   if (!(index > 0.0)) return samples[0];  // also -inf and NaN
   if (index >= count - 1) return samples[count - 1];
   const int i0 = static_cast<int>(index);
@@ -38,7 +40,8 @@ template <class T> double interpolateAt(const T* samples, int count, double inde
 }
 
 // Linear interpolation at coordinate t (index t (N - 1), clamped to [0, 1]).
-template <class T> double interpolate(const T* samples, int count, double t) {
+template <class T>
+double interpolate(const T* samples, int count, double t) {
   if (!(t > 0.0)) return samples[0];  // also t = -inf (x = 0) and NaN
   if (t >= 1.0) return samples[count - 1];
   return interpolateAt(samples, count, t * (count - 1));

@@ -1,11 +1,10 @@
 #include "lut_sampling.h"
 
-#include "errors.h"
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "errors.h"
 #include "icosahedron.h"
 
 namespace folar {
@@ -58,7 +57,7 @@ IlsmSampler::IlsmSampler(const IlsmTable& table, double sigma) : n_(table.resolu
       for (int u = 0; u < n_; ++u)
         if (!((*s)[size_t(w) * n_ + u] >= (*s)[size_t(w - 1) * n_ + u]))
           throw InputError("ilsm: ln L decreases along lambda at x sample " + std::to_string(u) +
-                                      ", lambda sample " + std::to_string(w) + " (an integrated model never does)");
+                           ", lambda sample " + std::to_string(w) + " (an integrated model never does)");
 }
 
 }  // namespace folar

@@ -16,7 +16,8 @@ namespace folar {
 
 // The table coordinate of a distance (or ray offset) x: u = (ln x - ln X(0)) / 20, the inverse of
 // lut::axisX in float (ln 0 = -inf gives u = -inf, which every lookup clamps to sample 0).
-template <class F> inline F coordOfX(F x) {
+template <class F>
+inline F coordOfX(F x) {
   return (logLane(x) - F(static_cast<float>(lut::kXLogMin))) / F(static_cast<float>(lut::kXLogSpan));
 }
 
@@ -26,13 +27,15 @@ class RaymapSampler {
   explicit RaymapSampler(const RaymapTable& table);
   int resolution() const { return n_; }
 
-  template <class F> struct Sample {
+  template <class F>
+  struct Sample {
     F tau, r;  // normalised optical thickness and chord half-length (units of R)
   };
 
   // Texel (c, r) sits at a = ((c+0.5)/N - 0.5)*2.5, b = (0.5 - (r+0.5)/N)*2.5, so the continuous
   // texel coordinates are c = (a/2.5 + 0.5) N - 0.5 and r = (0.5 - b/2.5) N - 0.5.
-  template <class F> Sample<F> sample(IntOf<F> group, F a, F b) const {
+  template <class F>
+  Sample<F> sample(IntOf<F> group, F a, F b) const {
     using I = IntOf<F>;
     const F n(static_cast<float>(n_));
     const F cx = (a / F(2.5f) + F(0.5f)) * n - F(0.5f);
@@ -65,13 +68,15 @@ class RaymapSampler {
 class LsmSampler {
  public:
   LsmSampler(const LsmTable& table, double sigma);
-  template <class F> F radiance(F x) const {
+  template <class F>
+  F radiance(F x) const {
     const F u = coordOfX(x);  // log(0) = -inf gives u = -inf: sample 0
     return cg::lerp(row(lo_.data(), u), row(hi_.data(), u), F(fv_));
   }
 
  private:
-  template <class F> F row(const float* samples, F u) const;
+  template <class F>
+  F row(const float* samples, F u) const;
   int n_;
   std::vector<float> lo_, hi_;
   float fv_;
@@ -84,9 +89,13 @@ class IlsmSampler {
   // Throws InputError if a column of the two density slices decreases along lambda
   // (every table buildIlsm makes is cumulative, so never: integratedIncrease relies on it).
   IlsmSampler(const IlsmTable& table, double sigma);
-  template <class F> F integrated(F x, F mu) const { return integratedAt(coordOfX(x), mu); }
+  template <class F>
+  F integrated(F x, F mu) const {
+    return integratedAt(coordOfX(x), mu);
+  }
   // The same at x's coordinate ux = coordOfX(x), for callers that read several mu at one x.
-  template <class F> F integratedAt(F ux, F mu) const;
+  template <class F>
+  F integratedAt(F ux, F mu) const;
   // L(muHi) - L(muLo) for muLo <= muHi, of the same interpolated table, never negative: across 0
   // the two magnitudes add (the odd extension); on one side of 0 the increase is
   // L(b) (1 - e^-(ln L(b) - ln L(a))) (plus the linear part below X(0)) with the increase of
@@ -94,18 +103,21 @@ class IlsmSampler {
   // integratedAt(muHi) - integratedAt(muLo) is not: it subtracts two separately rounded
   // lookups, whose rounding (about an ulp of ln L each) exceeds the true increase where L has
   // saturated, and cg::lerp is not monotone in its weight in float.
-  template <class F> F integratedIncrease(F ux, F muLo, F muHi) const;
+  template <class F>
+  F integratedIncrease(F ux, F muLo, F muHi) const;
 
  private:
   // What one lookup at (ux, |mu|) reads: the lambda sample index and weight, the eight table
   // values t[slice][lambda sample w0, w0 + 1][x sample x0, x0 + 1], and L at max(|mu|, X(0)).
-  template <class F> struct Reading {
+  template <class F>
+  struct Reading {
     IntOf<F> w0;
     F fw;
     F t[2][2][2];
     F value;
   };
-  template <class F> Reading<F> read(F ux, F am) const;
+  template <class F>
+  Reading<F> read(F ux, F am) const;
   int n_;
   std::vector<float> lo_, hi_;  // the two density slices, [w][u]
   float fv_;
@@ -113,11 +125,13 @@ class IlsmSampler {
 
 namespace detail {
 // Continuous sample index of coordinate t on an n-sample axis, clamped, with its floor and weight.
-template <class F> struct AxisIndex {
+template <class F>
+struct AxisIndex {
   IntOf<F> i0, i1;
   F f;
 };
-template <class F> AxisIndex<F> axisIndex(F t, int n) {
+template <class F>
+AxisIndex<F> axisIndex(F t, int n) {
   using I = IntOf<F>;
   const F index = cg::clamp(t, F(0), F(1)) * F(static_cast<float>(n - 1));  // NaN-free: clamp(NaN) = 1
   const F i0f = floorLane(index);
@@ -126,12 +140,14 @@ template <class F> AxisIndex<F> axisIndex(F t, int n) {
 }
 }  // namespace detail
 
-template <class F> F LsmSampler::row(const float* samples, F u) const {
+template <class F>
+F LsmSampler::row(const float* samples, F u) const {
   const detail::AxisIndex<F> a = detail::axisIndex(select(u != u, F(0), u), n_);
   return cg::lerp(gatherTable(samples, a.i0), gatherTable(samples, a.i1), a.f);
 }
 
-template <class F> IlsmSampler::Reading<F> IlsmSampler::read(F ux, F am) const {
+template <class F>
+IlsmSampler::Reading<F> IlsmSampler::read(F ux, F am) const {
   using I = IntOf<F>;
   const F x0(static_cast<float>(lut::axisX(0.0)));
   const F ux0 = select(ux != ux, F(0), ux);  // x = NaN never reaches here; keep the fetch in range
@@ -157,7 +173,8 @@ template <class F> IlsmSampler::Reading<F> IlsmSampler::read(F ux, F am) const {
   return r;
 }
 
-template <class F> F IlsmSampler::integratedAt(F ux, F mu) const {
+template <class F>
+F IlsmSampler::integratedAt(F ux, F mu) const {
   const F x0(static_cast<float>(lut::axisX(0.0)));
   const F am = absLane(mu);
   const F value = read(ux, am).value;
@@ -173,7 +190,8 @@ template <class F> F IlsmSampler::integratedAt(F ux, F mu) const {
 // (1 - f_a)(T_a[w0 + 1] - T_a[w0]) + (T_b[w0] - T_a[w0 + 1]) + f_b (T_b[w0 + 1] - T_b[w0]):
 // sums and products of non-negative floats, so never negative in float either. Its error is
 // relative to the increase itself, not to ln L, and e^x - 1 keeps it (expm1Lane).
-template <class F> F IlsmSampler::integratedIncrease(F ux, F muLo, F muHi) const {
+template <class F>
+F IlsmSampler::integratedIncrease(F ux, F muLo, F muHi) const {
   const F x0(static_cast<float>(lut::axisX(0.0)));
   const F aLo = absLane(muLo), aHi = absLane(muHi);
   const auto across = muLo < F(0) && muHi > F(0);

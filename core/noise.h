@@ -17,7 +17,8 @@
 namespace folar {
 
 // SimplexCell: the four corner offsets of the simplex holding v and their permuted hashes.
-template <class F> struct SimplexCell {
+template <class F>
+struct SimplexCell {
   Vec3T<F> x[4];  // v minus corner c, in skewed-back (world) units
   F hash[4];      // permute(permute(permute(i.z + o.z) + i.y + o.y) + i.x + o.x)
 };
@@ -25,20 +26,31 @@ template <class F> struct SimplexCell {
 // gatherGradient49(table, j): table[j] for j in [0, 64), a table of 64 floats, 64-byte aligned;
 // a gather, unless the lane type has a faster exact lookup (AVX-512 holds the table in
 // registers, core/simd/hwy_lanes.h). Called unqualified, so that a lane type's own is found.
-template <class I> inline auto gatherGradient49(const float* table, I j) { return gatherTable(table, j); }
+template <class I>
+inline auto gatherGradient49(const float* table, I j) {
+  return gatherTable(table, j);
+}
 
 namespace detail {
-template <class F> inline F mod289(F x) { return x - floorLane(x / F(289)) * F(289); }
-template <class F> inline F permute(F x) { return mod289((x * F(34) + F(1)) * x); }
+template <class F>
+inline F mod289(F x) {
+  return x - floorLane(x / F(289)) * F(289);
+}
+template <class F>
+inline F permute(F x) {
+  return mod289((x * F(34) + F(1)) * x);
+}
 
 // The corners before hashing: offsets x[c], the cell i (mod 289) and the corner steps o[c].
-template <class F> struct SimplexCorners {
+template <class F>
+struct SimplexCorners {
   Vec3T<F> x[4];
   Vec3T<F> i;
   Vec3T<F> o[4];
 };
 
-template <class F> SimplexCorners<F> simplexCorners(const Vec3T<F>& v) {
+template <class F>
+SimplexCorners<F> simplexCorners(const Vec3T<F>& v) {
   const F cx = F(1) / F(6), cy = F(1) / F(3);
   // First corner
   const F sv = v.x * cy + v.y * cy + v.z * cy;
@@ -64,10 +76,12 @@ template <class F> SimplexCorners<F> simplexCorners(const Vec3T<F>& v) {
 }
 
 // The source's normalised gradient for a hash: the 7x7 grid folded onto an octahedron.
-template <class F> Vec3T<F> hashGradient(F hash);
+template <class F>
+Vec3T<F> hashGradient(F hash);
 }  // namespace detail
 
-template <class F> SimplexCell<F> simplexCell(const Vec3T<F>& v) {
+template <class F>
+SimplexCell<F> simplexCell(const Vec3T<F>& v) {
   using detail::permute;
   const detail::SimplexCorners<F> c = detail::simplexCorners(v);
   SimplexCell<F> cell;
@@ -79,11 +93,16 @@ template <class F> SimplexCell<F> simplexCell(const Vec3T<F>& v) {
 }
 
 // Gradient grid cell (x_, y_) in {0..6}^2 of a hash, as the source computes it.
-template <class F> struct GradientIndex {
+template <class F>
+struct GradientIndex {
   F gx, gy;
 };
-template <class F> inline F gradientIndexJ(F hash) { return hash - F(49) * floorLane(hash / F(49)); }
-template <class F> inline GradientIndex<F> gradientIndex(F hash) {
+template <class F>
+inline F gradientIndexJ(F hash) {
+  return hash - F(49) * floorLane(hash / F(49));
+}
+template <class F>
+inline GradientIndex<F> gradientIndex(F hash) {
   const F j = gradientIndexJ(hash);
   const F gx = floorLane(j / F(7));
   return {gx, floorLane(j - F(7) * gx)};
@@ -91,14 +110,19 @@ template <class F> inline GradientIndex<F> gradientIndex(F hash) {
 
 // 14 h in exact arithmetic, h = 1 - |x| - |y| with x = (4 x_ - 13) / 14: an even integer, exact
 // in float. The fold (h <= 0) and the ties (h == 0) are decided on it.
-template <class F> inline F foldMeasure(const GradientIndex<F>& gi) {
+template <class F>
+inline F foldMeasure(const GradientIndex<F>& gi) {
   return F(14) - absLane(F(4) * gi.gx - F(13)) - absLane(F(4) * gi.gy - F(13));
 }
 
 // True where the octahedron fold h = 1 - |x| - |y| is exactly 0 in exact arithmetic.
-template <class F> inline MaskOf<F> gradientTie(const GradientIndex<F>& gi) { return foldMeasure(gi) == F(0); }
+template <class F>
+inline MaskOf<F> gradientTie(const GradientIndex<F>& gi) {
+  return foldMeasure(gi) == F(0);
+}
 
-template <class F> Vec3T<F> detail::hashGradient(F hash) {
+template <class F>
+Vec3T<F> detail::hashGradient(F hash) {
   const GradientIndex<F> gi = gradientIndex(hash);
   const F x = (gi.gx * F(2) + F(0.5)) / F(7) - F(1);
   const F y = (gi.gy * F(2) + F(0.5)) / F(7) - F(1);
@@ -114,11 +138,15 @@ template <class F> Vec3T<F> detail::hashGradient(F hash) {
 }
 
 // Kernel weight m = max(0.6 - |x|^2, 0); a corner contributes where m > 0.
-template <class F> inline F cornerKernel(const Vec3T<F>& x) { return maxLane(F(0.6) - dot(x, x), F(0)); }
+template <class F>
+inline F cornerKernel(const Vec3T<F>& x) {
+  return maxLane(F(0.6) - dot(x, x), F(0));
+}
 
 namespace detail {
 // Sum of the corners' m^4 dot(x, grad), times 42, in the source's order.
-template <class F> F mixCorners(const Vec3T<F> (&x)[4], const Vec3T<F> (&grad)[4]) {
+template <class F>
+F mixCorners(const Vec3T<F> (&x)[4], const Vec3T<F> (&grad)[4]) {
   F mp[4];
   for (int c = 0; c < 4; ++c) {
     F m = cornerKernel(x[c]);
@@ -143,7 +171,8 @@ struct NoiseTables {
 };
 const NoiseTables& noiseTables();
 
-template <class F> F snoiseArithmetic(const Vec3T<F>& v) {
+template <class F>
+F snoiseArithmetic(const Vec3T<F>& v) {
   const SimplexCell<F> cell = simplexCell(v);
   Vec3T<F> grad[4];
   for (int c = 0; c < 4; ++c) grad[c] = hashGradient(cell.hash[c]);
@@ -157,13 +186,15 @@ template <class F> F snoiseArithmetic(const Vec3T<F>& v) {
 // at most one, which one correction each way undoes. Likewise hash mod 49 for an integer hash
 // in [0, 289) (quotient error below 1e-5, fractions 0 or at least 1/49; only an exact multiple
 // can fall one short).
-template <class F> inline F permuteInRange(F x) {  // x an integer in [0, 580]
+template <class F>
+inline F permuteInRange(F x) {  // x an integer in [0, 580]
   const F y = (x * F(34) + F(1)) * x;
   F r = y - floorLane(y * F(1.0f / 289.0f)) * F(289);
   r = select(r < F(0), r + F(289), r);
   return select(r >= F(289), r - F(289), r);
 }
-template <class F> inline F hashMod49(F hash) {  // hash an integer in [0, 289)
+template <class F>
+inline F hashMod49(F hash) {  // hash an integer in [0, 289)
   const F r = hash - F(49) * floorLane(hash * F(1.0f / 49.0f));
   return select(r >= F(49), r - F(49), r);
 }
@@ -171,7 +202,8 @@ template <class F> inline F hashMod49(F hash) {  // hash an integer in [0, 289)
 // The four corners' hashes, with perm = the permutation (a lookup or the arithmetic). The first
 // step's argument c.i.z + o.z takes two values only (o.z is 0 or 1), so perm runs on both and
 // each corner selects its own (the same bits as perm of its argument).
-template <class F, class Perm> std::array<F, 4> cornerHashes(const SimplexCorners<F>& c, Perm perm) {
+template <class F, class Perm>
+std::array<F, 4> cornerHashes(const SimplexCorners<F>& c, Perm perm) {
   const F pz0 = perm(c.i.z), pz1 = perm(c.i.z + F(1));
   std::array<F, 4> hash;
   for (int k = 0; k < 4; ++k) {
@@ -186,17 +218,19 @@ template <class F, class Perm> std::array<F, 4> cornerHashes(const SimplexCorner
 // Every form gives the same bits: a looked-up value is the float code's own result for its
 // integer argument (tests/isa_test.cpp checks every form under every ISA).
 enum class NoiseForm {
-  Table,       // permutation and gradient by table lookups (gathers)
-  Arithmetic,  // both computed: snoiseArithmetic
-  Gradient49,  // permutation computed, gradient looked up by j = hash mod 49 in 49 entries
+  Table,            // permutation and gradient by table lookups (gathers)
+  Arithmetic,       // both computed: snoiseArithmetic
+  Gradient49,       // permutation computed, gradient looked up by j = hash mod 49 in 49 entries
   TableGradient49,  // permutation by table lookups, gradient by j in 49 entries
 };
 // The form snoise uses for F; a lane type chooses its fastest (core/simd/hwy_lanes.h).
-template <class F> inline constexpr NoiseForm kNoiseForm = NoiseForm::Table;
+template <class F>
+inline constexpr NoiseForm kNoiseForm = NoiseForm::Table;
 
 // 3D simplex noise, about [-1, 1], in the given form. The arithmetic path is kept for double and
 // for arguments outside the tables (then for every lane of a vector).
-template <NoiseForm Form, class F> F snoiseAs(const Vec3T<F>& v) {
+template <NoiseForm Form, class F>
+F snoiseAs(const Vec3T<F>& v) {
   if constexpr (LaneTraits<F>::kMantissaBits != 23 || Form == NoiseForm::Arithmetic) {
     return detail::snoiseArithmetic(v);
   } else {
@@ -205,7 +239,8 @@ template <NoiseForm Form, class F> F snoiseAs(const Vec3T<F>& v) {
     const detail::SimplexCorners<F> c = detail::simplexCorners(v);
     // The largest permute argument is perm + i + 1 <= 288 + i + 1; i must also be >= 0.
     const F lo(0), hi(static_cast<float>(detail::kPermuteMax - 290));
-    const auto inRange = c.i.x >= lo && c.i.x <= hi && c.i.y >= lo && c.i.y <= hi && c.i.z >= lo && c.i.z <= hi;
+    const auto inRange =
+        c.i.x >= lo && c.i.x <= hi && c.i.y >= lo && c.i.y <= hi && c.i.z >= lo && c.i.z <= hi;
     if (anyOf(!inRange)) return detail::snoiseArithmetic(v);
     const I offset(-detail::kPermuteMin);
     constexpr bool tablePermutation = Form == NoiseForm::Table || Form == NoiseForm::TableGradient49;
@@ -230,10 +265,14 @@ template <NoiseForm Form, class F> F snoiseAs(const Vec3T<F>& v) {
   }
 }
 
-template <class F> F snoise(const Vec3T<F>& v) { return snoiseAs<kNoiseForm<F>>(v); }
+template <class F>
+F snoise(const Vec3T<F>& v) {
+  return snoiseAs<kNoiseForm<F>>(v);
+}
 
 // True where some corner with m > 0 has a gradient tie (the points where ports may differ).
-template <class F> MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
+template <class F>
+MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
   const SimplexCell<F> cell = simplexCell(v);
   MaskOf<F> any = F(1) < F(0);
   for (int c = 0; c < 4; ++c)
@@ -243,7 +282,8 @@ template <class F> MaskOf<F> snoiseHasContributingTie(const Vec3T<F>& v) {
 
 // fBm(p) = sum_{i=1..5} 0.5^i snoise(2^i p) (docs/method.md section 1: amplitude halves, frequency doubles).
 inline constexpr int kFbmOctaves = 5;
-template <NoiseForm Form, class F> F fbmAs(const Vec3T<F>& p) {
+template <NoiseForm Form, class F>
+F fbmAs(const Vec3T<F>& p) {
   F sum(0);
   float amplitude = 0.5f, frequency = 2.0f;
   for (int octave = 1; octave <= kFbmOctaves; ++octave) {
@@ -253,12 +293,16 @@ template <NoiseForm Form, class F> F fbmAs(const Vec3T<F>& p) {
   }
   return sum;
 }
-template <class F> F fbm(const Vec3T<F>& p) { return fbmAs<kNoiseForm<F>>(p); }
+template <class F>
+F fbm(const Vec3T<F>& p) {
+  return fbmAs<kNoiseForm<F>>(p);
+}
 
 // The fBm's first `octaves` terms (1 to 5), summed in the same order: at 5 it is fbm's bits, and
 // each shorter sum is the longer one's partial sum (the plus variant's density samples,
 // docs/method.md section 8).
-template <class F> F fbmOctaves(const Vec3T<F>& p, int octaves) {
+template <class F>
+F fbmOctaves(const Vec3T<F>& p, int octaves) {
   F sum(0);
   float amplitude = 0.5f, frequency = 2.0f;
   for (int octave = 1; octave <= octaves; ++octave) {

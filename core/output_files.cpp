@@ -41,13 +41,16 @@ void OutputFiles::claim(const std::string& flag, const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(who + ": is a directory; give a file name");
   for (const std::string& in : inputs_)
-    if (sameFile(in, path)) throw InputError(who + ": is the input " + in + "; refusing to overwrite an input");
+    if (sameFile(in, path))
+      throw InputError(who + ": is the input " + in + "; refusing to overwrite an input");
   for (const std::string& out : paths_)
     if (sameFile(out, path)) throw InputError(who + ": is also another output (" + out + ")");
   const fs::path parent = fs::absolute(path).parent_path();
   fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) throw InputError(who + ": cannot create the folder " + parent.string());
-  if (::access(parent.c_str(), W_OK) != 0) throw InputError(who + ": the folder " + parent.string() + " is not writable");
+  if (ec || !fs::is_directory(parent))
+    throw InputError(who + ": cannot create the folder " + parent.string());
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw InputError(who + ": the folder " + parent.string() + " is not writable");
   paths_.push_back(path);
   temporaries_.push_back(temporaryPath(path));
   written_.push_back(false);
@@ -84,7 +87,8 @@ void OutputFiles::commit() {
   for (size_t i = 0; i < paths_.size(); ++i) {
     std::error_code ec;
     fs::rename(temporaries_[i], paths_[i], ec);
-    if (ec) throw std::runtime_error(paths_[i] + ": cannot move the finished file into place: " + ec.message());
+    if (ec)
+      throw std::runtime_error(paths_[i] + ": cannot move the finished file into place: " + ec.message());
   }
   committed_ = true;
 }

@@ -30,7 +30,8 @@ class OutputFiles {
 
   // Write a claimed path's contents (to its temporary).
   void writeExr(const std::string& path, const ImageF& image, const Attributes& attributes = {});
-  void writePng(const std::string& path, int width, int height, int channels, const std::vector<unsigned char>& pixels);
+  void writePng(const std::string& path, int width, int height, int channels,
+                const std::vector<unsigned char>& pixels);
   void writeText(const std::string& path, const std::string& text);
 
   // Moves every written file into place. Throws if a claimed file was not written.

@@ -7,8 +7,11 @@
 namespace folar {
 
 Progress::Progress(std::string label, int64_t total, bool quiet)
-    : label_(std::move(label)), total_(total > 0 ? total : 1), quiet_(quiet || !::isatty(STDERR_FILENO)),
-      start_(std::chrono::steady_clock::now()), lastPrint_(start_) {}
+    : label_(std::move(label)),
+      total_(total > 0 ? total : 1),
+      quiet_(quiet || !::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()),
+      lastPrint_(start_) {}
 
 Progress::~Progress() { finish(); }
 

@@ -66,8 +66,8 @@ struct StereoParams {
   BillboardFacing facing = BillboardFacing::Center;
 };
 
-// The FOLAR fragment stage's two settings (docs/method.md section 4 steps 5 and 10): the chord midpoint M of step 5
-// (the fragment, as the thesis; or the exact midpoint C + v) and the attenuation of step 10 (the
+// The FOLAR fragment stage's two settings (docs/method.md section 4 steps 5 and 10): the chord midpoint M of
+// step 5 (the fragment, as the thesis; or the exact midpoint C + v) and the attenuation of step 10 (the
 // bounded scaled form exp(-sigma s lmax); or the thesis's exp(-sigma lmax)).
 enum class MidpointMode { Fragment, Exact };
 enum class AttenuationMode { Scaled, Thesis };

@@ -9,15 +9,16 @@
 
 namespace folar {
 
-template <class F> struct Vec3T {
+template <class F>
+struct Vec3T {
   F x, y, z;
 
   Vec3T() = default;
   constexpr Vec3T(F x_, F y_, F z_) : x(x_), y(y_), z(z_) {}
   // Broadcast a vector of another lane type (e.g. Vec3T<float> -> Vec3T<FloatLanes<8>>).
   template <class G>
-    requires(!std::is_same_v<F, G>)
-  constexpr explicit Vec3T(const Vec3T<G>& o) : x(F(o.x)), y(F(o.y)), z(F(o.z)) {}
+  requires(!std::is_same_v<F, G>) constexpr explicit Vec3T(const Vec3T<G>& o)
+      : x(F(o.x)), y(F(o.y)), z(F(o.z)) {}
 
   Vec3T& operator+=(const Vec3T& o) { return *this = *this + o; }
   Vec3T& operator-=(const Vec3T& o) { return *this = *this - o; }
@@ -32,16 +33,25 @@ template <class F> struct Vec3T {
 using Vec3f = Vec3T<float>;
 using Vec3d = Vec3T<double>;
 
-template <class F> inline F dot(const Vec3T<F>& a, const Vec3T<F>& b) {
+template <class F>
+inline F dot(const Vec3T<F>& a, const Vec3T<F>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-template <class F> inline Vec3T<F> cross(const Vec3T<F>& a, const Vec3T<F>& b) {
+template <class F>
+inline Vec3T<F> cross(const Vec3T<F>& a, const Vec3T<F>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class F> inline F length(const Vec3T<F>& a) { return sqrtLane(dot(a, a)); }
+template <class F>
+inline F length(const Vec3T<F>& a) {
+  return sqrtLane(dot(a, a));
+}
 // Division by the length (three correctly rounded divisions), not a reciprocal square root.
-template <class F> inline Vec3T<F> normalize(const Vec3T<F>& a) { return a / length(a); }
-template <class F> inline Vec3T<F> absLane(const Vec3T<F>& a) {
+template <class F>
+inline Vec3T<F> normalize(const Vec3T<F>& a) {
+  return a / length(a);
+}
+template <class F>
+inline Vec3T<F> absLane(const Vec3T<F>& a) {
   return {absLane(a.x), absLane(a.y), absLane(a.z)};
 }
 

@@ -1,10 +1,10 @@
 #include "view.h"
 
-#include "errors.h"
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include "errors.h"
 
 namespace folar {
 
@@ -66,8 +66,9 @@ std::array<View, 2> stereoViews(const Scene& scene) {
   for (int e = 0; e < 2; ++e) {
     CameraBasis eye = scene.camera;
     eye.position = eyePosition(scene.camera, st.ipd, e == 0 ? -1 : 1);
-    views[e].projection = st.fovLeft ? makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height)
-                                     : makeProjection(eye, scene.fovYDeg, width, height);
+    views[e].projection = st.fovLeft
+                              ? makeFovProjection(eye, e == 0 ? *st.fovLeft : *st.fovRight, width, height)
+                              : makeProjection(eye, scene.fovYDeg, width, height);
     views[e].facing = st.facing == BillboardFacing::Eye ? eye : scene.camera;
   }
   return views;

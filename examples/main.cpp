@@ -1,7 +1,6 @@
 // folar: command-line front end. Each subcommand (cli/commands.h) parses and validates its
 // flags, then calls the libraries; nothing here computes anything the libraries do not.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -15,9 +14,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", [] {
     std::string sets;
-    for (folar::Isa isa : folar::supportedIsas()) sets += std::string(sets.empty() ? "" : ", ") + folar::isaName(isa);
-    return std::string("folar ") + folar::kFolarVersion + " (" + folar::kFolarCommit + ")\ninstruction sets: " + sets +
-           " (auto: " + folar::isaName(folar::bestIsa()) + ")";
+    for (folar::Isa isa : folar::supportedIsas())
+      sets += std::string(sets.empty() ? "" : ", ") + folar::isaName(isa);
+    return std::string("folar ") + folar::kFolarVersion + " (" + folar::kFolarCommit +
+           ")\ninstruction sets: " + sets + " (auto: " + folar::isaName(folar::bestIsa()) + ")";
   });
   folar::cli::DensitySliceCommand slice;
   folar::cli::PrecomputeCommand precompute;
@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "folar: unknown command '%s'; the commands are %s (folar COMMAND --help)\n", argv[1],
-                   names.c_str());
+      std::fprintf(stderr, "folar: unknown command '%s'; the commands are %s (folar COMMAND --help)\n",
+                   argv[1], names.c_str());
       return 2;
     }
   }

@@ -30,18 +30,22 @@ std::vector<double> lambdaGrid(const IlsmParams& p) {
 
 std::vector<double> attenuationGrid(const std::vector<double>& lambda, double sigma) {
   std::vector<double> att(lambda.size() - 1);
-  for (size_t g = 0; g + 1 < lambda.size(); ++g) att[g] = std::exp(-0.5 * sigma * (lambda[g] + lambda[g + 1]));
+  for (size_t g = 0; g + 1 < lambda.size(); ++g)
+    att[g] = std::exp(-0.5 * sigma * (lambda[g] + lambda[g + 1]));
   return att;
 }
 
 // The column at x sample u; the first sample reads the 2D model at u's own continuous index
 // (exactly sample u when the resolutions agree), not at u(X(t_u)), which rounding moves off the
 // sample: at the far end neighbouring samples differ by a factor 1e10.
-std::vector<double> integrateColumn(const IlsmParams& p, const std::vector<double>& lsmTotal, const std::vector<double>& lambda,
-                                    const std::vector<double>& att, int u) {
+std::vector<double> integrateColumn(const IlsmParams& p, const std::vector<double>& lsmTotal,
+                                    const std::vector<double>& lambda, const std::vector<double>& att,
+                                    int u) {
   const double x = lut::axisX(lut::sampleT(u, p.resolution));
   const int n = p.resolution, steps = p.subSteps, nl = static_cast<int>(lsmTotal.size());
-  auto radiance = [&](double s) { return lut::interpolate(lsmTotal.data(), nl, lut::coordOfX(std::sqrt(x * x + s * s))); };
+  auto radiance = [&](double s) {
+    return lut::interpolate(lsmTotal.data(), nl, lut::coordOfX(std::sqrt(x * x + s * s)));
+  };
   std::vector<double> out(n);
   double fPrev = radiance(lambda[0]);
   const double lsmIndex = static_cast<double>(u) * (nl - 1) / (p.resolution - 1);
@@ -63,7 +67,8 @@ std::vector<double> integrateColumn(const IlsmParams& p, const std::vector<doubl
 
 }  // namespace
 
-std::vector<double> integrateIlsmColumn(const IlsmParams& p, const std::vector<double>& lsmTotal, double sigma, int u) {
+std::vector<double> integrateIlsmColumn(const IlsmParams& p, const std::vector<double>& lsmTotal,
+                                        double sigma, int u) {
   checkIlsmParams(p);
   const std::vector<double> lambda = lambdaGrid(p);
   return integrateColumn(p, lsmTotal, lambda, attenuationGrid(lambda, sigma), u);
@@ -97,7 +102,8 @@ IlsmTable buildIlsm(const IlsmParams& p, const SigmaSamples& samples, const Buil
       for (int64_t u = b; u < e; ++u) {
         const std::vector<double> column = integrateColumn(p, row->total, lambda, att, static_cast<int>(u));
         for (int w = 0; w < n; ++w)
-          table.lnL[(size_t(slot) * n + w) * n + u] = static_cast<float>(std::log(std::max(column[w], double(FLT_MIN))));
+          table.lnL[(size_t(slot) * n + w) * n + u] =
+              static_cast<float>(std::log(std::max(column[w], double(FLT_MIN))));
       }
       if (options.progress) options.progress->advance(e - b);
     });

@@ -10,11 +10,11 @@
 
 namespace folar {
 
-// One (sigma, x) column, x = X(t_u) for x sample u: L at every lambda sample, cumulative along w. lsmTotal is the 2D
-// model's total L at the density (params.lsm.resolution samples), read by interpolation in u.
-// First sample L_sigma(x) X(0); then per interval [t_{w-1}, t_w], subSteps equal steps in w,
-// trapezoid with the midpoint attenuation exp(-sigma (a + b) / 2) (docs/method.md section 3.3's resolution: the
-// trapezoid's 1/2 included, the interval ending at the sample).
+// One (sigma, x) column, x = X(t_u) for x sample u: L at every lambda sample, cumulative along w. lsmTotal is
+// the 2D model's total L at the density (params.lsm.resolution samples), read by interpolation in u. First
+// sample L_sigma(x) X(0); then per interval [t_{w-1}, t_w], subSteps equal steps in w, trapezoid with the
+// midpoint attenuation exp(-sigma (a + b) / 2) (docs/method.md section 3.3's resolution: the trapezoid's 1/2
+// included, the interval ending at the sample).
 std::vector<double> integrateIlsmColumn(const IlsmParams& params, const std::vector<double>& lsmTotal,
                                         double sigma, int u);
 

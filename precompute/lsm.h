@@ -1,6 +1,6 @@
-// Light Scattering Model L_sigma(x) (docs/method.md section 3.2, thesis eqs. 16-18): radiance at distance x from a
-// laser in homogeneous fog of density sigma, as the sum of the laser's direct light L_0 and H
-// orders of scattering computed by iteration over a grid of cells around the receiving point.
+// Light Scattering Model L_sigma(x) (docs/method.md section 3.2, thesis eqs. 16-18): radiance at distance x
+// from a laser in homogeneous fog of density sigma, as the sum of the laser's direct light L_0 and H orders
+// of scattering computed by iteration over a grid of cells around the receiving point.
 #pragma once
 
 #include <map>

@@ -28,7 +28,8 @@ RaymapTexel integrateChord(const FogParams& fog, const Vec3f& v, const Vec3f& n,
   }
   coreKernels().density(fog, steps, x, y, z, f);  // the dispatched lanes: the bits of density<float>
   double sum = 0.0;
-  for (int m = 0; m < steps / 2; ++m) sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
+  for (int m = 0; m < steps / 2; ++m)
+    sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
   if (steps % 2) sum += f[steps / 2];
   return {static_cast<float>(sum * (2.0 * h / steps)), h};
 }
@@ -43,7 +44,8 @@ RaymapTable buildRaymap(const RaymapParams& params, const BuildOptions& options,
   if (!limits::kRaymapResolution.contains(n))
     throw InputError("raymap resolution must be in " + limits::kRaymapResolution.text());
   if (!(params.step >= 0.004f && params.step <= 2.0f)) throw InputError("raymap step must be in [0.004, 2]");
-  RaymapTable table{params, std::vector<std::vector<float>>(2 * kGroupCount, std::vector<float>(size_t(n) * n))};
+  RaymapTable table{params,
+                    std::vector<std::vector<float>>(2 * kGroupCount, std::vector<float>(size_t(n) * n))};
   std::vector<int> groups;
   for (int k = 0; k < kGroupCount; ++k)
     if (!mirror || k < antipodalGroup(k)) groups.push_back(k);

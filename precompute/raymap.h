@@ -1,5 +1,5 @@
-// Ray-mapped textures (docs/method.md section 3.1, thesis eqs. 10-12): for each of the 12 icosahedron directions
-// n_k and each texel, the optical thickness tau of the chord through the unit fog spheroid along
+// Ray-mapped textures (docs/method.md section 3.1, thesis eqs. 10-12): for each of the 12 icosahedron
+// directions n_k and each texel, the optical thickness tau of the chord through the unit fog spheroid along
 // n_k at the texel's offset, and the chord's half-length r.
 #pragma once
 

@@ -45,8 +45,8 @@ TableNeeds tableNeeds(const Scene& scene) {
     const double pixelsPerTangent = 0.5 * p.height * p.focal;
     const Vec3d eye(p.camera.position);
     for (const Particle& particle : scene.particles)
-      needs.footprintPx = std::max(
-          needs.footprintPx, footprint(pixelsPerTangent, 0.5 * particle.size, length(Vec3d(particle.center) - eye)));
+      needs.footprintPx = std::max(needs.footprintPx, footprint(pixelsPerTangent, 0.5 * particle.size,
+                                                                length(Vec3d(particle.center) - eye)));
   }
   return needs;
 }
@@ -73,11 +73,12 @@ std::string describeTables(const Scene& scene) {
   if (!scene.tables.automatic) return text + " (from the scene file)";
   const TableNeeds n = tableNeeds(scene);
   if (std::isfinite(n.footprintPx))
-    std::snprintf(buf, sizeof buf, " (auto: largest particle %.0f px on screen, noise alpha %g s0 %g, sigma %g)",
+    std::snprintf(buf, sizeof buf,
+                  " (auto: largest particle %.0f px on screen, noise alpha %g s0 %g, sigma %g)",
                   n.footprintPx, n.alpha, n.s0, n.sigmaMax);
   else
-    std::snprintf(buf, sizeof buf, " (auto: an eye inside a particle, noise alpha %g s0 %g, sigma %g)", n.alpha, n.s0,
-                  n.sigmaMax);
+    std::snprintf(buf, sizeof buf, " (auto: an eye inside a particle, noise alpha %g s0 %g, sigma %g)",
+                  n.alpha, n.s0, n.sigmaMax);
   return text + buf;
 }
 

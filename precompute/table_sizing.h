@@ -31,7 +31,8 @@ inline constexpr std::array<int, 11> kResolutionGrid{16, 24, 32, 48, 64, 96, 128
 
 // What a scene asks of its tables.
 struct TableNeeds {
-  double footprintPx = 0;  // largest particle diameter on screen over every view, pixels (+inf: an eye inside one)
+  double footprintPx =
+      0;  // largest particle diameter on screen over every view, pixels (+inf: an eye inside one)
   double alpha = 1, s0 = 1;  // the fog's noise amplitude and frequency
   double sigmaMax = 1;       // the largest density the scene renders
 };

@@ -1,8 +1,8 @@
 #include "tables.h"
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <ostream>
@@ -65,8 +65,8 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 // Reuse path if it loads and validates; otherwise build, save and return the new table.
 template <class Table, class Load, class Build>
-Table reuseOrBuild(const std::string& path, const char* what, std::ostream& log, bool& reused, Load load, Build build,
-                   void (*save)(const std::string&, const Table&)) {
+Table reuseOrBuild(const std::string& path, const char* what, std::ostream& log, bool& reused, Load load,
+                   Build build, void (*save)(const std::string&, const Table&)) {
   if (std::filesystem::exists(path)) {
     try {
       Table t = load(path);
@@ -124,7 +124,8 @@ TableSet ensureTables(const std::string& dir, const TableRequest& request, std::
       set.ilsmPath, "integrated light scattering model", log, set.ilsmReused,
       [&](const std::string& p) { return loadIlsm(p, r.ilsm, ilsmSamples.indices); },
       [&] {
-        Progress progress("ilsm", static_cast<int64_t>(ilsmSamples.indices.size()) * r.ilsm.resolution, r.quiet);
+        Progress progress("ilsm", static_cast<int64_t>(ilsmSamples.indices.size()) * r.ilsm.resolution,
+                          r.quiet);
         return buildIlsm(r.ilsm, ilsmSamples, {r.threads, &progress}, &rows);
       },
       saveIlsm);

@@ -19,7 +19,7 @@ namespace folar {
 struct TableRequest {
   RaymapParams raymap;
   LsmParams lsm;
-  IlsmParams ilsm;  // ilsm.lsm is set from lsm by ensureTables
+  IlsmParams ilsm;             // ilsm.lsm is set from lsm by ensureTables
   std::vector<double> sigmas;  // densities the scene uses; empty = the whole density axis
   int threads = 1;
   bool quiet = false;  // no progress lines

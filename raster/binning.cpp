@@ -13,7 +13,8 @@ TileBins binTriangles(const std::vector<SetupTriangle>& triangles, const TileGri
   bins.triangles = static_cast<int64_t>(triangles.size());
   int64_t entries = 0;
   for (const SetupTriangle& t : triangles)
-    entries += int64_t(t.maxX / kTileSize - t.minX / kTileSize + 1) * (t.maxY / kTileSize - t.minY / kTileSize + 1);
+    entries +=
+        int64_t(t.maxX / kTileSize - t.minX / kTileSize + 1) * (t.maxY / kTileSize - t.minY / kTileSize + 1);
   if (entries > maxEntries) {
     bins.all = true;
     bins.offsets.clear();

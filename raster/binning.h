@@ -21,7 +21,10 @@ struct TileRect {
 struct TileGrid {
   int width, height, tilesX, tilesY;
   TileGrid(int w, int h)
-      : width(w), height(h), tilesX((w + kTileSize - 1) / kTileSize), tilesY((h + kTileSize - 1) / kTileSize) {}
+      : width(w),
+        height(h),
+        tilesX((w + kTileSize - 1) / kTileSize),
+        tilesY((h + kTileSize - 1) / kTileSize) {}
   int64_t count() const { return int64_t(tilesX) * tilesY; }
   TileRect rect(int64_t tile) const {
     const int x0 = int(tile % tilesX) * kTileSize, y0 = int(tile / tilesX) * kTileSize;

@@ -11,15 +11,16 @@
 #include <optional>
 
 #include "coloring.h"
-#include "kernels.h"
 #include "image_io.h"
+#include "kernels.h"
 #include "rasterize.h"
 #include "view.h"
 
 namespace folar {
 
 // Realistic coloring: the tile's pixels whose ray meets the background plane take its colour.
-inline void clearTile(ImageF& image, const TileRect& rect, const Projection& proj, const std::optional<Background>& background) {
+inline void clearTile(ImageF& image, const TileRect& rect, const Projection& proj,
+                      const std::optional<Background>& background) {
   if (!background) return;
   const Vec3d eye(proj.camera.position);
   for (int py = rect.y0; py <= rect.y1; ++py)
@@ -33,7 +34,8 @@ inline void clearTile(ImageF& image, const TileRect& rect, const Projection& pro
 }
 
 // Raw coloring: a batch's tau and L added into R and G (blend One One), in batch order.
-template <int W> void blendRaw(ImageF& image, const FragmentBatch<W>& batch, const float* tau, const float* L) {
+template <int W>
+void blendRaw(ImageF& image, const FragmentBatch<W>& batch, const float* tau, const float* L) {
   for (int k = 0; k < batch.count; ++k) {
     image.channels[0][batch.pixel[k]] += tau[k];
     image.channels[1][batch.pixel[k]] += L[k];
@@ -42,13 +44,15 @@ template <int W> void blendRaw(ImageF& image, const FragmentBatch<W>& batch, con
 
 // Realistic coloring: a batch's premultiplied colours blended over the image, in batch order.
 template <int W>
-void blendRealistic(ImageF& image, const FragmentBatch<W>& batch, const float* r, const float* g, const float* b,
-                    const float* a) {
+void blendRealistic(ImageF& image, const FragmentBatch<W>& batch, const float* r, const float* g,
+                    const float* b, const float* a) {
   for (int k = 0; k < batch.count; ++k) {
     const int32_t i = batch.pixel[k];
-    const Rgba<float> dst{image.channels[0][i], image.channels[1][i], image.channels[2][i], image.channels[3][i]};
+    const Rgba<float> dst{image.channels[0][i], image.channels[1][i], image.channels[2][i],
+                          image.channels[3][i]};
     const Rgba<float> out = blendOver(Rgba<float>{r[k], g[k], b[k], a[k]}, dst);
-    image.channels[0][i] = out.r, image.channels[1][i] = out.g, image.channels[2][i] = out.b, image.channels[3][i] = out.a;
+    image.channels[0][i] = out.r, image.channels[1][i] = out.g, image.channels[2][i] = out.b,
+    image.channels[3][i] = out.a;
   }
 }
 

@@ -5,7 +5,8 @@ namespace folar {
 namespace {
 
 // One clipping plane: keep where dist(v) >= 0.
-template <class Dist> ClipPolygon clipPlane(const ClipPolygon& in, Dist dist) {
+template <class Dist>
+ClipPolygon clipPlane(const ClipPolygon& in, Dist dist) {
   ClipPolygon out;
   for (int i = 0; i < in.count; ++i) {
     const ClipVertex& a = in.v[i];

@@ -30,7 +30,8 @@ static_assert(kPlusSamples == 2, "plusLight and the batch kernel combine two sam
 // a line (the laser) to the segment's point: the angle bisector from the line's nearest point
 // splits the segment in the ratio of its ends' distances, rLo / (rLo + rHi). 1/2 where both are 0
 // (a segment of one point on the laser).
-template <class F> F bisectorFraction(F rLo, F rHi) {
+template <class F>
+F bisectorFraction(F rLo, F rHi) {
   const F sum = rLo + rHi;
   const auto positive = sum > F(0);
   return select(positive, rLo / select(positive, sum, F(1)), F(0.5f));
@@ -41,10 +42,12 @@ template <class F> F bisectorFraction(F rLo, F rHi) {
 // weight). The median splits [tMin, tMax] by bisectorFraction of the ends' distances, each
 // quartile its half by the same rule. For s -> 0 every fraction tends to 1/2 (the weight is
 // constant along a ray parallel to the laser): no division by s.
-template <class F> struct PlusQuartiles {
+template <class F>
+struct PlusQuartiles {
   F t[kPlusSamples];
 };
-template <class F> PlusQuartiles<F> inScatterQuartiles(const RayRange<F>& range, const LaserRay<F>& ray, F x) {
+template <class F>
+PlusQuartiles<F> inScatterQuartiles(const RayRange<F>& range, const LaserRay<F>& ray, F x) {
   const F muLo = ray.q + range.tMin * ray.s, muHi = ray.q + range.tMax * ray.s;
   const F x2 = x * x;
   const F rLo = sqrtLane(x2 + muLo * muLo), rHi = sqrtLane(x2 + muHi * muHi);
@@ -61,13 +64,15 @@ template <class F> PlusQuartiles<F> inScatterQuartiles(const RayRange<F>& range,
 // to the chord's near end, 1 - F(h, t), or to the eye inside the particle, F(h, a) - F(h, t)
 // (frontFraction, the closed-form integral of h^2 - t^2). The noise along the chord is not split
 // (the tables hold whole chords), only the profile is.
-template <class F> F frontOpticalDepth(F tauWhole, F h, F t, F upperShare) {
+template <class F>
+F frontOpticalDepth(F tauWhole, F h, F t, F upperShare) {
   return tauWhole * maxLane(upperShare - frontFraction(h, t), F(0));
 }
 
 // What a plus fragment has before its density samples: tau, sigma Q, the samples' density
 // arguments (units of R from the centre) and transmittances, and whether it sees the laser.
-template <class F> struct PlusBeforeDensity {
+template <class F>
+struct PlusBeforeDensity {
   F tau, sigmaQ;
   Vec3T<F> densityAt[kPlusSamples];
   F transmittance[kPlusSamples];
@@ -79,8 +84,8 @@ template <class F> struct PlusBeforeDensity {
 // 7.10): the lit range and the front depths end at the eye, and tau is the chord's part in front
 // of it.
 template <class F>
-PlusBeforeDensity<F> folarPlusLaser(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& centre, F radius,
-                                    F backgroundDistance, const RayOffset<F>& ray, F tauWhole, F r,
+PlusBeforeDensity<F> folarPlusLaser(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& centre,
+                                    F radius, F backgroundDistance, const RayOffset<F>& ray, F tauWhole, F r,
                                     bool enclosing = false) {
   // Step 5 with the exact midpoint: the radial profile and the front depths are measured from it.
   const Vec3T<F> m = centre + ray.v;
@@ -109,18 +114,23 @@ PlusBeforeDensity<F> folarPlusLaser(const FolarScene& scene, const Vec3T<F>& eye
 }
 
 // The density of the plus variant's samples: the fBm's first kPlusOctaves octaves.
-template <class F> F plusDensity(const FogParams& fog, const Vec3T<F>& v) { return densityOctaves(fog, v, kPlusOctaves); }
+template <class F>
+F plusDensity(const FogParams& fog, const Vec3T<F>& v) {
+  return densityOctaves(fog, v, kPlusOctaves);
+}
 
 // L = sigma Q (D1 T1 + D3 T3) / 2: non-negative and finite factors, so exactly 0 where Q is 0 or
 // both samples' density is.
-template <class F> inline F plusLight(F sigmaQ, F d1, F t1, F d3, F t3) {
+template <class F>
+inline F plusLight(F sigmaQ, F d1, F t1, F d3, F t3) {
   return sigmaQ * ((d1 * t1 + d3 * t3) * F(0.5f));
 }
 
 // The plus fragment: world optical thickness and laser radiance.
 template <class F>
 RawFragment<F> folarPlusFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                 const Vec3T<F>& centre, F radius, F backgroundDistance, bool enclosing = false) {
+                                 const Vec3T<F>& centre, F radius, F backgroundDistance,
+                                 bool enclosing = false) {
   const FolarFacets<F> f = folarFacets(scene, eye, fragment, centre, radius);
   const PlusBeforeDensity<F> b =
       folarPlusLaser(scene, eye, centre, radius, backgroundDistance, f.ray, f.tau, f.r, enclosing);
@@ -132,7 +142,8 @@ RawFragment<F> folarPlusFragment(const FolarScene& scene, const Vec3T<F>& eye, c
 // The fragment of the scene's variant (folar.variant).
 template <class F>
 RawFragment<F> folarVariantFragment(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                    const Vec3T<F>& centre, F radius, F backgroundDistance, bool enclosing = false) {
+                                    const Vec3T<F>& centre, F radius, F backgroundDistance,
+                                    bool enclosing = false) {
   if (scene.settings.variant == FolarVariant::Plus)
     return folarPlusFragment(scene, eye, fragment, centre, radius, backgroundDistance, enclosing);
   return folarFragment(scene, eye, fragment, centre, radius, backgroundDistance, enclosing);

@@ -31,19 +31,21 @@ struct FolarScene {
   const IlsmSampler* ilsm = nullptr;
 };
 
-// Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (docs/method.md section 4 step 10).
-// The limit itself suggests 1e-6 (docs/method.md section 7.5); in float the difference Lx(q + tMax s) - Lx(q + tMin s) cancels: measured at
-// the default table resolution, the general form errs by 0.1% at s = 1e-4, 1.7% at 3e-5, 27% at
-// 3e-6 and is 0 at 1e-6, while the limit agrees with the converged general form within 0.34%
-// for every s <= 1e-2. So the switch is at 1e-4 (docs/spec-resolutions.md).
+// Below this s = sin(angle between ray and laser), Q uses its s -> 0 limit (docs/method.md section 4 step
+// 10). The limit itself suggests 1e-6 (docs/method.md section 7.5); in float the difference Lx(q + tMax s) -
+// Lx(q + tMin s) cancels: measured at the default table resolution, the general form errs by 0.1% at s =
+// 1e-4, 1.7% at 3e-5, 27% at 3e-6 and is 0 at 1e-6, while the limit agrees with the converged general form
+// within 0.34% for every s <= 1e-2. So the switch is at 1e-4 (docs/spec-resolutions.md).
 inline constexpr float kParallelSine = 1e-4f;
 
 // Step 1: ray offset and direction. d = unit vector toward the eye, w = -d, and the offset
 // v = P - C from the centre to the ray's point nearest it (the negative of the thesis's o).
-template <class F> struct RayOffset {
+template <class F>
+struct RayOffset {
   Vec3T<F> d, w, v;
 };
-template <class F> RayOffset<F> rayOffset(const Vec3T<F>& eye, const Vec3T<F>& fragment, const Vec3T<F>& centre) {
+template <class F>
+RayOffset<F> rayOffset(const Vec3T<F>& eye, const Vec3T<F>& fragment, const Vec3T<F>& centre) {
   const Vec3T<F> d = normalize(eye - fragment);
   const Vec3T<F> l0 = eye - centre;
   return {d, -d, l0 - d * dot(l0, d)};
@@ -51,10 +53,12 @@ template <class F> RayOffset<F> rayOffset(const Vec3T<F>& eye, const Vec3T<F>& f
 
 // Step 3: texture coordinates in group k: the group's up vector projected onto the plane normal
 // to w, iu = normalize(i_k - (i_k.w) w), ju = w x iu; a = (v.ju)/R, b = (v.iu)/R.
-template <class F> struct GroupCoords {
+template <class F>
+struct GroupCoords {
   F a, b;
 };
-template <class F> GroupCoords<F> groupCoords(const Vec3T<F>& w, const Vec3T<F>& v, F radius, IntOf<F> group) {
+template <class F>
+GroupCoords<F> groupCoords(const Vec3T<F>& w, const Vec3T<F>& v, F radius, IntOf<F> group) {
   // Up vectors by group: (0,0,1) for 0..3, (1,0,0) for 4..7, (0,1,0) for 8..11.
   using I = IntOf<F>;
   const auto zUp = group < I(4), xUp = !zUp && group < I(8);
@@ -71,7 +75,8 @@ template <class F> GroupCoords<F> groupCoords(const Vec3T<F>& w, const Vec3T<F>&
 
 // Steps 2-4: facet tracing, the three textures sampled at their coordinates, eq. 30 blend.
 // Returns the normalised (tau_n, r_n).
-template <class F> RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& raymap, const RayOffset<F>& ray, F radius) {
+template <class F>
+RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& raymap, const RayOffset<F>& ray, F radius) {
   using I = IntOf<F>;
   const auto slots = facetSlots<F>(traceFacet(ray.d));
   const auto weights = facetWeights(ray.w, slots);
@@ -90,23 +95,27 @@ template <class F> RaymapSampler::Sample<F> sampleFacets(const RaymapSampler& ra
 }
 
 // Steps 5-6: the lit range along the ray, as offsets from M: the chord [-r, r] clamped to the
-// part between the background (-r_bg) and the eye (r_cam). docs/method.md section 4 step 6's reading of eq. 33's
-// swapped bounds: tMin = clamp(-r, -r_bg, r_cam), tMax = clamp(r, -r_bg, r_cam).
-template <class F> struct RayRange {
+// part between the background (-r_bg) and the eye (r_cam). docs/method.md section 4 step 6's reading of eq.
+// 33's swapped bounds: tMin = clamp(-r, -r_bg, r_cam), tMax = clamp(r, -r_bg, r_cam).
+template <class F>
+struct RayRange {
   F tMin, tMax;  // empty when tMin > tMax
 };
-template <class F> RayRange<F> chordRange(F r, F rCam, F rBg) {
+template <class F>
+RayRange<F> chordRange(F r, F rCam, F rBg) {
   return {cg::clamp(-r, -rBg, rCam), cg::clamp(r, -rBg, rCam)};
 }
 
 // The ray in laser space: p = M, d = direction toward the eye; s = |d.xy| (eq. 38);
 // q = p.dXY / |dXY| (the laser-space lambda*s of M); negC = -c = -(p.dXY)/s^2, the offset from M
 // to the ray's point nearest the laser in XY (0 when dXY = 0 exactly).
-template <class F> struct LaserRay {
+template <class F>
+struct LaserRay {
   Vec3T<F> p, d;
   F s, q, negC;
 };
-template <class F> LaserRay<F> laserRay(const LaserFrame& laser, const Vec3T<F>& midpoint, const Vec3T<F>& dWorld) {
+template <class F>
+LaserRay<F> laserRay(const LaserFrame& laser, const Vec3T<F>& midpoint, const Vec3T<F>& dWorld) {
   const Vec3T<F> p = laser.pointToLaser(midpoint), d = laser.dirToLaser(dWorld);
   const F s2 = d.x * d.x + d.y * d.y;
   const F s = sqrtLane(s2);
@@ -117,7 +126,8 @@ template <class F> LaserRay<F> laserRay(const LaserFrame& laser, const Vec3T<F>&
 }
 
 // Step 7: the laser is a half-line (laser-space z >= 0): clip the range to p.z + t d.z >= 0.
-template <class F> RayRange<F> clipToHalfLine(RayRange<F> range, const LaserRay<F>& ray) {
+template <class F>
+RayRange<F> clipToHalfLine(RayRange<F> range, const LaserRay<F>& ray) {
   const F dz = ray.d.z, pz = ray.p.z;
   const F tCross = -pz / select(dz == F(0), F(1), dz);
   const auto up = dz > F(0), down = dz < F(0);
@@ -131,7 +141,8 @@ template <class F> RayRange<F> clipToHalfLine(RayRange<F> range, const LaserRay<
 
 // Step 8: distance between the laser line and the ray (eqs. 36-37): |p . normalize(-dy, dx, 0)|,
 // or |p.xy| when the ray is parallel to the laser.
-template <class F> F laserDistance(const LaserRay<F>& ray) {
+template <class F>
+F laserDistance(const LaserRay<F>& ray) {
   const auto parallel = ray.s == F(0);
   const F s = select(parallel, F(1), ray.s);
   const F across = absLane((ray.p.y * ray.d.x - ray.p.x * ray.d.y) / s);
@@ -139,8 +150,10 @@ template <class F> F laserDistance(const LaserRay<F>& ray) {
 }
 
 // Step 9: the lit point nearest the laser, as an offset from M: lin = clamp(0, lmin, lmax) in
-// lambda is clamp(-c, tMin, tMax) in t; the point is M + t_in d (docs/method.md section 4 step 9's reading of eq. 35).
-template <class F> F nearestLitOffset(const RayRange<F>& range, const LaserRay<F>& ray) {
+// lambda is clamp(-c, tMin, tMax) in t; the point is M + t_in d (docs/method.md section 4 step 9's reading of
+// eq. 35).
+template <class F>
+F nearestLitOffset(const RayRange<F>& range, const LaserRay<F>& ray) {
   return cg::clamp(ray.negC, range.tMin, range.tMax);
 }
 
@@ -170,7 +183,8 @@ F integratedRadiance(const FolarScene& scene, const RayRange<F>& range, const La
 
 // Step 10's attenuation A: scaled exp(-sigma s lmax) = exp(-sigma (q + tMax s)), bounded; or the
 // thesis's exp(-sigma lmax) = exp(-sigma (c + tMax)), unbounded as the ray turns parallel.
-template <class F> F laserAttenuation(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray) {
+template <class F>
+F laserAttenuation(const FolarScene& scene, const RayRange<F>& range, const LaserRay<F>& ray) {
   const F sigma(scene.sigma);
   if (scene.settings.attenuation == AttenuationMode::Thesis) return expLane(-sigma * (range.tMax - ray.negC));
   return expLane(-sigma * (ray.q + range.tMax * ray.s));
@@ -179,7 +193,8 @@ template <class F> F laserAttenuation(const FolarScene& scene, const RayRange<F>
 // Everything of a fragment but the density at its lit point: tau, the product Q A tau (exactly 0
 // where Q or tau is 0), the density's argument (N_in - C) / R, and whether the fragment sees the
 // laser at all. L is lightFromDensity(qat, Density(densityAt)) where lit, else 0 (folarFragment).
-template <class F> struct FolarBeforeDensity {
+template <class F>
+struct FolarBeforeDensity {
   F tau, qat;
   Vec3T<F> densityAt;
   MaskOf<F> lit;
@@ -187,7 +202,8 @@ template <class F> struct FolarBeforeDensity {
 
 // Steps 1-4: the ray, the world optical thickness tau = sigma R tau_n and the chord
 // half-length r = R r_n.
-template <class F> struct FolarFacets {
+template <class F>
+struct FolarFacets {
   RayOffset<F> ray;
   F tau, r;
 };
@@ -196,7 +212,8 @@ template <class F> struct FolarFacets {
 // eye's offset a along it (both in units of R, a clamped to [-h, h]):
 // F = (3 h^2 (a + h) - (a^3 + h^3)) / (4 h^3), 1 for an eye beyond the chord's near end, 1/2 at its
 // midpoint, 0 where the chord vanishes (h = 0).
-template <class F> F frontFraction(F h, F a) {
+template <class F>
+F frontFraction(F h, F a) {
   const F ac = cg::clamp(a, -h, h);
   const F h2 = h * h, h3 = h2 * h;
   const F front = F(3) * h2 * (ac + h) - (ac * ac * ac + h3);
@@ -206,7 +223,10 @@ template <class F> F frontFraction(F h, F a) {
 // The eye's offset along the ray from the chord's midpoint C + v, positive toward the eye: the
 // upper end of the lit range for an eye inside the particle (the thesis's r_cam = |eye - M| is its
 // magnitude when M lies in front of the eye).
-template <class F> F eyeOffset(const Vec3T<F>& eye, const Vec3T<F>& m, const Vec3T<F>& d) { return dot(eye - m, d); }
+template <class F>
+F eyeOffset(const Vec3T<F>& eye, const Vec3T<F>& m, const Vec3T<F>& d) {
+  return dot(eye - m, d);
+}
 
 template <class F>
 FolarFacets<F> folarFacets(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
@@ -225,8 +245,8 @@ FolarFacets<F> folarFacets(const FolarScene& scene, const Vec3T<F>& eye, const V
 // ends at the eye's own offset (possibly behind M), whatever the scene's midpoint setting.
 template <class F>
 FolarBeforeDensity<F> folarLaser(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                 const Vec3T<F>& centre, F radius, F backgroundDistance, const RayOffset<F>& ray,
-                                 F tau, F r, bool enclosing = false) {
+                                 const Vec3T<F>& centre, F radius, F backgroundDistance,
+                                 const RayOffset<F>& ray, F tau, F r, bool enclosing = false) {
   // Step 5: the chord midpoint, the fragment (thesis) or C + v (exact).
   const Vec3T<F> m = enclosing || scene.settings.midpoint == MidpointMode::Exact ? centre + ray.v : fragment;
   const F rCam = enclosing ? eyeOffset(eye, m, ray.d) : length(eye - m);
@@ -247,11 +267,15 @@ FolarBeforeDensity<F> folarLaser(const FolarScene& scene, const Vec3T<F>& eye, c
 }
 
 // L = Q A tau Density(N_in), exactly 0 where the density is 0 (see folarLaser).
-template <class F> inline F lightFromDensity(F qat, F dens) { return select(dens == F(0), F(0), qat * dens); }
+template <class F>
+inline F lightFromDensity(F qat, F dens) {
+  return select(dens == F(0), F(0), qat * dens);
+}
 
 template <class F>
-FolarBeforeDensity<F> folarBeforeDensity(const FolarScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                         const Vec3T<F>& centre, F radius, F backgroundDistance, bool enclosing = false) {
+FolarBeforeDensity<F> folarBeforeDensity(const FolarScene& scene, const Vec3T<F>& eye,
+                                         const Vec3T<F>& fragment, const Vec3T<F>& centre, F radius,
+                                         F backgroundDistance, bool enclosing = false) {
   const FolarFacets<F> f = folarFacets(scene, eye, fragment, centre, radius, enclosing);
   return folarLaser(scene, eye, fragment, centre, radius, backgroundDistance, f.ray, f.tau, f.r, enclosing);
 }

@@ -33,8 +33,8 @@ struct ParticleScene {
 // One fragment (or a batch of lanes) of the classic shader: world position on the card, the
 // particle's centre and radius, and the card's unit axes.
 template <class F>
-RawFragment<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& fragment, const Vec3T<F>& centre, F radius,
-                             const Vec3T<F>& right, const Vec3T<F>& up) {
+RawFragment<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& fragment, const Vec3T<F>& centre,
+                                F radius, const Vec3T<F>& right, const Vec3T<F>& up) {
   const Vec3T<F> rel = fragment - centre;
   const F u = dot(rel, right) / radius, v = dot(rel, up) / radius;
   const F inside = F(1) - (u * u + v * v);
@@ -54,13 +54,14 @@ RawFragment<F> particleFragment(const ParticleScene& scene, const Vec3T<F>& frag
 // eye: sigma d(u, v) max(0, h - s), h the chord's half-length and s the eye's offset along the ray
 // from the chord's midpoint (world units). L as for any card.
 template <class F>
-RawFragment<F> particleFragmentEnclosing(const ParticleScene& scene, const Vec3T<F>& eye, const Vec3T<F>& fragment,
-                                         const Vec3T<F>& centre, F radius, const Vec3T<F>& right, const Vec3T<F>& up) {
+RawFragment<F> particleFragmentEnclosing(const ParticleScene& scene, const Vec3T<F>& eye,
+                                         const Vec3T<F>& fragment, const Vec3T<F>& centre, F radius,
+                                         const Vec3T<F>& right, const Vec3T<F>& up) {
   const Vec3T<F> rel = fragment - centre;
   const F u = dot(rel, right) / radius, v = dot(rel, up) / radius;
   const Vec3T<F> w = normalize(fragment - eye);
   const Vec3T<F> e = eye - centre;
-  const F along = dot(e, w);                // the eye's offset from the ray's point nearest C
+  const F along = dot(e, w);                  // the eye's offset from the ray's point nearest C
   const F miss2 = dot(e, e) - along * along;  // squared distance of the ray from C
   const F h = sqrtLane(cg::max(radius * radius - miss2, F(0)));
   const F front = cg::clamp(h - along, F(0), F(2) * h);

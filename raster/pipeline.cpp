@@ -30,8 +30,8 @@ struct ViewJob {
 // The whole pipeline for any fragment stage: shade(view index, particle, batch, tau, L) fills the
 // batch's tau and L; they are colored as the scene says and blended.
 template <class Shade>
-std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>& views, int threads, RenderStats* stats,
-                                     const RasterSettings& settings, const Shade& shade) {
+std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>& views, int threads,
+                                     RenderStats* stats, const RasterSettings& settings, const Shade& shade) {
   constexpr int B = kFragmentBatch;
   const ShadeKernels& kernels = settings.isa == Isa::Auto ? shadeKernels() : shadeKernels(settings.isa);
   const CoreKernels& core = coreKernels(kernels.isa);
@@ -72,16 +72,16 @@ std::vector<ImageF> renderBillboards(const Scene& scene, const std::vector<View>
       const int64_t tile = job - vj.firstTile;
       const TileRect rect = vj.grid.rect(tile);
       if (realistic) clearTile(image, rect, proj, scene.background);
-      fragments += rasterizeTile<B>(vj.geometry, vj.bins, tile, rect, proj, scene.background,
-                                    [&](const FragmentBatch<B>& batch) {
-        shade(kernels, vi, vj.geometry.particles[batch.particle], batch, tau, L);
-        if (!realistic) {
-          blendRaw(image, batch, tau, L);
-        } else {
-          kernels.realistic(scene.realistic, batch.count, tau, L, r, g, b, a);
-          blendRealistic(image, batch, r, g, b, a);
-        }
-      });
+      fragments += rasterizeTile<B>(
+          vj.geometry, vj.bins, tile, rect, proj, scene.background, [&](const FragmentBatch<B>& batch) {
+            shade(kernels, vi, vj.geometry.particles[batch.particle], batch, tau, L);
+            if (!realistic) {
+              blendRaw(image, batch, tau, L);
+            } else {
+              kernels.realistic(scene.realistic, batch.count, tau, L, r, g, b, a);
+              blendRealistic(image, batch, r, g, b, a);
+            }
+          });
       if (!realistic) resolveTile(image, rect, core);
       if (settings.progress) settings.progress->advance(1);
     }
@@ -103,13 +103,15 @@ int64_t estimateFragments(const ViewGeometry& geometry) {
   const double subPixelArea = double(int64_t(1) << (2 * kSubPixelBits));
   for (const SetupTriangle& t : geometry.triangles) {
     const double box = double(t.maxX - t.minX + 1) * double(t.maxY - t.minY + 1);
-    total += std::min(box, double(t.area) / 2 / subPixelArea + 0.5 * double(t.maxX - t.minX + t.maxY - t.minY + 2));
+    total += std::min(
+        box, double(t.area) / 2 / subPixelArea + 0.5 * double(t.maxX - t.minX + t.maxY - t.minY + 2));
   }
   return static_cast<int64_t>(std::min(total, 9e18));
 }
 
-std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views, const FrameTables& tables,
-                                     int threads, RenderStats* stats, const RasterSettings& settings) {
+std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views,
+                                     const FrameTables& tables, int threads, RenderStats* stats,
+                                     const RasterSettings& settings) {
   FolarScene fs;
   fs.sigma = static_cast<float>(scene.sigma);
   fs.fog = scene.fog;
@@ -119,11 +121,11 @@ std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>
   fs.lsm = tables.lsm;
   fs.ilsm = tables.ilsm;
   return renderBillboards(scene, views, threads, stats, settings,
-                          [&](const ShadeKernels& k, size_t view, const PreparedParticle& p, const FragmentBatch<kFragmentBatch>& f,
-                              float* tau, float* L) {
-                            (p.enclosesEye ? k.folarEnclosing : k.folar)(fs, views[view].projection.camera.position,
-                                                                         p.center, p.radius, f.count, f.x, f.y, f.z,
-                                                                         f.bg, tau, L);
+                          [&](const ShadeKernels& k, size_t view, const PreparedParticle& p,
+                              const FragmentBatch<kFragmentBatch>& f, float* tau, float* L) {
+                            (p.enclosesEye ? k.folarEnclosing : k.folar)(
+                                fs, views[view].projection.camera.position, p.center, p.radius, f.count, f.x,
+                                f.y, f.z, f.bg, tau, L);
                           });
 }
 
@@ -133,8 +135,9 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
   return std::move(images.front());  // a move: copying a frame costs as much as a tenth of rendering it
 }
 
-std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
-                                        int threads, RenderStats* stats, const RasterSettings& settings) {
+std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views,
+                                        const LsmSampler& lsm, int threads, RenderStats* stats,
+                                        const RasterSettings& settings) {
   ParticleScene ps;
   ps.sigma = static_cast<float>(scene.sigma);
   ps.fog = scene.fog;
@@ -144,10 +147,11 @@ std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<Vi
                           [&](const ShadeKernels& k, size_t view, const PreparedParticle& p,
                               const FragmentBatch<kFragmentBatch>& f, float* tau, float* L) {
                             if (p.enclosesEye)
-                              k.particleEnclosing(ps, views[view].projection.camera.position, p.center, p.radius, p.right,
-                                                  p.up, f.count, f.x, f.y, f.z, tau, L);
+                              k.particleEnclosing(ps, views[view].projection.camera.position, p.center,
+                                                  p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau, L);
                             else
-                              k.particle(ps, p.center, p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau, L);
+                              k.particle(ps, p.center, p.radius, p.right, p.up, f.count, f.x, f.y, f.z, tau,
+                                         L);
                           });
 }
 

@@ -16,8 +16,8 @@
 //
 // Each tile is owned by one worker from clear to resolve, so every pixel sees its fragments in
 // the same order for any thread count, and neither the batch size nor the instruction set changes
-// any bit (each lane is a pure function of its own fragment). No mipmaps, derivatives or 2x2 quads: the tables are read
-// at level 0.
+// any bit (each lane is a pure function of its own fragment). No mipmaps, derivatives or 2x2 quads: the
+// tables are read at level 0.
 #pragma once
 
 #include <cstdint>
@@ -73,12 +73,14 @@ ImageF renderFolar(const Scene& scene, const FrameTables& tables, int threads, R
 // Renders several views of the scene with FOLAR (the FOLAR math uses each view's eye) in one
 // job: the tiles of all views are shared among the workers, each tile owned by one worker, so
 // the bits do not depend on the thread count. One image per view.
-std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views, const FrameTables& tables,
-                                     int threads, RenderStats* stats = nullptr, const RasterSettings& settings = {});
+std::vector<ImageF> renderFolarViews(const Scene& scene, const std::vector<View>& views,
+                                     const FrameTables& tables, int threads, RenderStats* stats = nullptr,
+                                     const RasterSettings& settings = {});
 
 // The classic particle fog (raster/particle_shader.h) through the same rasterizer, views and
 // coloring: one image per view.
-std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views, const LsmSampler& lsm,
-                                        int threads, RenderStats* stats = nullptr, const RasterSettings& settings = {});
+std::vector<ImageF> renderParticleViews(const Scene& scene, const std::vector<View>& views,
+                                        const LsmSampler& lsm, int threads, RenderStats* stats = nullptr,
+                                        const RasterSettings& settings = {});
 
 }  // namespace folar

@@ -19,7 +19,8 @@ namespace folar {
 
 // Up to W fragments of one particle: pixel index (y * width + x), world position, and the
 // distance from the eye to the background along the fragment's ray (+inf without one).
-template <int W> struct FragmentBatch {
+template <int W>
+struct FragmentBatch {
   int count = 0;
   int32_t particle = -1;
   int32_t pixel[W];
@@ -58,7 +59,8 @@ int64_t rasterizeTile(const ViewGeometry& geometry, const TileBins& bins, int64_
       Int128 e[3] = {row[0], row[1], row[2]};
       for (int px = ax; px <= bx; ++px) {
         if (covers(t, e)) {
-          const int64_t e64[3] = {static_cast<int64_t>(e[0]), static_cast<int64_t>(e[1]), static_cast<int64_t>(e[2])};
+          const int64_t e64[3] = {static_cast<int64_t>(e[0]), static_cast<int64_t>(e[1]),
+                                  static_cast<int64_t>(e[2])};
           const Vec3d world = interpolateWorld(t, e64);
           // Depth test against the opaque background (none: every fragment passes, bg = +inf).
           double bg = INFINITY;

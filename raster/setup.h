@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "clip.h"
-#include "vertex_stage.h"
 #include "raster_limits.h"
 #include "scene.h"
+#include "vertex_stage.h"
 #include "view.h"
 
 namespace folar {
@@ -24,10 +24,10 @@ namespace folar {
 using Int128 = __int128;
 
 struct SetupTriangle {
-  int64_t x[3], y[3];   // screen position * 2^kSubPixelBits, y down
-  int64_t area;         // twice the signed area, > 0 after setup
-  bool includeZero[3];  // tie rule per edge (edge i runs from vertex i+1 to i+2)
-  ClipVertex v[3];      // clip vertices, for perspective-correct varyings
+  int64_t x[3], y[3];          // screen position * 2^kSubPixelBits, y down
+  int64_t area;                // twice the signed area, > 0 after setup
+  bool includeZero[3];         // tie rule per edge (edge i runs from vertex i+1 to i+2)
+  ClipVertex v[3];             // clip vertices, for perspective-correct varyings
   int minX, maxX, minY, maxY;  // pixel bounding box (inclusive), clamped to the screen
   // Edge planes: E_i at pixel (minX, minY)'s centre, and its change per pixel step in x and y.
   Int128 edgeOrigin[3];
@@ -58,9 +58,11 @@ inline Vec3d interpolateWorld(const SetupTriangle& t, const Coverage& c) { retur
 
 // A billboard's corners through the vertex stage, clipping and setup: the triangles the
 // rasterizer covers (two, or a fan after clipping; none behind the eye).
-std::vector<SetupTriangle> quadTriangles(const std::array<Vec3d, 4>& corners, const Projection& proj, double nearPlane);
+std::vector<SetupTriangle> quadTriangles(const std::array<Vec3d, 4>& corners, const Projection& proj,
+                                         double nearPlane);
 // The same for a particle's quad facing the projection's own eye.
-std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj, double nearPlane);
+std::vector<SetupTriangle> billboardTriangles(const Particle& particle, const Projection& proj,
+                                              double nearPlane);
 
 // What a view's fragments need of a particle besides its triangles.
 struct PreparedParticle {

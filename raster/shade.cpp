@@ -8,9 +8,15 @@
 namespace folar {
 
 // The vector sets' tables, one per unit of raster/shade_kernels.cpp (Highway's target names).
-namespace N_SSE4 { extern const ShadeKernels kShadeKernels; }
-namespace N_AVX2 { extern const ShadeKernels kShadeKernels; }
-namespace N_AVX3 { extern const ShadeKernels kShadeKernels; }
+namespace N_SSE4 {
+extern const ShadeKernels kShadeKernels;
+}
+namespace N_AVX2 {
+extern const ShadeKernels kShadeKernels;
+}
+namespace N_AVX3 {
+extern const ShadeKernels kShadeKernels;
+}
 
 namespace {
 constinit const ShadeKernels kScalarShadeKernels = makeShadeKernels<float>(Isa::Scalar);
@@ -22,10 +28,14 @@ const ShadeKernels& shadeKernels(Isa isa) {
     throw std::runtime_error(std::string("instruction set ") + isaName(isa) + ": this CPU lacks " +
                              isaMissingFeatures(isa));
   switch (isa) {
-    case Isa::Sse4: return N_SSE4::kShadeKernels;
-    case Isa::Avx2: return N_AVX2::kShadeKernels;
-    case Isa::Avx512: return N_AVX3::kShadeKernels;
-    default: return kScalarShadeKernels;
+    case Isa::Sse4:
+      return N_SSE4::kShadeKernels;
+    case Isa::Avx2:
+      return N_AVX2::kShadeKernels;
+    case Isa::Avx512:
+      return N_AVX3::kShadeKernels;
+    default:
+      return kScalarShadeKernels;
   }
 }
 
@@ -37,12 +47,13 @@ void shadeFolar(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, 
 }
 
 void shadeParticle(const ParticleScene& scene, const Vec3f& centre, float radius, const Vec3f& right,
-                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau, float* L) {
+                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau,
+                   float* L) {
   shadeKernels().particle(scene, centre, radius, right, up, count, x, y, z, tau, L);
 }
 
-void colorRealistic(const RealisticParams& params, int count, const float* tau, const float* L, float* r, float* g,
-                    float* b, float* a) {
+void colorRealistic(const RealisticParams& params, int count, const float* tau, const float* L, float* r,
+                    float* g, float* b, float* a) {
   shadeKernels().realistic(params, count, tau, L, r, g, b, a);
 }
 

@@ -29,11 +29,12 @@ void shadeFolar(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, 
 
 // The classic particle fog (raster/particle_shader.h): the card's unit axes right and up.
 void shadeParticle(const ParticleScene& scene, const Vec3f& centre, float radius, const Vec3f& right,
-                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau, float* L);
+                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau,
+                   float* L);
 
 // Realistic coloring (eqs. 41-46) of tau[i], L[i]: the premultiplied colour (r, g, b, a)[i].
-void colorRealistic(const RealisticParams& params, int count, const float* tau, const float* L, float* r, float* g,
-                    float* b, float* a);
+void colorRealistic(const RealisticParams& params, int count, const float* tau, const float* L, float* r,
+                    float* g, float* b, float* a);
 
 // The same for one given set, plus stage kernels for benchmarks: steps 1-4 alone (facet
 // tracing, the three ray-mapped samples and their blend: normalised tau_n and r_n), and the laser
@@ -44,11 +45,12 @@ struct ShadeKernels {
   void (*folar)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
                 const float* x, const float* y, const float* z, const float* bg, float* tau, float* L);
   void (*particle)(const ParticleScene& scene, const Vec3f& centre, float radius, const Vec3f& right,
-                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau, float* L);
-  void (*realistic)(const RealisticParams& params, int count, const float* tau, const float* L, float* r, float* g,
-                    float* b, float* a);
-  void (*facetSample)(const RaymapSampler& raymap, const Vec3f& eye, const Vec3f& centre, float radius, int count,
-                      const float* x, const float* y, const float* z, float* tauN, float* rN);
+                   const Vec3f& up, int count, const float* x, const float* y, const float* z, float* tau,
+                   float* L);
+  void (*realistic)(const RealisticParams& params, int count, const float* tau, const float* L, float* r,
+                    float* g, float* b, float* a);
+  void (*facetSample)(const RaymapSampler& raymap, const Vec3f& eye, const Vec3f& centre, float radius,
+                      int count, const float* x, const float* y, const float* z, float* tauN, float* rN);
   // Steps 1 and 5-10 without the facet sample and the density: the lit range of a chord of
   // half-length r = R, Q and the attenuation A (for the stage benchmarks).
   void (*laserStages)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
@@ -56,8 +58,9 @@ struct ShadeKernels {
   // The same two shaders for a particle that encloses the eye (its fragments on a quad at the
   // near plane; docs/method.md section 7.10): folarFragment(..., enclosing = true) and
   // particleFragmentEnclosing.
-  void (*folarEnclosing)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int count,
-                         const float* x, const float* y, const float* z, const float* bg, float* tau, float* L);
+  void (*folarEnclosing)(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
+                         int count, const float* x, const float* y, const float* z, const float* bg,
+                         float* tau, float* L);
   void (*particleEnclosing)(const ParticleScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
                             const Vec3f& right, const Vec3f& up, int count, const float* x, const float* y,
                             const float* z, float* tau, float* L);

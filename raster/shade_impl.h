@@ -19,8 +19,9 @@ namespace {
 // fragment gathered into vectors of G. L = plusLight per fragment as in folarPlusFragment, so the
 // bits are the same.
 template <class F, class G, bool Enclosing>
-FOLAR_KERNEL void folarPlusKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int n,
-                                  const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
+FOLAR_KERNEL void folarPlusKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre,
+                                  float radius, int n, const float* x, const float* y, const float* z,
+                                  const float* bg, float* tau, float* L) {
   if constexpr (std::is_same_v<F, float>) {
     for (int i = 0; i < n; ++i) {
       const RawFragment<float> raw =
@@ -32,8 +33,8 @@ FOLAR_KERNEL void folarPlusKernel(const FolarScene& scene, const Vec3f& eye, con
     const F rad(radius);
     constexpr int W = kBatchWidth<F>, kChunk = 256, S = kPlusSamples;
     // Per lit fragment j: sample k's density argument at [k * kChunk + j], its transmittance beside.
-    alignas(64) float r[kChunk], sigmaQ[kChunk], dx[S * kChunk], dy[S * kChunk], dz[S * kChunk], trans[S * kChunk],
-        dens[S * kChunk];
+    alignas(64) float r[kChunk], sigmaQ[kChunk], dx[S * kChunk], dy[S * kChunk], dz[S * kChunk],
+        trans[S * kChunk], dens[S * kChunk];
     int litIndex[kChunk];
     for (int c0 = 0; c0 < n; c0 += kChunk) {
       const int m = n - c0 < kChunk ? n - c0 : kChunk;
@@ -87,15 +88,17 @@ FOLAR_KERNEL void folarPlusKernel(const FolarScene& scene, const Vec3f& eye, con
 // of G. L = Q A tau Density per fragment as in folarFragment, so the bits are the same; unlit
 // fragments get L = +0 and cost no noise.
 template <class F, class G, bool Enclosing = false>
-FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int n,
-                              const float* x, const float* y, const float* z, const float* bg, float* tau, float* L) {
+FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
+                              int n, const float* x, const float* y, const float* z, const float* bg,
+                              float* tau, float* L) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
   if (scene.settings.variant == FolarVariant::Plus)
     return folarPlusKernel<F, G, Enclosing>(scene, eye, centre, radius, n, x, y, z, bg, tau, L);
   if constexpr (std::is_same_v<F, float>) {
     for (int i = 0; i < n; ++i) {
-      const RawFragment<float> raw = folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);
+      const RawFragment<float> raw =
+          folarFragment(scene, eye, Vec3f{x[i], y[i], z[i]}, centre, radius, bg[i], Enclosing);
       tau[i] = raw.tau, L[i] = raw.L;
     }
   } else {
@@ -113,9 +116,9 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
       int lit = 0;
       forEachBatch<F>(m, [&](int i) {
         const Vec3T<F> fragment = loadBatch3<F>(xc, yc, zc, i, m);
-        const FolarBeforeDensity<F> b = folarLaser(scene, e, fragment, c, rad, loadBatch<F>(bg + c0, i, m),
-                                                   rayOffset(e, fragment, c), loadBatch<F>(tau + c0, i, m),
-                                                   loadBatch<F>(r, i, m), Enclosing);
+        const FolarBeforeDensity<F> b =
+            folarLaser(scene, e, fragment, c, rad, loadBatch<F>(bg + c0, i, m), rayOffset(e, fragment, c),
+                       loadBatch<F>(tau + c0, i, m), loadBatch<F>(r, i, m), Enclosing);
         alignas(64) float tq[W], tx[W], ty[W], tz[W], tl[W];
         b.qat.store(tq), b.densityAt.x.store(tx), b.densityAt.y.store(ty), b.densityAt.z.store(tz);
         select(b.lit, F(1.0f), F(0.0f)).store(tl);
@@ -128,15 +131,18 @@ FOLAR_KERNEL void folarKernel(const FolarScene& scene, const Vec3f& eye, const V
           }
         }
       });
-      forEachBatch<G>(lit, [&](int i) { storeBatch(density(scene.fog, loadBatch3<G>(dx, dy, dz, i, lit)), dens, i, lit); });
+      forEachBatch<G>(lit, [&](int i) {
+        storeBatch(density(scene.fog, loadBatch3<G>(dx, dy, dz, i, lit)), dens, i, lit);
+      });
       for (int j = 0; j < lit; ++j) L[litIndex[j]] = lightFromDensity(qat[j], dens[j]);
     }
   }
 }
 
 template <class F>
-FOLAR_KERNEL void particleKernel(const ParticleScene& scene, const Vec3f& centre, float radius, const Vec3f& right,
-                    const Vec3f& up, int n, const float* x, const float* y, const float* z, float* tau, float* L) {
+FOLAR_KERNEL void particleKernel(const ParticleScene& scene, const Vec3f& centre, float radius,
+                                 const Vec3f& right, const Vec3f& up, int n, const float* x, const float* y,
+                                 const float* z, float* tau, float* L) {
   const Vec3T<F> c(centre), r(right), u(up);
   const F rad(radius);
   forEachBatch<F>(n, [&](int i) {
@@ -147,21 +153,23 @@ FOLAR_KERNEL void particleKernel(const ParticleScene& scene, const Vec3f& centre
 }
 
 template <class F>
-FOLAR_KERNEL void particleEnclosingKernel(const ParticleScene& scene, const Vec3f& eye, const Vec3f& centre, float radius,
-                                          const Vec3f& right, const Vec3f& up, int n, const float* x, const float* y,
-                                          const float* z, float* tau, float* L) {
+FOLAR_KERNEL void particleEnclosingKernel(const ParticleScene& scene, const Vec3f& eye, const Vec3f& centre,
+                                          float radius, const Vec3f& right, const Vec3f& up, int n,
+                                          const float* x, const float* y, const float* z, float* tau,
+                                          float* L) {
   const Vec3T<F> e(eye), c(centre), r(right), u(up);
   const F rad(radius);
   forEachBatch<F>(n, [&](int i) {
-    const RawFragment<F> raw = particleFragmentEnclosing(scene, e, loadBatch3<F>(x, y, z, i, n), c, rad, r, u);
+    const RawFragment<F> raw =
+        particleFragmentEnclosing(scene, e, loadBatch3<F>(x, y, z, i, n), c, rad, r, u);
     storeBatch(raw.tau, tau, i, n);
     storeBatch(raw.L, L, i, n);
   });
 }
 
 template <class F>
-FOLAR_KERNEL void realisticKernel(const RealisticParams& params, int n, const float* tau, const float* L, float* r, float* g,
-                     float* b, float* a) {
+FOLAR_KERNEL void realisticKernel(const RealisticParams& params, int n, const float* tau, const float* L,
+                                  float* r, float* g, float* b, float* a) {
   forEachBatch<F>(n, [&](int i) {
     const Rgba<F> c = realisticColor(params, loadBatch<F>(tau, i, n), loadBatch<F>(L, i, n));
     storeBatch(c.r, r, i, n);
@@ -172,8 +180,9 @@ FOLAR_KERNEL void realisticKernel(const RealisticParams& params, int n, const fl
 }
 
 template <class F>
-FOLAR_KERNEL void facetSampleKernel(const RaymapSampler& raymap, const Vec3f& eye, const Vec3f& centre, float radius, int n,
-                       const float* x, const float* y, const float* z, float* tauN, float* rN) {
+FOLAR_KERNEL void facetSampleKernel(const RaymapSampler& raymap, const Vec3f& eye, const Vec3f& centre,
+                                    float radius, int n, const float* x, const float* y, const float* z,
+                                    float* tauN, float* rN) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
   forEachBatch<F>(n, [&](int i) {
@@ -185,8 +194,9 @@ FOLAR_KERNEL void facetSampleKernel(const RaymapSampler& raymap, const Vec3f& ey
 }
 
 template <class F>
-FOLAR_KERNEL void laserStagesKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre, float radius, int n,
-                       const float* x, const float* y, const float* z, const float* bg, float* Q, float* A) {
+FOLAR_KERNEL void laserStagesKernel(const FolarScene& scene, const Vec3f& eye, const Vec3f& centre,
+                                    float radius, int n, const float* x, const float* y, const float* z,
+                                    const float* bg, float* Q, float* A) {
   const Vec3T<F> e(eye), c(centre);
   const F rad(radius);
   forEachBatch<F>(n, [&](int i) {
@@ -201,9 +211,17 @@ FOLAR_KERNEL void laserStagesKernel(const FolarScene& scene, const Vec3f& eye, c
   });
 }
 
-template <class F, class G = F> constexpr ShadeKernels makeShadeKernels(Isa isa) {
-  return {isa, kBatchWidth<F>, &folarKernel<F, G>, &particleKernel<G>, &realisticKernel<F>, &facetSampleKernel<F>,
-          &laserStagesKernel<F>, &folarKernel<F, G, true>, &particleEnclosingKernel<G>};
+template <class F, class G = F>
+constexpr ShadeKernels makeShadeKernels(Isa isa) {
+  return {isa,
+          kBatchWidth<F>,
+          &folarKernel<F, G>,
+          &particleKernel<G>,
+          &realisticKernel<F>,
+          &facetSampleKernel<F>,
+          &laserStagesKernel<F>,
+          &folarKernel<F, G, true>,
+          &particleEnclosingKernel<G>};
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 // The fragment-stage batch kernels for one vector instruction set. Compiled once per set with its
 // -m flags and FOLAR_ISA_ENUM (CMake's folar_isa_objects); its only global symbols are
 // folar::<target>::kShadeKernels and lane-typed template instantiations.
-#include "simd/kernel_lanes.h"
-
 #include "shade_impl.h"
+#include "simd/kernel_lanes.h"
 
 namespace folar::HWY_NAMESPACE {
 

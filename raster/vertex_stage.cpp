@@ -12,8 +12,8 @@ Billboard billboardQuad(const Particle& particle, const CameraBasis& facing) {
   if (length(right) < 1e-9) right = Vec3d(facing.right);  // eye straight above or below the centre
   right = normalize(right);
   const Vec3d up = cross(n, right);
-  return {{c - right * radius - up * radius, c + right * radius - up * radius, c + right * radius + up * radius,
-           c - right * radius + up * radius},
+  return {{c - right * radius - up * radius, c + right * radius - up * radius,
+           c + right * radius + up * radius, c - right * radius + up * radius},
           right,
           up};
 }

@@ -1,5 +1,3 @@
-#include "raymarch.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include "density.h"
 #include "elementary.h"
 #include "isa.h"
+#include "raymarch.h"
 #include "test_tables.h"
 #include "test_util.h"
 
@@ -58,7 +57,7 @@ TEST(Raymarch, HomogeneousTauEqualsTheChordIntegralWithinTheTrapezoidBound) {
 // Three samples inside a small particle, the in-scatter sum written out by hand.
 TEST(Raymarch, InScatterSumOnAHandComputedThreeStepCase) {
   Scene s = homogeneousScene(1.0);
-  s.particles = {Particle{{0, 0, -1.0f}, 0.03f}};  // radius 0.015: samples at t = 0.99, 1.00, 1.01
+  s.particles = {Particle{{0, 0, -1.0f}, 0.03f}};      // radius 0.015: samples at t = 0.99, 1.00, 1.01
   s.laser = makeLaserFrame({0.05, 0, -2}, {0, 0, 1});  // 0.05 beside the ray, all samples at z >= 0
   const LsmSampler lsm(lsmTable(), 1.0);
   const Vec3d eye{0, 0, 0}, dir{0, 0, -1};
@@ -85,7 +84,8 @@ TEST(Raymarch, InScatterSumOnAHandComputedThreeStepCase) {
 TEST(Raymarch, EmptySpaceSkippingIsBitIdenticalToTheNaiveMarch) {
   Scene s = homogeneousScene(1.0);
   s.fog.alpha = 1.0f;
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.8f, 0.2f, -1.5f}, 1.0f}, Particle{{-1.2f, 0.4f, 0.3f}, 0.6f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.8f, 0.2f, -1.5f}, 1.0f},
+                 Particle{{-1.2f, 0.4f, 0.3f}, 0.6f}};
   const LsmSampler lsm(lsmTable(), 1.0);
   test::Random rng(2);
   RaymarchSettings skip, naive;
@@ -139,11 +139,13 @@ MarchResult sampleBySample(const Scene& scene, const LsmSampler& lsm, const Vec3
     const double t = static_cast<double>(i) * step;
     const Vec3f x{float(eye.x + dir.x * t), float(eye.y + dir.y * t), float(eye.z + dir.z * t)};
     float sigmaI = 0.0f;
-    for (const Particle& p : scene.particles) sigmaI += sigma * density(scene.fog, (x - p.center) / (0.5f * p.size));
+    for (const Particle& p : scene.particles)
+      sigmaI += sigma * density(scene.fog, (x - p.center) / (0.5f * p.size));
     tau += 0.5f * (sigmaPrev + sigmaI) * stepF;
     const Vec3f inLaser = scene.laser.pointToLaser(x);
     if (sigmaI > 0.0f && inLaser.z >= 0.0f)
-      L += sigmaI * lsm.radiance(std::sqrt(inLaser.x * inLaser.x + inLaser.y * inLaser.y)) * expLane(-tau) * stepF;
+      L += sigmaI * lsm.radiance(std::sqrt(inLaser.x * inLaser.x + inLaser.y * inLaser.y)) * expLane(-tau) *
+           stepF;
     sigmaPrev = sigmaI;
   }
   return {tau, L, lastSample + 1};
@@ -152,7 +154,8 @@ MarchResult sampleBySample(const Scene& scene, const LsmSampler& lsm, const Vec3
 TEST(Raymarch, LanesInEveryIsaGiveTheSampleBySampleBits) {
   Scene s = homogeneousScene(1.0);
   s.fog.alpha = 1.0f;
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}};
   const LsmSampler lsm(lsmTable(), 1.0);
   for (Isa isa : supportedIsas()) {
     setIsa(isa);

@@ -39,7 +39,8 @@ TEST(Cg, LerpIsExactAtZeroAndOneWhereTheDifferenceFormIsNot) {
   test::Random rng(7);
   int differenceFormMisses = 0;
   for (int i = 0; i < 100000; ++i) {
-    const float magnitude = rng.uniform(-1e6f, 1e6f);  // one draw per declarator: operand order is unspecified
+    const float magnitude =
+        rng.uniform(-1e6f, 1e6f);  // one draw per declarator: operand order is unspecified
     const float a = magnitude * rng.unit(), b = rng.uniform(-1.0f, 1.0f);
     ASSERT_EQ(cg::lerp(a, b, 0.0f), a);
     ASSERT_EQ(cg::lerp(a, b, 1.0f), b);

@@ -1,11 +1,6 @@
 // build/folar as a user runs it: good runs produce files, bad values exit non-zero with a message
 // naming the flag and the allowed range, and leave no output file behind.
 #include <gtest/gtest.h>
-
-#include "image_io.h"
-#include "scene.h"
-#include "view.h"
-#include "test_util.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,25 +9,33 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
+
+#include "image_io.h"
+#include "scene.h"
+#include "test_util.h"
+#include "view.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 using folar::test::CommandResult;
-CommandResult run(const std::string& args) { return folar::test::runCommand(std::string(FOLAR_EXE) + " " + args); }
+CommandResult run(const std::string& args) {
+  return folar::test::runCommand(std::string(FOLAR_EXE) + " " + args);
+}
 
 using folar::test::freshDir;
 
 TEST(Cli, DensitySliceWritesExrAndPng) {
   const fs::path dir = freshDir("ok");
-  const CommandResult r = run("density-slice --res 40 --out " + (dir / "d.exr").string() + " --png " + (dir / "d.png").string());
+  const CommandResult r =
+      run("density-slice --res 40 --out " + (dir / "d.exr").string() + " --png " + (dir / "d.png").string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "d.exr"));
   EXPECT_TRUE(fs::exists(dir / "d.png"));
@@ -47,15 +50,15 @@ struct BadCase {
 
 TEST(Cli, BadValuesAreRefusedWithFlagAndRangeAndNoOutput) {
   const BadCase cases[] = {
-      {"--res 0", "--res"},         {"--res 100000", "16384"},       {"--alpha nan", "[0, 100]"},
-      {"--alpha -1", "--alpha"},    {"--s0 inf", "--s0"},            {"--intensity abc", "not a number"},
-      {"--plane xw", "--plane"},    {"--threads -2", "--threads"},   {"--v0 1 2", "--v0"},
-      {"--v0 1 nan 2", "--v0"},     {"--bogus 3", "bogus"},
+      {"--res 0", "--res"},      {"--res 100000", "16384"},     {"--alpha nan", "[0, 100]"},
+      {"--alpha -1", "--alpha"}, {"--s0 inf", "--s0"},          {"--intensity abc", "not a number"},
+      {"--plane xw", "--plane"}, {"--threads -2", "--threads"}, {"--v0 1 2", "--v0"},
+      {"--v0 1 nan 2", "--v0"},  {"--bogus 3", "bogus"},
   };
   for (const BadCase& c : cases) {
     const fs::path dir = freshDir("bad");
-    const CommandResult r = run(std::string("density-slice ") + c.args + " --out " + (dir / "d.exr").string() + " --png " +
-                      (dir / "d.png").string());
+    const CommandResult r = run(std::string("density-slice ") + c.args + " --out " +
+                                (dir / "d.exr").string() + " --png " + (dir / "d.png").string());
     EXPECT_NE(r.exitCode, 0) << c.args;
     EXPECT_NE(r.output.find(c.mustMention), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_TRUE(fs::is_empty(dir)) << c.args;
@@ -71,7 +74,8 @@ TEST(Cli, UnwritableOutputIsAnErrorNamingTheFile) {
 
 TEST(Cli, PrecomputeBuildsThenReusesAndLutInfoSummarises) {
   const fs::path dir = freshDir("pre");
-  const std::string args = "precompute --out " + dir.string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1";
+  const std::string args =
+      "precompute --out " + dir.string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1";
   const CommandResult first = run(args);
   ASSERT_EQ(first.exitCode, 0) << first.output;
   EXPECT_NE(first.output.find("built ray-mapped textures"), std::string::npos) << first.output;
@@ -79,7 +83,8 @@ TEST(Cli, PrecomputeBuildsThenReusesAndLutInfoSummarises) {
   const CommandResult second = run(args);
   ASSERT_EQ(second.exitCode, 0) << second.output;
   EXPECT_NE(second.output.find("reusing ray-mapped textures"), std::string::npos) << second.output;
-  EXPECT_NE(second.output.find("reusing integrated light scattering model"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("reusing integrated light scattering model"), std::string::npos)
+      << second.output;
   std::string lsm;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename().string().rfind("lsm-", 0) == 0) lsm = e.path().string();
@@ -93,8 +98,9 @@ TEST(Cli, PrecomputeBuildsThenReusesAndLutInfoSummarises) {
 }
 
 TEST(Cli, PrecomputeRefusesBadValuesWithoutWritingTables) {
-  const BadCase cases[] = {{"--sigma 0", "[0.01, 100]"},   {"--sigma 1 nan", "--sigma"}, {"--raymap-res 2", "--raymap-res"},
-                           {"--ilsm-res 9999", "--ilsm-res"}, {"--alpha -3", "--alpha"},  {"--threads 1000", "--threads"}};
+  const BadCase cases[] = {{"--sigma 0", "[0.01, 100]"},       {"--sigma 1 nan", "--sigma"},
+                           {"--raymap-res 2", "--raymap-res"}, {"--ilsm-res 9999", "--ilsm-res"},
+                           {"--alpha -3", "--alpha"},          {"--threads 1000", "--threads"}};
   for (const BadCase& c : cases) {
     const fs::path dir = freshDir("prebad");
     const CommandResult r = run("precompute --quiet --out " + (dir / "cache").string() + " " + c.args);
@@ -134,29 +140,33 @@ size_t count(const std::string& text, const std::string& what) {
 
 TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   const fs::path dir = freshDir("reproduce");
-  const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
-                              " --scenes " + FOLAR_SCENES_DIR + " --size 12 --budget 1 --raymap-res 16 --lsm-res 12" +
-                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8" +
-                              " --timing-frames 2 --plot-script " + FOLAR_PLOT_SCRIPT);
+  const CommandResult r =
+      run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
+          " --scenes " + FOLAR_SCENES_DIR + " --size 12 --budget 1 --raymap-res 16 --lsm-res 12" +
+          " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 6 --map-size 8" +
+          " --timing-frames 2 --plot-script " + FOLAR_PLOT_SCRIPT);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const fs::path out = dir / "report";
-  const char* csvFiles[] = {"sse.csv", "beam.csv", "timing.csv", "timing_ratio.csv", "thesis_timing.csv", "speed_accuracy.csv",
-                            "failure_views.csv", "failure_laser.csv", "head_roll.csv", "stereo.csv", "table_raymap.csv",
-                            "table_light.csv", "table_scenes.csv", "claims.csv", "plus_targets.csv"};
+  const char* csvFiles[] = {"sse.csv",           "beam.csv",          "timing.csv",
+                            "timing_ratio.csv",  "thesis_timing.csv", "speed_accuracy.csv",
+                            "failure_views.csv", "failure_laser.csv", "head_roll.csv",
+                            "stereo.csv",        "table_raymap.csv",  "table_light.csv",
+                            "table_scenes.csv",  "claims.csv",        "plus_targets.csv"};
   for (const char* f : csvFiles) EXPECT_TRUE(fs::exists(out / f)) << f;
-  for (const char* f : {"report.md", "report.html", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
-                        "images/stereo-group3-sigma1-anaglyph.png", "images/fail-folar-view.png",
-                        "images/fail-raymarch-laser-converged.png", "images/group1-sigma1-heat-L.png",
-                        "images/group1-sigma1-folar-plus.png", "images/group1-sigma1-folar-plus.exr",
-                        "images/group3-sigma1-converged.png", "images/group2-sigma1-heat-L-plus-converged.png",
-                        "images/fail-folar-plus-view.png", "images/fail-folar-plus-laser-converged.png"})
+  for (const char* f :
+       {"report.md", "report.html", "images/head-roll-strip.png", "images/stereo-group2-sigma1.png",
+        "images/stereo-group3-sigma1-anaglyph.png", "images/fail-folar-view.png",
+        "images/fail-raymarch-laser-converged.png", "images/group1-sigma1-heat-L.png",
+        "images/group1-sigma1-folar-plus.png", "images/group1-sigma1-folar-plus.exr",
+        "images/group3-sigma1-converged.png", "images/group2-sigma1-heat-L-plus-converged.png",
+        "images/fail-folar-plus-view.png", "images/fail-folar-plus-laser-converged.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // The charts need Debian's python3-matplotlib (.ci/setup installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
-    for (const char* png : {"speed_accuracy.png", "timing.png", "failure-folar.png", "failure-folar-thesis.png",
-                            "failure-folar-exact.png", "failure-folar-thesis-exact.png", "failure-raymarch.png",
-                            "failure-folar-plus.png", "failure-variants.png", "tables.png",
-                            "head_roll.png", "stereo.png"})
+    for (const char* png :
+         {"speed_accuracy.png", "timing.png", "failure-folar.png", "failure-folar-thesis.png",
+          "failure-folar-exact.png", "failure-folar-thesis-exact.png", "failure-raymarch.png",
+          "failure-folar-plus.png", "failure-variants.png", "tables.png", "head_roll.png", "stereo.png"})
       EXPECT_TRUE(fs::exists(out / png)) << png << "\n" << r.output;
   }
   int scenes = 0;
@@ -184,9 +194,15 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
     EXPECT_GT(rows, 0) << e.path();
   }
   EXPECT_EQ(csvCount, int(std::size(csvFiles)));
-  EXPECT_EQ(csvFields("method,scene,size,frames,median_ms,min_ms,max_ms,work_per_frame,ns_per_work,thesis_mean_ms,"
-                      "thesis_median_ms,thesis_min_ms,thesis_max_ms"),
-            csvFields([&] { std::ifstream in(out / "timing.csv"); std::string h; std::getline(in, h); return h; }()));
+  EXPECT_EQ(
+      csvFields("method,scene,size,frames,median_ms,min_ms,max_ms,work_per_frame,ns_per_work,thesis_mean_ms,"
+                "thesis_median_ms,thesis_min_ms,thesis_max_ms"),
+      csvFields([&] {
+        std::ifstream in(out / "timing.csv");
+        std::string h;
+        std::getline(in, h);
+        return h;
+      }()));
   const std::string report = readAll(out / "report.md");
   EXPECT_NE(report.find("## The thesis's claims against this reproduction"), std::string::npos);
   EXPECT_NE(report.find("| 24 | "), std::string::npos);  // every claim row
@@ -197,7 +213,8 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
   EXPECT_NE(report.find("### Head roll"), std::string::npos);
   EXPECT_NE(report.find("| 90 | "), std::string::npos);
   EXPECT_NE(report.find("| group3-sigma1 | particle (eye-facing) |"), std::string::npos);
-  EXPECT_EQ(count(readAll(out / "head_roll.csv"), "\n"), 1u + 7 * 3 * 3);  // header + rolls x methods x channels
+  EXPECT_EQ(count(readAll(out / "head_roll.csv"), "\n"),
+            1u + 7 * 3 * 3);  // header + rolls x methods x channels
   for (size_t at = report.find("](images/"); at != std::string::npos; at = report.find("](images/", at + 1)) {
     const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
     EXPECT_TRUE(fs::exists(out / link)) << link;
@@ -220,10 +237,11 @@ TEST(Cli, ReproduceAtTinySizesWritesEveryFileOfTheReport) {
 // verdict follows the targets.
 TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
   const fs::path dir = freshDir("reproduce_plus");
-  const CommandResult r = run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
-                              " --scenes " + FOLAR_SCENES_DIR + " --size 16 --budget 1 --raymap-res 16 --lsm-res 12" +
-                              " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 8 --map-size 8" +
-                              " --timing-frames 1 --plot-script \"\"");
+  const CommandResult r =
+      run("reproduce --out " + (dir / "report").string() + " --tables-dir " + (dir / "tables").string() +
+          " --scenes " + FOLAR_SCENES_DIR + " --size 16 --budget 1 --raymap-res 16 --lsm-res 12" +
+          " --ilsm-res 12 --converged-step 0.005 --threads 2 --map-directions 8 --map-size 8" +
+          " --timing-frames 1 --plot-script \"\"");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const fs::path out = dir / "report";
   const std::string report = readAll(out / "report.md");
@@ -273,14 +291,21 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
   };
   // What each target must read, from the other files.
   const std::pair<std::string, std::pair<double, double>> expected[] = {
-      {"Group 1 SSE(L)", {sse["group1-sigma1|FOLAR vs converged|G"], sse["group1-sigma1|FOLAR plus vs converged|G"]}},
-      {"Group 1 SSE(ln L)", {sse["group1-sigma1|FOLAR vs converged|B"], sse["group1-sigma1|FOLAR plus vs converged|B"]}},
-      {"Group 2 SSE(L)", {sse["group2-sigma1|FOLAR vs converged|G"], sse["group2-sigma1|FOLAR plus vs converged|G"]}},
-      {"Group 2 SSE(ln L)", {sse["group2-sigma1|FOLAR vs converged|B"], sse["group2-sigma1|FOLAR plus vs converged|B"]}},
-      {"Group 3 SSE(L)", {sse["group3-sigma1|FOLAR vs converged|G"], sse["group3-sigma1|FOLAR plus vs converged|G"]}},
-      {"Group 3 SSE(ln L)", {sse["group3-sigma1|FOLAR vs converged|B"], sse["group3-sigma1|FOLAR plus vs converged|B"]}},
+      {"Group 1 SSE(L)",
+       {sse["group1-sigma1|FOLAR vs converged|G"], sse["group1-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 1 SSE(ln L)",
+       {sse["group1-sigma1|FOLAR vs converged|B"], sse["group1-sigma1|FOLAR plus vs converged|B"]}},
+      {"Group 2 SSE(L)",
+       {sse["group2-sigma1|FOLAR vs converged|G"], sse["group2-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 2 SSE(ln L)",
+       {sse["group2-sigma1|FOLAR vs converged|B"], sse["group2-sigma1|FOLAR plus vs converged|B"]}},
+      {"Group 3 SSE(L)",
+       {sse["group3-sigma1|FOLAR vs converged|G"], sse["group3-sigma1|FOLAR plus vs converged|G"]}},
+      {"Group 3 SSE(ln L)",
+       {sse["group3-sigma1|FOLAR vs converged|B"], sse["group3-sigma1|FOLAR plus vs converged|B"]}},
       {"failure map median SSE(L)", {quantile(mapL["FOLAR"], 0.5), quantile(mapL["FOLAR plus"], 0.5)}},
-      {"failure map 90th-percentile SSE(L)", {quantile(mapL["FOLAR"], 0.9), quantile(mapL["FOLAR plus"], 0.9)}}};
+      {"failure map 90th-percentile SSE(L)",
+       {quantile(mapL["FOLAR"], 0.9), quantile(mapL["FOLAR plus"], 0.9)}}};
   std::ifstream in(out / "plus_targets.csv");
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
@@ -291,7 +316,8 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
     const std::vector<std::string> f = csvFields(line);
     ASSERT_EQ(f.size(), 6u) << line;
     EXPECT_EQ(f[0], measure);
-    const double thesis = f[1] == "undefined" ? NAN : std::stod(f[1]), plus = f[2] == "undefined" ? NAN : std::stod(f[2]);
+    const double thesis = f[1] == "undefined" ? NAN : std::stod(f[1]),
+                 plus = f[2] == "undefined" ? NAN : std::stod(f[2]);
     const double bound = std::stod(f[4]);
     EXPECT_EQ(bound, measure.rfind("Group 2", 0) == 0 ? 1.0 : 0.5) << measure;
     // The numbers are those of sse.csv (4 decimals there) and of the map's cases.
@@ -307,9 +333,11 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
   }
   EXPECT_EQ(rows, 8);
   EXPECT_FALSE(std::getline(in, line)) << line;
-  const std::string verdict = std::string("**Verdict: the plus variant's targets are ") + (met == 8 ? "met" : "not met") +
-                              "** (criterion: all 8 targets met; measured: " + std::to_string(met) + " of 8 met";
-  EXPECT_NE(report.find(verdict), std::string::npos) << report.substr(report.find("## The plus variant"), 3000);
+  const std::string verdict =
+      std::string("**Verdict: the plus variant's targets are ") + (met == 8 ? "met" : "not met") +
+      "** (criterion: all 8 targets met; measured: " + std::to_string(met) + " of 8 met";
+  EXPECT_NE(report.find(verdict), std::string::npos)
+      << report.substr(report.find("## The plus variant"), 3000);
   // The speed chart's own series: every thesis-variant table set also with the plus variant.
   const std::string speed = readAll(out / "speed_accuracy.csv");
   for (const std::string scene : {"group1-sigma1", "group2-sigma1", "group3-sigma1"}) {
@@ -330,16 +358,22 @@ TEST(Cli, RenderSaysWhichTableResolutionsItChose) {
     "up": [0, -0.526, -0.851], "width": 8, "height": 8}, "fog": {"sigma": 1.0},
     "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [{"center": [0, 0, 0], "size": 2.0}])";
   std::ofstream(dir / "auto.json") << base << "}";
-  std::ofstream(dir / "fixed.json") << base << R"(, "tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12}})";
+  std::ofstream(dir / "fixed.json") << base
+                                    << R"(, "tables": {"raymap_res": 16, "lsm_res": 12, "ilsm_res": 12}})";
   const std::string tables = " --tables-dir " + (dir / "tables").string();
-  CommandResult r = run("render " + (dir / "auto.json").string() + " --out " + (dir / "a.exr").string() + tables);
+  CommandResult r =
+      run("render " + (dir / "auto.json").string() + " --out " + (dir / "a.exr").string() + tables);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // 8 px: the footprint (2 * 4 * sqrt(3) / sqrt(d^2 - 1), d = 1.73) caps the ray map at 8 texels per pixel.
-  EXPECT_NE(r.output.find("tables: raymap 96^2, LSM 128^2, ILSM 128^3 (auto: largest particle 10 px on screen"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("tables: raymap 96^2, LSM 128^2, ILSM 128^3 (auto: largest particle 10 px on screen"),
+      std::string::npos)
+      << r.output;
   r = run("render " + (dir / "fixed.json").string() + " --out " + (dir / "f.exr").string() + tables);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("tables: raymap 16^2, LSM 12^2, ILSM 12^3 (from the scene file)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tables: raymap 16^2, LSM 12^2, ILSM 12^3 (from the scene file)"),
+            std::string::npos)
+      << r.output;
   fs::remove_all(dir);
 }
 
@@ -359,9 +393,10 @@ TEST(Cli, StereoRenderWritesSideBySideEyesAndAnaglyphForEveryMethod) {
   const std::string scene = writeStereoScene(dir, R"({"ipd": 0.064})");
   for (const char* method : {"folar", "raymarch", "particle"}) {
     const std::string m = method;
-    const CommandResult r = run("render " + scene + " --method " + m + " --out " + (dir / (m + ".exr")).string() + " --png " +
-                                (dir / (m + ".png")).string() + " --eyes-out " + (dir / m).string() + " --anaglyph " +
-                                (dir / (m + "-anaglyph.png")).string() + " --tables-dir " + (dir / "tables").string());
+    const CommandResult r =
+        run("render " + scene + " --method " + m + " --out " + (dir / (m + ".exr")).string() + " --png " +
+            (dir / (m + ".png")).string() + " --eyes-out " + (dir / m).string() + " --anaglyph " +
+            (dir / (m + "-anaglyph.png")).string() + " --tables-dir " + (dir / "tables").string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("two eyes of 20x16"), std::string::npos) << r.output;
     const folar::ImageF pair = folar::readExr((dir / (m + ".exr")).string());
@@ -374,7 +409,8 @@ TEST(Cli, StereoRenderWritesSideBySideEyesAndAnaglyphForEveryMethod) {
         ASSERT_EQ(pair.at(1, x, y), left.at(1, x, y));
         ASSERT_EQ(pair.at(1, 20 + x, y), right.at(1, x, y));
       }
-    for (const char* f : {".png", "-left.png", "-right.png", "-anaglyph.png"}) EXPECT_TRUE(fs::exists(dir / (m + f))) << m << f;
+    for (const char* f : {".png", "-left.png", "-right.png", "-anaglyph.png"})
+      EXPECT_TRUE(fs::exists(dir / (m + f))) << m << f;
   }
   fs::remove_all(dir);
 }
@@ -382,9 +418,10 @@ TEST(Cli, StereoRenderWritesSideBySideEyesAndAnaglyphForEveryMethod) {
 TEST(Cli, StereoOutputsWithoutAStereoSceneAreRefusedAndWriteNothing) {
   const fs::path dir = freshDir("stereo_refused");
   const std::string scene = writeStereoScene(dir, "");
-  for (const std::string& flag : {" --anaglyph " + (dir / "a.png").string(), " --eyes-out " + (dir / "eyes").string()}) {
-    const CommandResult r = run("render " + scene + " --out " + (dir / "out.exr").string() + flag + " --tables-dir " +
-                                (dir / "tables").string());
+  for (const std::string& flag :
+       {" --anaglyph " + (dir / "a.png").string(), " --eyes-out " + (dir / "eyes").string()}) {
+    const CommandResult r = run("render " + scene + " --out " + (dir / "out.exr").string() + flag +
+                                " --tables-dir " + (dir / "tables").string());
     EXPECT_NE(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("no \"stereo\" section"), std::string::npos) << r.output;
   }
@@ -404,7 +441,8 @@ std::string tinyScene(const fs::path& dir) {
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
-  for (const std::string key : {"\"width\": 512", "\"height\": 512"}) s.replace(s.find(key), key.size(), key.substr(0, key.size() - 3) + "24");
+  for (const std::string key : {"\"width\": 512", "\"height\": 512"})
+    s.replace(s.find(key), key.size(), key.substr(0, key.size() - 3) + "24");
   s.replace(s.rfind('}'), 1, ", \"tables\": {\"raymap_res\": 16, \"lsm_res\": 12, \"ilsm_res\": 12}}");
   const std::string path = (dir / "scene.json").string();
   std::ofstream(path) << s;
@@ -430,10 +468,13 @@ TEST(Cli, OutputsThatAreInputsOrEachOtherAreRefusedBeforeAnyWork) {
   } cases[] = {
       {"render " + scene + " --out " + scene + tables, "--out"},
       {"render " + scene + " --out " + (dir / "link.exr").string() + tables, "is the input"},
-      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "a.exr").string() + tables, "--png"},
+      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "a.exr").string() +
+           tables,
+       "--png"},
       {"render " + scene + " --out " + (dir / "a.png").string() + tables, "ending in .exr"},
       {"render " + scene + " --out ''" + tables, "empty"},
-      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "." / "a.exr").string() + tables,
+      {"render " + scene + " --out " + (dir / "a.exr").string() + " --png " + (dir / "." / "a.exr").string() +
+           tables,
        "--png"},
   };
   for (const auto& c : cases) {
@@ -448,9 +489,10 @@ TEST(Cli, OutputsThatAreInputsOrEachOtherAreRefusedBeforeAnyWork) {
   const std::string a = (dir / "A.exr").string();
   ASSERT_EQ(run("render " + scene + " --out " + a + tables).exitCode, 0);
   const std::string imageBefore = bytesOf(a);
-  for (const std::string& args : {"compare " + a + " " + a + " --diff " + a, "compare " + a + " " + a + " --heatmap " + a,
-                                   "compare " + a + " " + a + " --diff " + (dir / "d.exr").string() + " --heatmap " +
-                                       (dir / "d.exr").string()}) {
+  for (const std::string& args :
+       {"compare " + a + " " + a + " --diff " + a, "compare " + a + " " + a + " --heatmap " + a,
+        "compare " + a + " " + a + " --diff " + (dir / "d.exr").string() + " --heatmap " +
+            (dir / "d.exr").string()}) {
     const CommandResult r = run(args);
     EXPECT_EQ(r.exitCode, 4) << args << "\n" << r.output;
     EXPECT_EQ(bytesOf(a), imageBefore) << args;
@@ -465,10 +507,12 @@ TEST(Cli, AFailedWriteLeavesNoneOfTheRendersFiles) {
   const fs::path dir = freshDir("allornothing");
   const std::string scene = tinyScene(dir);
   const std::string tables = " --tables-dir " + (dir / "tables").string();
-  ASSERT_EQ(run("precompute --quiet --out " + (dir / "tables").string() + " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1")
-                .exitCode, 0);
-  const std::string render = std::string(FOLAR_EXE) + " render " + scene + " --out " + (dir / "o.exr").string() + " --png " +
-                             (dir / "o.png").string() + tables;
+  ASSERT_EQ(run("precompute --quiet --out " + (dir / "tables").string() +
+                " --raymap-res 16 --lsm-res 12 --ilsm-res 12 --sigma 1")
+                .exitCode,
+            0);
+  const std::string render = std::string(FOLAR_EXE) + " render " + scene + " --out " +
+                             (dir / "o.exr").string() + " --png " + (dir / "o.png").string() + tables;
   const CommandResult r = folar::test::runCommand("bash -c \"trap '' XFSZ; ulimit -f 2; " + render + "\"");
   EXPECT_NE(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("o.exr"), std::string::npos) << r.output;
@@ -484,14 +528,16 @@ TEST(Cli, AFailedWriteLeavesNoneOfTheRendersFiles) {
 TEST(Cli, AnEnormousRenderIsRefusedBeforeAnyWork) {
   const fs::path dir = freshDir("enormous");
   std::string particles;
-  for (int i = 0; i < 20000; ++i) particles += std::string(i ? "," : "") + "{\"center\": [0, 0, 0], \"size\": 2}";
+  for (int i = 0; i < 20000; ++i)
+    particles += std::string(i ? "," : "") + "{\"center\": [0, 0, 0], \"size\": 2}";
   const std::string scene = (dir / "huge.json").string();
   std::ofstream(scene) << R"({"camera": {"position": [0, 1.472, 0.910], "direction": [0, -0.851, -0.526],
     "up": [0, -0.526, -0.851], "width": 8192, "height": 8192}, "fog": {"sigma": 1.0},
-    "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [)" + particles + "]}";
+    "laser": {"origin": [-0.310, -0.252, 0], "direction": [0, 0, 1]}, "particles": [)" +
+                              particles + "]}";
   for (const char* method : {"folar", "particle", "raymarch"}) {
-    const CommandResult r = run("render " + scene + " --method " + method + " --out " + (dir / "o.exr").string() +
-                                " --tables-dir " + (dir / "tables").string());
+    const CommandResult r = run("render " + scene + " --method " + method + " --out " +
+                                (dir / "o.exr").string() + " --tables-dir " + (dir / "tables").string());
     EXPECT_NE(r.exitCode, 0) << method;
     EXPECT_NE(r.output.find("work limit"), std::string::npos) << method << "\n" << r.output;
     EXPECT_NE(r.output.find("--work-limit"), std::string::npos) << r.output;
@@ -512,13 +558,15 @@ TEST(Cli, TheGoldenCommandReproducesTheGoldenSetBitForBit) {
   for (const auto& e : fs::directory_iterator(FOLAR_GOLDEN_DIR)) {
     const std::string name = e.path().filename().string();
     if (name == "HISTORY.md") continue;
-    ASSERT_TRUE(fs::exists(dir / "set" / name)) << name << " is in tests/golden but the command did not write it";
+    ASSERT_TRUE(fs::exists(dir / "set" / name))
+        << name << " is in tests/golden but the command did not write it";
     if (name == "manifest.json") {
       auto strip = [](std::string text) {  // drop the generator and instruction-set lines
         std::string out;
         std::istringstream in(text);
         for (std::string line; std::getline(in, line);)
-          if (line.find("\"generator\"") == std::string::npos && line.find("\"isa\"") == std::string::npos) out += line + "\n";
+          if (line.find("\"generator\"") == std::string::npos && line.find("\"isa\"") == std::string::npos)
+            out += line + "\n";
         return out;
       };
       EXPECT_EQ(strip(bytesOf(e.path().string())), strip(bytesOf((dir / "set" / name).string())));
@@ -543,14 +591,18 @@ TEST(Cli, AFreshGoldenSetChecksARenderOfItsSceneFromAnyFolder) {
   CommandResult r = folar::test::runCommand(in + "golden --out set --size 24 --tables-res 16 --threads 2 -q");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_TRUE(fs::exists(dir / "set" / "tables"));
-  r = folar::test::runCommand(in + "render set/group2-sigma1-24.json --out port/group2-sigma1-24.exr --tables-dir set/tables -q");
+  r = folar::test::runCommand(
+      in + "render set/group2-sigma1-24.json --out port/group2-sigma1-24.exr --tables-dir set/tables -q");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  r = folar::test::runCommand(in + "compare --manifest set/manifest.json --tier exact port/group2-sigma1-24.exr");
+  r = folar::test::runCommand(in +
+                              "compare --manifest set/manifest.json --tier exact port/group2-sigma1-24.exr");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   // The same check fails for another scene's image under this name.
-  r = folar::test::runCommand(in + "render set/group3-sigma1-24.json --out other/group2-sigma1-24.exr --tables-dir set/tables -q");
+  r = folar::test::runCommand(
+      in + "render set/group3-sigma1-24.json --out other/group2-sigma1-24.exr --tables-dir set/tables -q");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  r = folar::test::runCommand(in + "compare --manifest set/manifest.json --tier exact other/group2-sigma1-24.exr --json");
+  r = folar::test::runCommand(
+      in + "compare --manifest set/manifest.json --tier exact other/group2-sigma1-24.exr --json");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("\"result\": \"FAILURE\""), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -561,7 +613,9 @@ TEST(Cli, AFreshGoldenSetChecksARenderOfItsSceneFromAnyFolder) {
 TEST(Cli, ARenderCarriesItsSceneTablesAndCameraMatrices) {
   const fs::path dir = freshDir("metadata");
   const std::string scene = tinyScene(dir), out = (dir / "o.exr").string();
-  ASSERT_EQ(run("render " + scene + " --out " + out + " --tables-dir " + (dir / "tables").string() + " -q").exitCode, 0);
+  ASSERT_EQ(run("render " + scene + " --out " + out + " --tables-dir " + (dir / "tables").string() + " -q")
+                .exitCode,
+            0);
   folar::Attributes attrs;
   folar::readExr(out, &attrs);
   auto text = [&](const char* name) {
@@ -577,7 +631,8 @@ TEST(Cli, ARenderCarriesItsSceneTablesAndCameraMatrices) {
   const folar::Matrix44f& M = std::get<folar::Matrix44f>(*m);
   const folar::Scene s = folar::loadScene(scene);
   const folar::Projection proj = folar::makeProjection(s);
-  for (const folar::Vec3d p : {folar::Vec3d{0, 0, 0}, folar::Vec3d{0.3, -0.2, 0.1}, folar::Vec3d{-0.5, 0.4, 0.2}}) {
+  for (const folar::Vec3d p :
+       {folar::Vec3d{0, 0, 0}, folar::Vec3d{0.3, -0.2, 0.1}, folar::Vec3d{-0.5, 0.4, 0.2}}) {
     double h[4];
     for (int c = 0; c < 4; ++c) h[c] = p.x * M[c] + p.y * M[4 + c] + p.z * M[8 + c] + M[12 + c];
     const folar::ClipVertex clip = proj.toClip(p);

@@ -95,22 +95,24 @@ TEST(Density, DoubleEvaluationAgreesWithFloat) {
 TEST(DensitySlice, PixelsAreTheDensityAtTheirPosition) {
   FogParams fog;
   fog.v0 = {0.5f, 0.0f, 0.0f};
-  const int n = 37;  // not a multiple of the lane width
+  const int n = 37;                // not a multiple of the lane width
   for (Isa isa : supportedIsas())  // the slice goes through the dispatched lanes
-  for (SlicePlane plane : {SlicePlane::XY, SlicePlane::XZ, SlicePlane::YZ}) {
-    setIsa(isa);
-    const ImageF img = densitySlice(fog, plane, n, 1);
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) {
-        const float a = ((c + 0.5f) / n - 0.5f) * 2.5f, b = (0.5f - (r + 0.5f) / n) * 2.5f;
-        const Vec3f v = plane == SlicePlane::XY ? Vec3f{a, b, 0} : plane == SlicePlane::XZ ? Vec3f{a, 0, b} : Vec3f{0, a, b};
-        ASSERT_EQ(test::bitsOf(img.at(0, c, r)), test::bitsOf(density(fog, v)));
-        ASSERT_EQ(test::bitsOf(img.at(1, c, r)), test::bitsOf(texture(fog, v)));
-        ASSERT_EQ(test::bitsOf(img.at(2, c, r)), test::bitsOf(distrib(fog, v)));
-        ASSERT_EQ(img.at(3, c, r), 1.0f);
-      }
-    setIsa(Isa::Auto);
-  }
+    for (SlicePlane plane : {SlicePlane::XY, SlicePlane::XZ, SlicePlane::YZ}) {
+      setIsa(isa);
+      const ImageF img = densitySlice(fog, plane, n, 1);
+      for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+          const float a = ((c + 0.5f) / n - 0.5f) * 2.5f, b = (0.5f - (r + 0.5f) / n) * 2.5f;
+          const Vec3f v = plane == SlicePlane::XY   ? Vec3f{a, b, 0}
+                          : plane == SlicePlane::XZ ? Vec3f{a, 0, b}
+                                                    : Vec3f{0, a, b};
+          ASSERT_EQ(test::bitsOf(img.at(0, c, r)), test::bitsOf(density(fog, v)));
+          ASSERT_EQ(test::bitsOf(img.at(1, c, r)), test::bitsOf(texture(fog, v)));
+          ASSERT_EQ(test::bitsOf(img.at(2, c, r)), test::bitsOf(distrib(fog, v)));
+          ASSERT_EQ(img.at(3, c, r), 1.0f);
+        }
+      setIsa(Isa::Auto);
+    }
 }
 
 TEST(DensitySlice, IdenticalForAnyThreadCount) {

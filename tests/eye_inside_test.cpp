@@ -49,10 +49,16 @@ Frame renderAt(double distance) {
   bool finite = true;
   for (const ImageF* img : {&folar, &classic})
     for (size_t i = 0; i < img->channels[0].size(); ++i)
-      finite = finite && std::isfinite(img->channels[0][i]) && std::isfinite(img->channels[1][i]) && img->channels[1][i] >= 0;
+      finite = finite && std::isfinite(img->channels[0][i]) && std::isfinite(img->channels[1][i]) &&
+               img->channels[1][i] >= 0;
   const Comparison c = compareImages(march, folar, {"R"}, 1e30);
-  return {distance, meanOf(folar.channels[0]), meanOf(classic.channels[0]), meanOf(march.channels[0]),
-          c.channels[0].sse.defined ? c.channels[0].sse.value : 0.0, c.channels[0].rmse / meanOf(march.channels[0]), finite};
+  return {distance,
+          meanOf(folar.channels[0]),
+          meanOf(classic.channels[0]),
+          meanOf(march.channels[0]),
+          c.channels[0].sse.defined ? c.channels[0].sse.value : 0.0,
+          c.channels[0].rmse / meanOf(march.channels[0]),
+          finite};
 }
 
 TEST(EyeInsideTheFog, EveryFrameOfAWalkToTheCentreShowsFogThatFollowsTheRayMarch) {
@@ -61,8 +67,10 @@ TEST(EyeInsideTheFog, EveryFrameOfAWalkToTheCentreShowsFogThatFollowsTheRayMarch
   std::vector<Frame> frames;
   for (double d : path) frames.push_back(renderAt(d));
   for (const Frame& f : frames) {
-    std::printf("[ walk ] eye at %.2f: mean tau FOLAR %.4f classic %.4f ray-march %.4f; FOLAR: SSE tau %.4f, RMSE / mean %.4f\n",
-                f.distance, f.folarTau, f.classicTau, f.marchTau, f.sseTau, f.relativeRmseTau);
+    std::printf(
+        "[ walk ] eye at %.2f: mean tau FOLAR %.4f classic %.4f ray-march %.4f; FOLAR: SSE tau %.4f, RMSE / "
+        "mean %.4f\n",
+        f.distance, f.folarTau, f.classicTau, f.marchTau, f.sseTau, f.relativeRmseTau);
     EXPECT_TRUE(f.finite) << f.distance;
     EXPECT_GT(f.folarTau, 0.05 * f.marchTau) << "FOLAR's frame is empty with the eye at " << f.distance;
     EXPECT_GT(f.classicTau, 0.05 * f.marchTau) << "the classic frame is empty with the eye at " << f.distance;
@@ -78,7 +86,8 @@ TEST(EyeInsideTheFog, EveryFrameOfAWalkToTheCentreShowsFogThatFollowsTheRayMarch
   }
   // Continuity across the surface: FOLAR's change is no larger than the reference's plus 5%.
   const Frame &out = frames[3], &in = frames[4];
-  EXPECT_LE(std::fabs(in.folarTau - out.folarTau), std::fabs(in.marchTau - out.marchTau) + 0.05 * out.marchTau);
+  EXPECT_LE(std::fabs(in.folarTau - out.folarTau),
+            std::fabs(in.marchTau - out.marchTau) + 0.05 * out.marchTau);
   // The classic fog's frames are continuous too: its change across the surface is below half its mean.
   EXPECT_LT(std::fabs(in.classicTau - out.classicTau), 0.5 * out.classicTau);
 }
@@ -104,7 +113,8 @@ TEST(EyeInsideTheFog, ThePlusVariantLightsEveryFrameOfTheWalkAndFollowsTheRayMar
     const ImageF march = renderRaymarch(s, lsm, rs, 2);
     double lit = 0, worstTau = 0;
     for (size_t i = 0; i < plus.channels[0].size(); ++i) {
-      ASSERT_TRUE(std::isfinite(plus.channels[0][i]) && std::isfinite(plus.channels[1][i]) && plus.channels[1][i] >= 0)
+      ASSERT_TRUE(std::isfinite(plus.channels[0][i]) && std::isfinite(plus.channels[1][i]) &&
+                  plus.channels[1][i] >= 0)
           << distance;
       lit += plus.channels[1][i] > 0;
       worstTau = std::max(worstTau, double(std::fabs(plus.channels[0][i] - thesis.channels[0][i])) /
@@ -112,8 +122,10 @@ TEST(EyeInsideTheFog, ThePlusVariantLightsEveryFrameOfTheWalkAndFollowsTheRayMar
     }
     const double ssePlus = compareImages(march, plus, {"G"}, 1e30).channels[0].sse.value;
     const double sseThesis = compareImages(march, thesis, {"G"}, 1e30).channels[0].sse.value;
-    std::printf("[ walk ] eye at %.2f: SSE(L) against the ray-march: plus %.4f, thesis %.4f; mean L plus / march %.3f\n",
-                distance, ssePlus, sseThesis, meanOf(plus.channels[1]) / meanOf(march.channels[1]));
+    std::printf(
+        "[ walk ] eye at %.2f: SSE(L) against the ray-march: plus %.4f, thesis %.4f; mean L plus / march "
+        "%.3f\n",
+        distance, ssePlus, sseThesis, meanOf(plus.channels[1]) / meanOf(march.channels[1]));
     EXPECT_GT(lit, 0.25 * plus.channels[0].size()) << distance;
     EXPECT_LT(worstTau, 1e-6) << distance;
     EXPECT_LT(ssePlus, sseThesis) << distance;

@@ -1,8 +1,6 @@
 // The plus variant of the FOLAR fragment stage (docs/method.md section 8), step by step: the
 // in-scatter quartiles, the front optical depth, the whole fragment against the ray-march of its
 // own ray, and the lanes.
-#include "folar_plus_shader.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "folar_plus_shader.h"
 #include "raymarch.h"
 #include "test_tables.h"
 #include "test_util.h"
@@ -52,13 +51,15 @@ TEST(InScatterQuartiles, SplitTheInverseSquareWeightIntoQuarters) {
   test::Random rng(21);
   double worst = 0, worstMidpoint = 0;
   for (int i = 0; i < 20000; ++i) {
-    const float x = std::exp(rng.uniform(-7.0f, 0.5f)), s = rng.uniform(0.05f, 1.0f), q = rng.uniform(-1.5f, 1.5f);
+    const float x = std::exp(rng.uniform(-7.0f, 0.5f)), s = rng.uniform(0.05f, 1.0f),
+                q = rng.uniform(-1.5f, 1.5f);
     const float tMin = rng.uniform(-1.0f, 0.9f), tMax = tMin + rng.uniform(0.01f, 2.0f);
     LaserRay<float> ray{};
     ray.s = s, ray.q = q;
     const PlusQuartiles<float> p = inScatterQuartiles(RayRange<float>{tMin, tMax}, ray, x);
     const double lo = q + double(tMin) * s, whole = angle(x, lo, q + double(tMax) * s);
-    const double share[2] = {angle(x, lo, q + double(p.t[0]) * s) / whole, angle(x, lo, q + double(p.t[1]) * s) / whole};
+    const double share[2] = {angle(x, lo, q + double(p.t[0]) * s) / whole,
+                             angle(x, lo, q + double(p.t[1]) * s) / whole};
     worst = std::max({worst, std::fabs(share[0] - 0.25), std::fabs(share[1] - 0.75)});
     const double mid = angle(x, lo, q + (0.75 * tMin + 0.25 * tMax) * s) / whole;
     worstMidpoint = std::max(worstMidpoint, std::fabs(mid - 0.25));
@@ -66,7 +67,8 @@ TEST(InScatterQuartiles, SplitTheInverseSquareWeightIntoQuarters) {
     ASSERT_LE(p.t[0], p.t[1]);
     ASSERT_LE(p.t[1], tMax);
   }
-  std::printf("[ plus     ] quartile shares off by %.2e at most (the range's quarter points: %.2f)\n", worst, worstMidpoint);
+  std::printf("[ plus     ] quartile shares off by %.2e at most (the range's quarter points: %.2f)\n", worst,
+              worstMidpoint);
   EXPECT_LT(worst, 2e-4);  // float rounding where x is tiny and the weight a spike
   EXPECT_GT(worstMidpoint, 0.2);
 }
@@ -108,7 +110,8 @@ TEST(FrontOpticalDepth, IsTheDensitysIntegralFromTheSampleToTheEye) {
     const Vec3f eye = centre + rng.direction() * (inside ? rng.uniform(0.1f, 0.8f) * radius : 1.73f * radius);
     const Vec3f fragment = centre + rng.vec3(-0.7f, 0.7f) * radius;
     const FolarFacets<float> f = folarFacets(scene, eye, fragment, centre, radius);
-    const PlusBeforeDensity<float> b = folarPlusLaser(scene, eye, centre, radius, INFINITY, f.ray, f.tau, f.r, inside);
+    const PlusBeforeDensity<float> b =
+        folarPlusLaser(scene, eye, centre, radius, INFINITY, f.ray, f.tau, f.r, inside);
     if (!b.lit) continue;
     for (int k = 0; k < kPlusSamples; ++k) {
       // The sample's world point, and a fine midpoint-rule integral of the density toward the eye.
@@ -127,7 +130,8 @@ TEST(FrontOpticalDepth, IsTheDensitysIntegralFromTheSampleToTheEye) {
       ++checked;
     }
   }
-  std::printf("[ plus     ] %d samples: transmittance within %.2e of the density's integral\n", checked, worst);
+  std::printf("[ plus     ] %d samples: transmittance within %.2e of the density's integral\n", checked,
+              worst);
   EXPECT_GT(checked, 2000);
   EXPECT_LT(worst, 5e-3);  // the ray-mapped tau's bilinear error at 64^2 texels
 }
@@ -163,18 +167,22 @@ TEST(FolarPlus, FollowsTheRayMarchOfItsOwnRayAlsoWhereTheThesisSampleIsAChordEnd
     plus.push_back(ratio);
     thesisRatio.push_back(folarFragment(thesis, eye, fragment, Vec3f{0, 0, 0}, 1.0f, INFINITY).L / m.L);
     // The thesis variant's density sample N_in on the sphere: the laser's nearest point is outside the chord.
-    const FolarBeforeDensity<float> t = folarBeforeDensity(thesis, eye, fragment, Vec3f{0, 0, 0}, 1.0f, INFINITY);
-    if (length(t.densityAt) > 0.999f) plusAtEnd.push_back(ratio), endDark += density(scene.fog, t.densityAt) < 0.01f;
+    const FolarBeforeDensity<float> t =
+        folarBeforeDensity(thesis, eye, fragment, Vec3f{0, 0, 0}, 1.0f, INFINITY);
+    if (length(t.densityAt) > 0.999f)
+      plusAtEnd.push_back(ratio), endDark += density(scene.fog, t.densityAt) < 0.01f;
   }
   auto at = [](std::vector<double> r, double p) {
     std::sort(r.begin(), r.end());
     return r[static_cast<size_t>(p * (r.size() - 1))];
   };
-  std::printf("[ plus     ] L / march's L, 5th-50th-95th percentile: plus %.3f %.3f %.3f (%zu rays), where the thesis "
-              "sample is a chord end %.3f %.3f %.3f (%zu rays, its density < 0.01 at %d); thesis %.2g %.2g %.2g\n",
-              at(plus, 0.05), at(plus, 0.5), at(plus, 0.95), plus.size(), at(plusAtEnd, 0.05), at(plusAtEnd, 0.5),
-              at(plusAtEnd, 0.95), plusAtEnd.size(), endDark, at(thesisRatio, 0.05), at(thesisRatio, 0.5),
-              at(thesisRatio, 0.95));
+  std::printf(
+      "[ plus     ] L / march's L, 5th-50th-95th percentile: plus %.3f %.3f %.3f (%zu rays), where the "
+      "thesis "
+      "sample is a chord end %.3f %.3f %.3f (%zu rays, its density < 0.01 at %d); thesis %.2g %.2g %.2g\n",
+      at(plus, 0.05), at(plus, 0.5), at(plus, 0.95), plus.size(), at(plusAtEnd, 0.05), at(plusAtEnd, 0.5),
+      at(plusAtEnd, 0.95), plusAtEnd.size(), endDark, at(thesisRatio, 0.05), at(thesisRatio, 0.5),
+      at(thesisRatio, 0.95));
   ASSERT_GT(plus.size(), 1000u);
   ASSERT_GT(plusAtEnd.size(), 100u);
   EXPECT_LT(at(plus, 0.95) / at(plus, 0.05), 3.0);
@@ -207,11 +215,11 @@ TEST(FolarPlus, LanesGiveTheScalarBitsAndEveryValueIsFiniteForParallelRaysAndEye
       Vec3f e = eye;
       if (batch % 3 == 0 && batch % 2) e = {fx[0], fy[0], 1.73f};  // lane 0 parallel to the laser
       const Vec3T<FL> fragL{FL::load(fx), FL::load(fy), FL::load(fz)};
-      const RawFragment<FL> lanes =
-          folarPlusFragment(scene, Vec3T<FL>(e), fragL, Vec3T<FL>(Vec3f{0, 0, 0}), FL(1.0f), FL(INFINITY), enclosing);
+      const RawFragment<FL> lanes = folarPlusFragment(scene, Vec3T<FL>(e), fragL, Vec3T<FL>(Vec3f{0, 0, 0}),
+                                                      FL(1.0f), FL(INFINITY), enclosing);
       for (int k = 0; k < W; ++k) {
-        const RawFragment<float> one =
-            folarPlusFragment(scene, e, Vec3f{fx[k], fy[k], fz[k]}, Vec3f{0, 0, 0}, 1.0f, INFINITY, enclosing);
+        const RawFragment<float> one = folarPlusFragment(scene, e, Vec3f{fx[k], fy[k], fz[k]}, Vec3f{0, 0, 0},
+                                                         1.0f, INFINITY, enclosing);
         ASSERT_TRUE(std::isfinite(one.tau) && std::isfinite(one.L)) << sigma << " " << batch << " " << k;
         ASSERT_GE(one.tau, 0.0f);
         ASSERT_GE(one.L, 0.0f);

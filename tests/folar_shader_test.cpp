@@ -1,13 +1,13 @@
-// The FOLAR fragment stage, step by step (docs/method.md section 4), and docs/method.md section 6's exact tests of
-// the lookup chain.
+// The FOLAR fragment stage, step by step (docs/method.md section 4), and docs/method.md section 6's exact
+// tests of the lookup chain.
 #include "folar_shader.h"
-#include "coloring.h"
 
-#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/glm.hpp>
 
+#include "coloring.h"
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
@@ -24,12 +24,14 @@ Vec3f f3(const glm::dvec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 struct Tables {
   test::TestTables noisyTables = test::buildTestTables(64, 32);
   RaymapTable& noisy = noisyTables.raymap;
-  RaymapTable smooth = buildRaymap([] {
-    RaymapParams p;
-    p.resolution = 64;
-    p.fog.alpha = 0;
-    return p;
-  }(), {2, nullptr});
+  RaymapTable smooth = buildRaymap(
+      [] {
+        RaymapParams p;
+        p.resolution = 64;
+        p.fog.alpha = 0;
+        return p;
+      }(),
+      {2, nullptr});
   LsmTable& lsm = noisyTables.lsm;
   IlsmTable& ilsm = noisyTables.ilsm;
 };
@@ -65,9 +67,9 @@ TEST(GroupCoords, AlongAGroupDirectionAreTheGroupsRightAndUpComponents) {
   }
 }
 
-// docs/method.md section 6 (a): with alpha = 0 every fragment's tau_n is (4/3) h^3 of its own ray, h = sqrt(1 -
-// |v/R|^2), within the bilinear error: bilinear values lie between the texel corners', each
-// (4/3) h_corner^3 within the midpoint bound h step^2 / 6 (tested in raymap_test).
+// docs/method.md section 6 (a): with alpha = 0 every fragment's tau_n is (4/3) h^3 of its own ray, h = sqrt(1
+// - |v/R|^2), within the bilinear error: bilinear values lie between the texel corners', each (4/3)
+// h_corner^3 within the midpoint bound h step^2 / 6 (tested in raymap_test).
 TEST(LookupChain, AlphaZeroTauIsTheChordIntegralOfTheFragmentsOwnRay) {
   const RaymapSampler sampler(tables().smooth);
   const int n = sampler.resolution();
@@ -85,8 +87,10 @@ TEST(LookupChain, AlphaZeroTauIsTheChordIntegralOfTheFragmentsOwnRay) {
     const double h = std::sqrt(1 - rho2), exact = 4.0 / 3.0 * h * h * h;
     // Corners of the texel square around |v|: the extremes of (4/3) h^3 over radius +-1.5 texels.
     const double texel = 2.5 / n * std::sqrt(2.0) * 1.01;
-    const double rhoLo = std::max(0.0, std::sqrt(rho2) - texel), rhoHi = std::min(1.0, std::sqrt(rho2) + texel);
-    const double hiValue = 4.0 / 3.0 * std::pow(1 - rhoLo * rhoLo, 1.5), loValue = 4.0 / 3.0 * std::pow(1 - rhoHi * rhoHi, 1.5);
+    const double rhoLo = std::max(0.0, std::sqrt(rho2) - texel),
+                 rhoHi = std::min(1.0, std::sqrt(rho2) + texel);
+    const double hiValue = 4.0 / 3.0 * std::pow(1 - rhoLo * rhoLo, 1.5),
+                 loValue = 4.0 / 3.0 * std::pow(1 - rhoHi * rhoHi, 1.5);
     const double slack = 0.02 * 0.02 / 6 + 1e-6;
     ASSERT_GE(s.tau, loValue - slack) << "rho " << std::sqrt(rho2);
     ASSERT_LE(s.tau, hiValue + slack) << "rho " << std::sqrt(rho2);
@@ -125,9 +129,9 @@ TEST(LookupChain, TauScalesWithTheParticlesRadius) {
   EXPECT_GT(checked, 500);
 }
 
-// docs/method.md section 6 (b): with noise, w exactly a group direction and v at a texel centre: steps 2-4 return
-// that texel (the other vertices are 1.05 > 0.99 away, so their weights are 0). A mirrored ju
-// (iu x w) reads the mirrored texel and fails by 0.1 or more somewhere in every group.
+// docs/method.md section 6 (b): with noise, w exactly a group direction and v at a texel centre: steps 2-4
+// return that texel (the other vertices are 1.05 > 0.99 away, so their weights are 0). A mirrored ju (iu x w)
+// reads the mirrored texel and fails by 0.1 or more somewhere in every group.
 TEST(LookupChain, AlongAGroupDirectionATexelCentreReturnsThatTexel) {
   const RaymapTable& t = tables().noisy;
   const RaymapSampler sampler(t);
@@ -149,11 +153,11 @@ TEST(LookupChain, AlongAGroupDirectionATexelCentreReturnsThatTexel) {
   }
 }
 
-// docs/method.md section 6 (c): with noise and a view within 1 degree of a group direction, tau_n matches a fine
-// integral of the fragment's own ray (Density<double>, 4000 steps) within "about 0.02" (an independent implementation):
-// the ray leaves the texel's line by up to h sin(1 degree) = 0.017 R; measured worst 0.0199 and
-// 0.0266 on two different draws of 600 fragments, so the test allows 0.03 plus the chord's own
-// midpoint error.
+// docs/method.md section 6 (c): with noise and a view within 1 degree of a group direction, tau_n matches a
+// fine integral of the fragment's own ray (Density<double>, 4000 steps) within "about 0.02" (an independent
+// implementation): the ray leaves the texel's line by up to h sin(1 degree) = 0.017 R; measured worst 0.0199
+// and 0.0266 on two different draws of 600 fragments, so the test allows 0.03 plus the chord's own midpoint
+// error.
 TEST(LookupChain, NearAGroupDirectionTauMatchesAFineIntegralOfTheOwnRay) {
   const RaymapSampler sampler(tables().noisy);
   FogParams fog;
@@ -166,7 +170,8 @@ TEST(LookupChain, NearAGroupDirectionTauMatchesAFineIntegralOfTheOwnRay) {
     // A direction within 1 degree of n_k.
     const double angle = 0.0174533 * rng.unit();
     const glm::dvec3 axis = glm::normalize(glm::cross(g(fr.n), g(rng.direction())));
-    const glm::dvec3 w = glm::normalize(g(fr.n) * std::cos(angle) + glm::cross(axis, g(fr.n)) * std::sin(angle));
+    const glm::dvec3 w =
+        glm::normalize(g(fr.n) * std::cos(angle) + glm::cross(axis, g(fr.n)) * std::sin(angle));
     const double oa = rng.uniform(-0.8f, 0.8f), ob = rng.uniform(-0.8f, 0.8f);  // drawn in a fixed order
     const glm::dvec3 offset = g(fr.right) * oa + g(fr.up) * ob;
     const glm::dvec3 v = offset - w * glm::dot(offset, w);
@@ -186,7 +191,8 @@ TEST(LookupChain, NearAGroupDirectionTauMatchesAFineIntegralOfTheOwnRay) {
     ASSERT_NEAR(s.tau, fine, 0.03 + h * 0.02 * 0.02) << "group " << k;
     ++checked;
   }
-  std::printf("[ chain    ] within 1 degree of a group: %d fragments, max |tau_n - fine| = %.4f\n", checked, worst);
+  std::printf("[ chain    ] within 1 degree of a group: %d fragments, max |tau_n - fine| = %.4f\n", checked,
+              worst);
   EXPECT_GT(checked, 300);
 }
 
@@ -246,11 +252,13 @@ TEST(HalfLine, TheClippedRangeFeedsTheNearestPointAndTheIntegral) {
   const float x = laserDistance(lr);
   auto lightWith = [&](const RayRange<float>& range) {
     const Vec3f nIn = fragment + ray.d * nearestLitOffset(range, lr);
-    return integratedRadiance(scene, range, lr, x) * laserAttenuation(scene, range, lr) * tau * density(scene.fog, nIn - centre);
+    return integratedRadiance(scene, range, lr, x) * laserAttenuation(scene, range, lr) * tau *
+           density(scene.fog, nIn - centre);
   };
   EXPECT_GT(f.L, 0.0f);
   EXPECT_EQ(test::bitsOf(f.L), test::bitsOf(lightWith(clipped)));
-  EXPECT_GT(std::fabs(lightWith(full) - f.L), 0.05f * f.L) << "the two readings must differ here for the test to tell them apart";
+  EXPECT_GT(std::fabs(lightWith(full) - f.L), 0.05f * f.L)
+      << "the two readings must differ here for the test to tell them apart";
 }
 
 TEST(LaserDistance, EqualsTheSkewLineDistance) {
@@ -270,7 +278,8 @@ TEST(LaserDistance, EqualsTheSkewLineDistance) {
   EXPECT_EQ(parallel.q, 0.0f);
 }
 
-// docs/method.md section 4 step 9's reading of eq. 35: the point is p + (lin - c) d, the lit point nearest the laser.
+// docs/method.md section 4 step 9's reading of eq. 35: the point is p + (lin - c) d, the lit point nearest
+// the laser.
 TEST(NearestLitPoint, IsTheLitPointClosestToTheLaserLine) {
   test::Random rng(5);
   const LaserFrame laser = makeLaserFrame({0, 0, 0}, {0, 0, 1});
@@ -320,7 +329,8 @@ TEST(IntegratedRadiance, ApproachesTheParallelLimitContinuously) {
   const FolarScene scene = makeScene(raymap, lsm, ilsm);
   const Vec3f m{0.05f, 0.1f, 0.3f};
   const RayRange<float> range{-0.4f, 0.3f};
-  for (double angle : {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1.0001e-4, 0.9999e-4, 3e-5, 1e-5, 1e-6, 1e-7, 0.0}) {
+  for (double angle :
+       {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1.0001e-4, 0.9999e-4, 3e-5, 1e-5, 1e-6, 1e-7, 0.0}) {
     const Vec3f d = f3(glm::dvec3(std::sin(angle), 0, -std::cos(angle)));
     const LaserRay<float> ray = laserRay(scene.laser, m, d);
     const float x = laserDistance(ray);
@@ -336,7 +346,8 @@ TEST(IntegratedRadiance, ApproachesTheParallelLimitContinuously) {
   }
   // Across the switch the two forms differ by the tables' own consistency (0.34% measured).
   auto at = [&](double angle) {
-    const LaserRay<float> ray = laserRay(scene.laser, m, f3(glm::dvec3(std::sin(angle), 0, -std::cos(angle))));
+    const LaserRay<float> ray =
+        laserRay(scene.laser, m, f3(glm::dvec3(std::sin(angle), 0, -std::cos(angle))));
     return integratedRadiance(scene, range, ray, laserDistance(ray));
   };
   EXPECT_NEAR(at(1.0001e-4) / at(0.9999e-4), 1.0, 0.006);
@@ -374,8 +385,9 @@ TEST(IntegratedRadiance, NeverNegativeWhereTheDifferenceOfTwoLookupsIs) {
     differenceNegative += (ilsm.integratedAt(ux, muHi) - ilsm.integratedAt(ux, muLo)) < 0;
     oneSide += (muLo > 0) == (muHi > 0);
   }
-  std::printf("[ radiance ] one side of the laser: %d ranges; the difference of two lookups is negative at %d\n",
-              oneSide, differenceNegative);
+  std::printf(
+      "[ radiance ] one side of the laser: %d ranges; the difference of two lookups is negative at %d\n",
+      oneSide, differenceNegative);
   EXPECT_GT(differenceNegative, 0);  // the form this replaces fails here
 }
 
@@ -396,9 +408,9 @@ TEST(Attenuation, ThesisFormIsUnboundedNearParallelScaledFormIsNot) {
   EXPECT_GT(thesis, 1e30f);  // exp(+sigma * 510): overflows
 }
 
-// docs/method.md section 4 step 10: the thesis attenuation exp(-sigma lmax) may overflow to +inf (reported, never
-// hidden), but a fragment with Q = 0, tau = 0 or Density(N_in) = 0 has no light: L is 0 there,
-// not +inf * 0 = NaN. Eyes near the laser axis at sigma 100, where both happen often.
+// docs/method.md section 4 step 10: the thesis attenuation exp(-sigma lmax) may overflow to +inf (reported,
+// never hidden), but a fragment with Q = 0, tau = 0 or Density(N_in) = 0 has no light: L is 0 there, not +inf
+// * 0 = NaN. Eyes near the laser axis at sigma 100, where both happen often.
 TEST(FolarFragment, ThesisAttenuationOverflowTimesZeroLightIsZeroNotNaN) {
   const double sigma = 100.0;
   LsmParams lp;
@@ -432,7 +444,8 @@ TEST(FolarFragment, ThesisAttenuationOverflowTimesZeroLightIsZeroNotNaN) {
     overflowDark += raw.L == 0.0f;
     overflowLit += raw.L == INFINITY;
   }
-  std::printf("[ thesis   ] attenuation +inf: L = 0 at %d fragments, L = +inf at %d\n", overflowDark, overflowLit);
+  std::printf("[ thesis   ] attenuation +inf: L = 0 at %d fragments, L = +inf at %d\n", overflowDark,
+              overflowLit);
   EXPECT_GT(overflowDark, 0);  // +inf * 0 would be NaN at each of these
   EXPECT_GT(overflowLit, 0);   // the overflow itself is reported, not hidden
 }
@@ -465,11 +478,13 @@ TEST(FolarFragment, FiniteForParallelRaysAndAnEyeInsideTheSpheroidAndLanesMatch)
       }
       ex[k] = eye.x, ey[k] = eye.y, ez[k] = eye.z, fx[k] = frag.x, fy[k] = frag.y, fz[k] = frag.z;
     }
-    const Vec3T<FL> eyeL{FL::load(ex), FL::load(ey), FL::load(ez)}, fragL{FL::load(fx), FL::load(fy), FL::load(fz)};
-    const RawFragment<FL> lanes = folarFragment(scene, eyeL, fragL, Vec3T<FL>(Vec3f{0, 0, 0}), FL(1.0f), FL(INFINITY));
+    const Vec3T<FL> eyeL{FL::load(ex), FL::load(ey), FL::load(ez)},
+        fragL{FL::load(fx), FL::load(fy), FL::load(fz)};
+    const RawFragment<FL> lanes =
+        folarFragment(scene, eyeL, fragL, Vec3T<FL>(Vec3f{0, 0, 0}), FL(1.0f), FL(INFINITY));
     for (int k = 0; k < W; ++k) {
-      const RawFragment<float> one =
-          folarFragment(scene, Vec3f{ex[k], ey[k], ez[k]}, Vec3f{fx[k], fy[k], fz[k]}, Vec3f{0, 0, 0}, 1.0f, INFINITY);
+      const RawFragment<float> one = folarFragment(
+          scene, Vec3f{ex[k], ey[k], ez[k]}, Vec3f{fx[k], fy[k], fz[k]}, Vec3f{0, 0, 0}, 1.0f, INFINITY);
       ASSERT_TRUE(std::isfinite(one.tau) && std::isfinite(one.L)) << batch << " " << k;
       ASSERT_GE(one.tau, 0.0f);
       ASSERT_EQ(test::bitsOf(lanes.tau[k]), test::bitsOf(one.tau));
@@ -521,8 +536,8 @@ TEST(Coloring, OverBlendingIsPremultiplied) {
 namespace folar {
 namespace {
 
-// docs/method.md section 4 step 5: with midpoint = exact, M = C + v is the chord's midpoint, so M +- r d are on the
-// spheroid's surface (alpha = 0: r_n = h); the fragment (the thesis's M) is not, in general.
+// docs/method.md section 4 step 5: with midpoint = exact, M = C + v is the chord's midpoint, so M +- r d are
+// on the spheroid's surface (alpha = 0: r_n = h); the fragment (the thesis's M) is not, in general.
 TEST(Midpoint, ExactMidpointCentresTheChordTheFragmentDoesNot) {
   const RaymapSampler sampler(tables().smooth);
   test::Random rng(8);

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "ilsm.h"
-#include "lut_axes.h"
 #include "lsm.h"
+#include "lut_axes.h"
 #include "pipeline.h"
 #include "raymap.h"
 #include "scene.h"
@@ -46,7 +46,8 @@ const SweepTables& sweepTables() {
     ip.resolution = 32;
     ip.lsm = lp;
     const SigmaSamples samples = sigmaSamplesFor(sweepSigmas(), lp.resolution);
-    return SweepTables{buildRaymap(rp, {2, nullptr}), buildLsm(lp, samples, {2, nullptr}), buildIlsm(ip, samples, {2, nullptr})};
+    return SweepTables{buildRaymap(rp, {2, nullptr}), buildLsm(lp, samples, {2, nullptr}),
+                       buildIlsm(ip, samples, {2, nullptr})};
   }();
   return t;
 }
@@ -56,7 +57,8 @@ std::vector<Scene> thesisScenes() {
   std::vector<std::string> paths;
   for (const auto& entry : std::filesystem::directory_iterator(FOLAR_SCENES_DIR)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("group", 0) == 0 && entry.path().extension() == ".json") paths.push_back(entry.path().string());
+    if (name.rfind("group", 0) == 0 && entry.path().extension() == ".json")
+      paths.push_back(entry.path().string());
   }
   std::sort(paths.begin(), paths.end());
   std::vector<Scene> scenes;
@@ -95,11 +97,13 @@ bool checkFrame(Scene s, Counts& counts, const std::string& what) {
   const ImageF img = renderFolar(s, {&raymap, &lsm, &ilsm}, 2);
   for (int py = 0; py < img.height; ++py)
     for (int px = 0; px < img.width; ++px) {
-      const float tau = img.at(0, px, py), L = img.at(1, px, py), lnL = img.at(2, px, py), a = img.at(3, px, py);
+      const float tau = img.at(0, px, py), L = img.at(1, px, py), lnL = img.at(2, px, py),
+                  a = img.at(3, px, py);
       const bool ok = std::isfinite(tau) && tau >= 0 && !std::isnan(L) && L >= 0 && !std::isnan(lnL) &&
                       (lnL == -INFINITY) == (L == 0) && (lnL == INFINITY) == (L == INFINITY) && a == 1;
       if (!ok) {
-        ADD_FAILURE() << what << " pixel (" << px << ", " << py << "): tau " << tau << " L " << L << " ln L " << lnL;
+        ADD_FAILURE() << what << " pixel (" << px << ", " << py << "): tau " << tau << " L " << L << " ln L "
+                      << lnL;
         return false;
       }
       ++counts.pixels;
@@ -138,9 +142,11 @@ Counts sweep(const std::vector<Scene>& views, int size) {
 }
 
 void report(const char* what, const Counts& c) {
-  std::printf("[ sweep    ] %s: %lld pixels, L > 0 at %lld (+inf at %lld, %lld of them scaled), L = 0 at %lld\n", what,
-              static_cast<long long>(c.pixels), static_cast<long long>(c.lit), static_cast<long long>(c.infinite),
-              static_cast<long long>(c.infiniteScaled), static_cast<long long>(c.dark));
+  std::printf(
+      "[ sweep    ] %s: %lld pixels, L > 0 at %lld (+inf at %lld, %lld of them scaled), L = 0 at %lld\n",
+      what, static_cast<long long>(c.pixels), static_cast<long long>(c.lit),
+      static_cast<long long>(c.infinite), static_cast<long long>(c.infiniteScaled),
+      static_cast<long long>(c.dark));
 }
 
 TEST(FolarSweep, ThesisScenesHaveNoNaNAndNoNegativeLAtAnyDensityMidpointOrAttenuation) {
@@ -155,7 +161,8 @@ TEST(FolarSweep, ThesisScenesHaveNoNaNAndNoNegativeLAtAnyDensityMidpointOrAttenu
 }
 
 TEST(FolarSweep, FailureMapViewsHaveNoNaNAndNoNegativeLAtAnyDensityMidpointOrAttenuation) {
-  const std::vector<Scene> views = fibonacciViews(loadScene(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json"), 200);
+  const std::vector<Scene> views =
+      fibonacciViews(loadScene(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json"), 200);
   const Counts c = sweep(views, 16);
   report("200 views on a Fibonacci sphere, 16^2", c);
   EXPECT_EQ(c.pixels, 200 * 9 * 2 * 2 * 16 * 16);
@@ -187,7 +194,8 @@ TEST(FolarSweep, PlusVariantIsFiniteWithNoNegativeLOnTheThesisScenesAndTheFailur
   EXPECT_EQ(scenes.pixels, 19 * 9 * 32 * 32);
   EXPECT_EQ(scenes.infinite, 0);
   EXPECT_GT(scenes.lit, scenes.pixels / 4);
-  const Counts map = sweepPlus(fibonacciViews(loadScene(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json"), 200), 16);
+  const Counts map =
+      sweepPlus(fibonacciViews(loadScene(std::string(FOLAR_SCENES_DIR) + "/group1-sigma1.json"), 200), 16);
   report("plus variant, 200 views on a Fibonacci sphere, 16^2", map);
   EXPECT_EQ(map.pixels, 200 * 9 * 16 * 16);
   EXPECT_EQ(map.infinite, 0);

@@ -1,11 +1,11 @@
 #include "frames.h"
 
-#include <glm/glm.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -19,8 +19,8 @@ glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
 TEST(CameraBasis, ThesisGroupOneUpHintOrthogonalises) {
   const CameraBasis cam = makeCameraBasis({0, 1.472, 0.910}, {0, -0.851, -0.526}, {0, -0.526, -0.851});
   // The exact answer: the unit vector of the yz-plane perpendicular to (0, -0.851, -0.526) on the
-  // hint's side, (0, 0.526, -0.851) / |.| = (0, 0.52577, -0.85063). An independent implementation rounds it to
-  // "about (0, 0.527, -0.850)".
+  // hint's side, (0, 0.526, -0.851) / |.| = (0, 0.52577, -0.85063). An independent implementation rounds it
+  // to "about (0, 0.527, -0.850)".
   const double n = std::sqrt(0.526 * 0.526 + 0.851 * 0.851);
   EXPECT_EQ(cam.up.x, 0.0f);
   EXPECT_NEAR(cam.up.y, 0.526 / n, 1e-7);
@@ -36,7 +36,8 @@ TEST(CameraBasis, MatchesGlmLookAtBasis) {
   for (int i = 0; i < 1000; ++i) {
     const Vec3f dir = rng.direction(), hint = rng.direction();
     const Vec3f pos = rng.vec3(-5, 5);
-    const CameraBasis cam = makeCameraBasis({pos.x, pos.y, pos.z}, {dir.x, dir.y, dir.z}, {hint.x, hint.y, hint.z});
+    const CameraBasis cam =
+        makeCameraBasis({pos.x, pos.y, pos.z}, {dir.x, dir.y, dir.z}, {hint.x, hint.y, hint.z});
     const glm::dmat4 view = glm::lookAtRH(g(pos), g(pos) + g(dir), g(hint));
     const glm::dvec3 right(view[0][0], view[1][0], view[2][0]);
     const glm::dvec3 up(view[0][1], view[1][1], view[2][1]);
@@ -66,8 +67,16 @@ void expectThrowsMentioning(const std::function<void()>& f, const std::string& t
 TEST(CameraBasis, RefusesParallelZeroAndNonFiniteVectors) {
   expectThrowsMentioning([] { makeCameraBasis({0, 0, 0}, {0, 0, -2}, {0, 0, 5}); }, "parallel");
   expectThrowsMentioning([] { makeCameraBasis({0, 0, 0}, {0, 1, 0}, {0, -1, 0}); }, "parallel");
-  expectThrowsMentioning([] { makeCameraBasis({0, 0, 0}, {0, 0, 0}, {0, 1, 0}); }, "camera direction is the zero vector");
-  expectThrowsMentioning([] { makeCameraBasis({0, 0, 0}, {0, 0, 1}, {0, 0, 0}); }, "up hint is the zero vector");
+  expectThrowsMentioning(
+      [] {
+        makeCameraBasis({0, 0, 0}, {0, 0, 0}, {0, 1, 0});
+      },
+      "camera direction is the zero vector");
+  expectThrowsMentioning(
+      [] {
+        makeCameraBasis({0, 0, 0}, {0, 0, 1}, {0, 0, 0});
+      },
+      "up hint is the zero vector");
   expectThrowsMentioning([] { makeCameraBasis({NAN, 0, 0}, {0, 0, 1}, {0, 1, 0}); }, "position");
   expectThrowsMentioning([] { makeCameraBasis({0, 0, 0}, {0, INFINITY, 1}, {0, 1, 0}); }, "not finite");
 }

@@ -63,24 +63,29 @@ gl::Renderer& renderer(Filtering f, Raster r) {
   static std::unique_ptr<gl::Renderer> cache[2][2];
   context();
   auto& slot = cache[int(f)][int(r)];
-  if (!slot) slot = std::make_unique<gl::Renderer>(goldenTables().raymap, goldenTables().lsm, goldenTables().ilsm, 1.0, f, r);
+  if (!slot)
+    slot = std::make_unique<gl::Renderer>(goldenTables().raymap, goldenTables().lsm, goldenTables().ilsm, 1.0,
+                                          f, r);
   return *slot;
 }
 
-#define REQUIRE_GL()                                                                      \
-  try {                                                                                   \
-    context();                                                                            \
-  } catch (const gl::GlUnavailable& e) {                                                  \
-    FAIL() << "the GLSL port cannot be tested: " << e.what();                             \
+#define REQUIRE_GL()                                          \
+  try {                                                       \
+    context();                                                \
+  } catch (const gl::GlUnavailable& e) {                      \
+    FAIL() << "the GLSL port cannot be tested: " << e.what(); \
   }
 
-Scene goldenScene(const std::string& name) { return loadScene(std::string(FOLAR_GOLDEN_DIR) + "/" + name + ".json"); }
+Scene goldenScene(const std::string& name) {
+  return loadScene(std::string(FOLAR_GOLDEN_DIR) + "/" + name + ".json");
+}
 // An OpenEXR file's channels come back in the file's (alphabetical) order: put them in R, G, B, A order.
 ImageF inRgbaOrder(const ImageF& img) {
   ImageF out(img.width, img.height, {"R", "G", "B", "A"});
   for (int c = 0; c < 4; ++c) {
     const auto it = std::find(img.channelNames.begin(), img.channelNames.end(), out.channelNames[c]);
-    if (it == img.channelNames.end()) throw std::runtime_error("image without channel " + out.channelNames[c]);
+    if (it == img.channelNames.end())
+      throw std::runtime_error("image without channel " + out.channelNames[c]);
     out.channels[c] = img.channels[it - img.channelNames.begin()];
   }
   return out;
@@ -140,7 +145,8 @@ TEST(GlslStages, ExpLogAtan2AreTheCppBitsExceptFlushedSubnormalsInFragmentShader
   gl::Renderer& r = renderer(Filtering::Exact, Raster::Exact);
   const Scene scene = goldenScene("group1-sigma1-64");
   int64_t subnormalExp = 0, subnormalLog = 0;
-  for (size_t i = 0; i < n; ++i) subnormalExp += isSubnormal(expLane(expIn[i][0])), subnormalLog += isSubnormal(logIn[i][0]);
+  for (size_t i = 0; i < n; ++i)
+    subnormalExp += isSubnormal(expLane(expIn[i][0])), subnormalLog += isSubnormal(logIn[i][0]);
   for (bool fragment : {false, true}) {
     const auto expOut = r.runStage(gl::Stage::Exp, scene, expIn, zeros(n), fragment).out;
     const auto logOut = r.runStage(gl::Stage::Log, scene, logIn, zeros(n), fragment).out;
@@ -148,25 +154,35 @@ TEST(GlslStages, ExpLogAtan2AreTheCppBitsExceptFlushedSubnormalsInFragmentShader
     int64_t expDiff = 0, expFlushed = 0, logDiff = 0, logFlushed = 0, atanDiff = 0, atanFlushed = 0;
     auto same = [](float x, float y) { return bitsOf(x) == bitsOf(y) || (std::isnan(x) && std::isnan(y)); };
     for (size_t i = 0; i < n; ++i) {
-      const float e = expLane(expIn[i][0]), l = logLane(logIn[i][0]), a = atan2Lane(atanIn[i][0], atanIn[i][1]);
+      const float e = expLane(expIn[i][0]), l = logLane(logIn[i][0]),
+                  a = atan2Lane(atanIn[i][0], atanIn[i][1]);
       if (!same(e, expOut[i][0])) {
-        if (fragment && isSubnormal(e) && expOut[i][0] == 0.0f) ++expFlushed;
-        else if (++expDiff < 4) ADD_FAILURE() << "expLane(" << expIn[i][0] << ") = " << e << ", GLSL " << expOut[i][0];
+        if (fragment && isSubnormal(e) && expOut[i][0] == 0.0f)
+          ++expFlushed;
+        else if (++expDiff < 4)
+          ADD_FAILURE() << "expLane(" << expIn[i][0] << ") = " << e << ", GLSL " << expOut[i][0];
       }
       if (!same(l, logOut[i][0])) {
-        if (fragment && isSubnormal(logIn[i][0]) && logOut[i][0] == -INFINITY) ++logFlushed;
-        else if (++logDiff < 4) ADD_FAILURE() << "logLane(" << logIn[i][0] << ") = " << l << ", GLSL " << logOut[i][0];
+        if (fragment && isSubnormal(logIn[i][0]) && logOut[i][0] == -INFINITY)
+          ++logFlushed;
+        else if (++logDiff < 4)
+          ADD_FAILURE() << "logLane(" << logIn[i][0] << ") = " << l << ", GLSL " << logOut[i][0];
       }
       if (!same(a, atanOut[i][0])) {
-        if (fragment && (isSubnormal(atanIn[i][0]) || isSubnormal(atanIn[i][1]))) ++atanFlushed;
-        else if (++atanDiff < 4) ADD_FAILURE() << "atan2Lane(" << atanIn[i][0] << ", " << atanIn[i][1] << ") = " << a << ", GLSL " << atanOut[i][0];
+        if (fragment && (isSubnormal(atanIn[i][0]) || isSubnormal(atanIn[i][1])))
+          ++atanFlushed;
+        else if (++atanDiff < 4)
+          ADD_FAILURE() << "atan2Lane(" << atanIn[i][0] << ", " << atanIn[i][1] << ") = " << a << ", GLSL "
+                        << atanOut[i][0];
       }
     }
-    std::printf("[ elementary, %s shader ] %zu inputs each: exp %lld differ (+%lld of %lld subnormal results flushed "
-                "to 0), log %lld differ (+%lld of %lld subnormal arguments read as 0), atan2 %lld differ (+%lld with a subnormal argument)\n",
-                fragment ? "fragment" : "compute", n, (long long)expDiff, (long long)expFlushed, (long long)subnormalExp,
-                (long long)logDiff, (long long)logFlushed, (long long)subnormalLog, (long long)atanDiff,
-                (long long)atanFlushed);
+    std::printf(
+        "[ elementary, %s shader ] %zu inputs each: exp %lld differ (+%lld of %lld subnormal results flushed "
+        "to 0), log %lld differ (+%lld of %lld subnormal arguments read as 0), atan2 %lld differ (+%lld with "
+        "a subnormal argument)\n",
+        fragment ? "fragment" : "compute", n, (long long)expDiff, (long long)expFlushed,
+        (long long)subnormalExp, (long long)logDiff, (long long)logFlushed, (long long)subnormalLog,
+        (long long)atanDiff, (long long)atanFlushed);
     EXPECT_EQ(expDiff + logDiff + atanDiff, 0);
   }
   EXPECT_GT(subnormalExp, 0);  // the inputs reach the subnormal range
@@ -183,16 +199,19 @@ TEST(GlslStages, SimplexNoiseIsTheCppBitsAtTiePointsToo) {
     const Vec3f v = rng.vec3(-50, 50);
     in.push_back({v.x, v.y, v.z, 0});
   }
-  const auto out = renderer(Filtering::Exact, Raster::Exact).runStage(gl::Stage::Snoise, goldenScene("group1-sigma1-64"), in, zeros(in.size())).out;
+  const auto out = renderer(Filtering::Exact, Raster::Exact)
+                       .runStage(gl::Stage::Snoise, goldenScene("group1-sigma1-64"), in, zeros(in.size()))
+                       .out;
   int64_t diff = 0, ties = 0;
   for (size_t i = 0; i < in.size(); ++i) {
     const Vec3f v{in[i][0], in[i][1], in[i][2]};
     ties += snoiseHasContributingTie(v);
     if (bitsOf(snoise(v)) != bitsOf(out[i][0]) && ++diff < 4)
-      ADD_FAILURE() << "snoise(" << v.x << ", " << v.y << ", " << v.z << ") = " << snoise(v) << ", GLSL " << out[i][0];
+      ADD_FAILURE() << "snoise(" << v.x << ", " << v.y << ", " << v.z << ") = " << snoise(v) << ", GLSL "
+                    << out[i][0];
   }
-  std::printf("[ noise ] %zu points, %lld with a contributing tie corner: %lld differ\n", in.size(), (long long)ties,
-              (long long)diff);
+  std::printf("[ noise ] %zu points, %lld with a contributing tie corner: %lld differ\n", in.size(),
+              (long long)ties, (long long)diff);
   EXPECT_EQ(diff, 0);
   EXPECT_GT(ties, int64_t(in.size()) / 4);
 }
@@ -260,8 +279,10 @@ TEST(GlslStages, LsmAndIlsmLookupsAreTheCppBitsWithExactFiltering) {
     lsmDiff += bitsOf(lsm.radiance(in[i][0])) != bitsOf(lsmOut[i][0]);
     const float cpu = ilsm.integratedAt(coordOfX(in[i][0]), in[i][1]);
     if (bitsOf(cpu) != bitsOf(ilsmOut[i][0])) {
-      if (isSubnormal(cpu) && ilsmOut[i][0] == 0.0f) ++ilsmFlushed;
-      else ++ilsmDiff;
+      if (isSubnormal(cpu) && ilsmOut[i][0] == 0.0f)
+        ++ilsmFlushed;
+      else
+        ++ilsmDiff;
     }
   }
   std::printf("[ tables ] %zu lookups: LSM %lld, ILSM %lld differ (+%lld subnormal results flushed)\n", n,
@@ -279,8 +300,11 @@ TEST(GlslStages, Expm1IsTheCppBitsExceptFlushedSubnormalsInFragmentShaders) {
   std::vector<Vec4> in;
   for (int i = 0; i < 100000; ++i) in.push_back({rng.uniform(-110.0f, 89.0f), 0, 0, 0});
   for (int i = 0; i < 100000; ++i)  // |x| from 2^-140 to 1: Kahan's branch, u = 1 and subnormals
-    in.push_back({std::ldexp(rng.uniform(1.0f, 2.0f), -int(rng.bits() % 141)) * (rng.unit() < 0.5f ? -1.0f : 1.0f), 0, 0, 0});
-  for (float s : {0.0f, -0.0f, INFINITY, -INFINITY, 0.5f, -0.5f, 0.49999997f, -0.49999997f, 1e-40f, -1e-40f, NAN})
+    in.push_back(
+        {std::ldexp(rng.uniform(1.0f, 2.0f), -int(rng.bits() % 141)) * (rng.unit() < 0.5f ? -1.0f : 1.0f), 0,
+         0, 0});
+  for (float s :
+       {0.0f, -0.0f, INFINITY, -INFINITY, 0.5f, -0.5f, 0.49999997f, -0.49999997f, 1e-40f, -1e-40f, NAN})
     in.push_back({s, 0, 0, 0});
   gl::Renderer& r = renderer(Filtering::Exact, Raster::Exact);
   const Scene scene = goldenScene("group1-sigma1-64");
@@ -290,8 +314,10 @@ TEST(GlslStages, Expm1IsTheCppBitsExceptFlushedSubnormalsInFragmentShaders) {
     for (size_t i = 0; i < in.size(); ++i) {
       const float cpu = expm1Lane(in[i][0]);
       if (bitsOf(cpu) == bitsOf(out[i][0]) || (std::isnan(cpu) && std::isnan(out[i][0]))) continue;
-      if (fragment && (isSubnormal(in[i][0]) || isSubnormal(cpu))) ++flushed;
-      else if (++diff < 4) ADD_FAILURE() << "expm1Lane(" << in[i][0] << ") = " << cpu << ", GLSL " << out[i][0];
+      if (fragment && (isSubnormal(in[i][0]) || isSubnormal(cpu)))
+        ++flushed;
+      else if (++diff < 4)
+        ADD_FAILURE() << "expm1Lane(" << in[i][0] << ") = " << cpu << ", GLSL " << out[i][0];
     }
     std::printf("[ expm1, %s shader ] %zu inputs: %lld differ (+%lld with a subnormal argument or result)\n",
                 fragment ? "fragment" : "compute", in.size(), (long long)diff, (long long)flushed);
@@ -313,32 +339,46 @@ TEST(GlslStages, IlsmIncreaseIsTheCppBitsAndNeverNegative) {
     const float x = i % 101 == 0 ? 0.0f : logUniform(-12.0f, 11.0f);
     float lo, hi;
     switch (i % 5) {
-      case 0: lo = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1), hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1); break;
-      case 1: lo = logUniform(-12, 11), hi = lo * (1 + logUniform(-14, -1)); break;  // one side, nearly equal
-      case 2: hi = -logUniform(-12, 11), lo = hi * (1 + logUniform(-14, -1)); break;  // negative side
-      case 3: lo = logUniform(-16, -10), hi = logUniform(-16, -9); break;  // at or below X(0)
-      default: lo = hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1); break;
+      case 0:
+        lo = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1),
+        hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1);
+        break;
+      case 1:
+        lo = logUniform(-12, 11), hi = lo * (1 + logUniform(-14, -1));
+        break;  // one side, nearly equal
+      case 2:
+        hi = -logUniform(-12, 11), lo = hi * (1 + logUniform(-14, -1));
+        break;  // negative side
+      case 3:
+        lo = logUniform(-16, -10), hi = logUniform(-16, -9);
+        break;  // at or below X(0)
+      default:
+        lo = hi = logUniform(-12, 11) * (rng.unit() < 0.5f ? -1 : 1);
+        break;
     }
     if (lo > hi) std::swap(lo, hi);
     in.push_back({x, lo, hi, 0});
   }
   const Scene scene = goldenScene("group1-sigma1-64");
   const IlsmSampler ilsm(goldenTables().ilsm, 1.0);
-  const auto exact = renderer(Filtering::Exact, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
-  const auto hardware = renderer(Filtering::Hardware, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
+  const auto exact =
+      renderer(Filtering::Exact, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
+  const auto hardware =
+      renderer(Filtering::Hardware, Raster::Exact).runStage(gl::Stage::IlsmIncrease, scene, in, zeros(n)).out;
   int64_t diff = 0, oldNegative = 0, hardwareBad = 0;
   for (size_t i = 0; i < n; ++i) {
     const float ux = coordOfX(in[i][0]);
     const float cpu = ilsm.integratedIncrease(ux, in[i][1], in[i][2]);
     oldNegative += ilsm.integratedAt(ux, in[i][2]) - ilsm.integratedAt(ux, in[i][1]) < 0;
     if (bitsOf(cpu) != bitsOf(exact[i][0]) && ++diff < 4)
-      ADD_FAILURE() << "integratedIncrease(x " << in[i][0] << ", " << in[i][1] << ", " << in[i][2] << ") = " << cpu
-                    << ", GLSL " << exact[i][0];
+      ADD_FAILURE() << "integratedIncrease(x " << in[i][0] << ", " << in[i][1] << ", " << in[i][2]
+                    << ") = " << cpu << ", GLSL " << exact[i][0];
     hardwareBad += !(hardware[i][0] >= 0);
   }
-  std::printf("[ ILSM increase ] %zu pairs (%lld where the difference of two lookups is negative): %lld differ; "
-              "hardware filtering: %lld negative or NaN\n",
-              n, (long long)oldNegative, (long long)diff, (long long)hardwareBad);
+  std::printf(
+      "[ ILSM increase ] %zu pairs (%lld where the difference of two lookups is negative): %lld differ; "
+      "hardware filtering: %lld negative or NaN\n",
+      n, (long long)oldNegative, (long long)diff, (long long)hardwareBad);
   EXPECT_EQ(diff, 0);
   EXPECT_EQ(hardwareBad, 0);
   EXPECT_GT(oldNegative, 0);  // the inputs reach the case the increase exists for
@@ -372,16 +412,18 @@ TEST(GlslStages, FolarFragmentAndRealisticColorAreTheCppBits) {
   fs.raymap = &raymap, fs.lsm = &lsm, fs.ilsm = &ilsm;
   int64_t fragDiff = 0, lit = 0, colorDiff = 0;
   for (size_t i = 0; i < n; ++i) {
-    const RawFragment<float> cpu = folarFragment(fs, Vec3f{a[i][0], a[i][1], a[i][2]}, Vec3f{b[i][0], b[i][1], b[i][2]},
-                                              Vec3f{0, 0, 0}, a[i][3], b[i][3]);
+    const RawFragment<float> cpu =
+        folarFragment(fs, Vec3f{a[i][0], a[i][1], a[i][2]}, Vec3f{b[i][0], b[i][1], b[i][2]}, Vec3f{0, 0, 0},
+                      a[i][3], b[i][3]);
     lit += cpu.L > 0;
-    fragDiff += bitsOf(cpu.tau) != bitsOf(frag[i][0]) || (bitsOf(cpu.L) != bitsOf(frag[i][1]) && !isSubnormal(cpu.L));
+    fragDiff +=
+        bitsOf(cpu.tau) != bitsOf(frag[i][0]) || (bitsOf(cpu.L) != bitsOf(frag[i][1]) && !isSubnormal(cpu.L));
     const Rgba<float> c = realisticColor(scene.realistic, colorIn[i][0], colorIn[i][1]);
     colorDiff += bitsOf(c.r) != bitsOf(color[i][0]) || bitsOf(c.g) != bitsOf(color[i][1]) ||
                  bitsOf(c.b) != bitsOf(color[i][2]) || bitsOf(c.a) != bitsOf(color[i][3]);
   }
-  std::printf("[ fragment ] %zu fragments (%lld lit): %lld differ; realistic colours: %lld differ\n", n, (long long)lit,
-              (long long)fragDiff, (long long)colorDiff);
+  std::printf("[ fragment ] %zu fragments (%lld lit): %lld differ; realistic colours: %lld differ\n", n,
+              (long long)lit, (long long)fragDiff, (long long)colorDiff);
   EXPECT_EQ(fragDiff, 0);
   EXPECT_EQ(colorDiff, 0);
   EXPECT_GT(lit, int64_t(n) / 10);
@@ -406,12 +448,14 @@ FrameAgreement agreement(const ImageF& ref, const ImageF& img) {
     }
     const double rb = ref.channels[2][i], vb = img.channels[2][i];
     if (bitsOf(float(rb)) != bitsOf(float(vb)))
-      a.maxRel[2] = std::max(a.maxRel[2], std::isfinite(rb) && std::isfinite(vb) ? std::fabs(vb - rb) : INFINITY);
+      a.maxRel[2] =
+          std::max(a.maxRel[2], std::isfinite(rb) && std::isfinite(vb) ? std::fabs(vb - rb) : INFINITY);
   }
   return a;
 }
 
-const char* kGoldens[] = {"group1-sigma1-64", "group2-sigma1-64", "group3-sigma1-64", "group1-sigma1-stereo-headset-64"};
+const char* kGoldens[] = {"group1-sigma1-64", "group2-sigma1-64", "group3-sigma1-64",
+                          "group1-sigma1-stereo-headset-64"};
 
 // Exact mode (texelFetch filtering, CPU coverage): at least 99.9% of each golden image's pixels
 // have the golden bits in all four channels, and any other pixel is within 2^-20 relative in tau
@@ -424,9 +468,11 @@ TEST(GlslGolden, ExactModeGivesTheGoldenBits) {
     ASSERT_EQ(img.width, ref.width);
     ASSERT_EQ(img.height, ref.height);
     const FrameAgreement a = agreement(ref, img);
-    std::printf("[ golden exact ] %-34s %lld of %lld pixels identical (%.3f%%); max rel tau %.3g, L %.3g, abs ln L %.3g\n",
-                name, (long long)a.identical, (long long)a.pixels, 100.0 * a.identical / a.pixels, a.maxRel[0],
-                a.maxRel[1], a.maxRel[2]);
+    std::printf(
+        "[ golden exact ] %-34s %lld of %lld pixels identical (%.3f%%); max rel tau %.3g, L %.3g, abs ln L "
+        "%.3g\n",
+        name, (long long)a.identical, (long long)a.pixels, 100.0 * a.identical / a.pixels, a.maxRel[0],
+        a.maxRel[1], a.maxRel[2]);
     EXPECT_GE(double(a.identical), 0.999 * double(a.pixels)) << name;
     EXPECT_LE(a.maxRel[0], std::ldexp(1.0, -20)) << name;
     EXPECT_LE(a.maxRel[1], std::ldexp(1.0, -20)) << name;
@@ -435,7 +481,7 @@ TEST(GlslGolden, ExactModeGivesTheGoldenBits) {
 }
 
 struct Accuracy {
-  double sse[3];          // R, G, B (B over both L > 0)
+  double sse[3];  // R, G, B (B over both L > 0)
   double maxRelTau, maxRelL;
   double p99RelL;
 };
@@ -445,7 +491,8 @@ Accuracy accuracy(const ImageF& ref, const ImageF& img) {
   for (int k = 0; k < 3; ++k) a.sse[k] = c.channels[k].sse.defined ? c.channels[k].sse.value : NAN;
   std::vector<double> relL;
   for (size_t i = 0; i < ref.channels[0].size(); ++i) {
-    const double t = ref.channels[0][i], tv = img.channels[0][i], l = ref.channels[1][i], lv = img.channels[1][i];
+    const double t = ref.channels[0][i], tv = img.channels[0][i], l = ref.channels[1][i],
+                 lv = img.channels[1][i];
     if (t != tv) a.maxRelTau = std::max(a.maxRelTau, t == 0 ? INFINITY : std::fabs(tv - t) / t);
     const double rl = l == lv ? 0.0 : (l == 0 ? INFINITY : std::fabs(lv - l) / l);
     a.maxRelL = std::max(a.maxRelL, rl);
@@ -457,8 +504,9 @@ Accuracy accuracy(const ImageF& ref, const ImageF& img) {
 }
 
 void printAccuracy(const char* what, const char* name, const Accuracy& a) {
-  std::printf("[ %s ] %-34s SSE tau %.3g, L %.3g, ln L %.3g; max rel tau %.3g, L %.3g (99th percentile %.3g)\n", what,
-              name, a.sse[0], a.sse[1], a.sse[2], a.maxRelTau, a.maxRelL, a.p99RelL);
+  std::printf(
+      "[ %s ] %-34s SSE tau %.3g, L %.3g, ln L %.3g; max rel tau %.3g, L %.3g (99th percentile %.3g)\n", what,
+      name, a.sse[0], a.sse[1], a.sse[2], a.maxRelTau, a.maxRelL, a.p99RelL);
 }
 
 // Hardware filtering (GL_LINEAR at the texel-centre remap) with the CPU's coverage, against the
@@ -467,7 +515,8 @@ void printAccuracy(const char* what, const char* name, const Accuracy& a) {
 TEST(GlslGolden, HardwareFilteringStaysWithinTheStatedSseAndRelativeError) {
   REQUIRE_GL();
   for (const char* name : kGoldens) {
-    const Accuracy a = accuracy(goldenImage(name), renderer(Filtering::Hardware, Raster::Exact).render(goldenScene(name)));
+    const Accuracy a =
+        accuracy(goldenImage(name), renderer(Filtering::Hardware, Raster::Exact).render(goldenScene(name)));
     printAccuracy("hardware", name, a);
     EXPECT_LT(a.sse[0], 1e-12) << name;
     EXPECT_LT(a.sse[1], 2e-13) << name;
@@ -486,7 +535,8 @@ TEST(GlslGolden, GlRasterizationStaysWithinTheStatedSseAndRelativeError) {
   for (Filtering f : {Filtering::Exact, Filtering::Hardware})
     for (const char* name : kGoldens) {
       const Accuracy a = accuracy(goldenImage(name), renderer(f, Raster::Gl).render(goldenScene(name)));
-      printAccuracy(f == Filtering::Exact ? "gl raster, exact filtering" : "gl raster, hardware filtering", name, a);
+      printAccuracy(f == Filtering::Exact ? "gl raster, exact filtering" : "gl raster, hardware filtering",
+                    name, a);
       EXPECT_LT(a.sse[0], 2e-7) << name;
       EXPECT_LT(a.sse[1], 1e-3) << name;
       EXPECT_LT(a.sse[2], 2e-5) << name;
@@ -504,8 +554,8 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsForParticlesBackgroundAndBothColorings)
   REQUIRE_GL();
   Scene s = goldenScene("group2-sigma1-64");
   s.width = 83, s.height = 61;
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f},
-                 Particle{{0.5f, -0.3f, 0.1f}, 0.9f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}, Particle{{0.5f, -0.3f, 0.1f}, 0.9f}};
   // The plane faces the camera and cuts through the particles: part of their fragments lie behind it.
   const int64_t open = [&] {
     const RaymapSampler raymap(goldenTables().raymap);
@@ -530,24 +580,26 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsForParticlesBackgroundAndBothColorings)
   // A second plane, edge-on to the view (its normal the camera's right vector), to the right of the
   // eye: only the rays of the image's right part meet it, so the realistic background colour
   // covers part of the image and the rest stays transparent.
-  const Background planes[2] = {*s.background, Background{{-0.2, 0, 0.2}, {-0.707, 0, 0.707}, {0.4f, 0.3f, 0.2f}}};
+  const Background planes[2] = {*s.background,
+                                Background{{-0.2, 0, 0.2}, {-0.707, 0, 0.707}, {0.4f, 0.3f, 0.2f}}};
   for (const Background& plane : planes)
-  for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic})
-    for (int variant = 0; variant < 2; ++variant) {
-      s.background = plane;
-      s.coloring = mode;
-      s.folar.midpoint = variant ? MidpointMode::Exact : MidpointMode::Fragment;
-      s.folar.attenuation = variant ? AttenuationMode::Thesis : AttenuationMode::Scaled;
-      const ImageF cpu = cpuRender(s);
-      const ImageF port = renderer(Filtering::Exact, Raster::Exact).render(s);
-      const FrameAgreement a = agreement(cpu, port);
-      int64_t background = 0;
-      for (float alpha : cpu.channels[3]) background += alpha == 1.0f;
-      std::printf("[ cpu vs port ] plane %d, %s, variant %d: %lld of %lld pixels identical (%lld with alpha 1)\n",
-                  int(&plane - planes), mode == ColoringMode::Raw ? "raw" : "realistic", variant, (long long)a.identical, (long long)a.pixels,
-                  (long long)background);
-      EXPECT_EQ(a.identical, a.pixels);
-    }
+    for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic})
+      for (int variant = 0; variant < 2; ++variant) {
+        s.background = plane;
+        s.coloring = mode;
+        s.folar.midpoint = variant ? MidpointMode::Exact : MidpointMode::Fragment;
+        s.folar.attenuation = variant ? AttenuationMode::Thesis : AttenuationMode::Scaled;
+        const ImageF cpu = cpuRender(s);
+        const ImageF port = renderer(Filtering::Exact, Raster::Exact).render(s);
+        const FrameAgreement a = agreement(cpu, port);
+        int64_t background = 0;
+        for (float alpha : cpu.channels[3]) background += alpha == 1.0f;
+        std::printf(
+            "[ cpu vs port ] plane %d, %s, variant %d: %lld of %lld pixels identical (%lld with alpha 1)\n",
+            int(&plane - planes), mode == ColoringMode::Raw ? "raw" : "realistic", variant,
+            (long long)a.identical, (long long)a.pixels, (long long)background);
+        EXPECT_EQ(a.identical, a.pixels);
+      }
 }
 
 // The thesis's scenes (examples/scenes: Groups 1-5 at every density, raw and realistic, stereo) at
@@ -591,9 +643,11 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsOnTheThesisScenes) {
         }
         if (!same) (sub ? flushed : unexplained) += 1;
       }
-      std::printf("[ thesis scenes ] %-24s %s%lld of %lld pixels identical, %lld differ at a subnormal, %lld otherwise\n",
-                  name.c_str(), views.size() > 1 ? (v ? "right eye " : "left eye ") : "", (long long)a.identical,
-                  (long long)a.pixels, (long long)flushed, (long long)unexplained);
+      std::printf(
+          "[ thesis scenes ] %-24s %s%lld of %lld pixels identical, %lld differ at a subnormal, %lld "
+          "otherwise\n",
+          name.c_str(), views.size() > 1 ? (v ? "right eye " : "left eye ") : "", (long long)a.identical,
+          (long long)a.pixels, (long long)flushed, (long long)unexplained);
       EXPECT_GE(double(a.identical), 0.999 * double(a.pixels)) << name;
       EXPECT_EQ(unexplained, 0) << name;
       total += a.pixels, identical += a.identical, subnormal += flushed;
@@ -635,8 +689,10 @@ TEST(GlslRender, ExactModeGivesTheCpuBitsAndNoNegativeLAtHighDensities) {
         bad += !(L >= 0) || std::isnan(lnL) || ((L == 0) != (lnL == -INFINITY));
       }
       const char* m = midpoint == MidpointMode::Exact ? "exact" : "fragment";
-      std::printf("[ high density ] %s at sigma %g, midpoint %s: %lld of %lld pixels identical, %lld lit, %lld with L < 0 or NaN\n",
-                  file, sigma, m, (long long)a.identical, (long long)a.pixels, (long long)lit, (long long)bad);
+      std::printf(
+          "[ high density ] %s at sigma %g, midpoint %s: %lld of %lld pixels identical, %lld lit, %lld with "
+          "L < 0 or NaN\n",
+          file, sigma, m, (long long)a.identical, (long long)a.pixels, (long long)lit, (long long)bad);
       EXPECT_EQ(a.identical, a.pixels) << file << " midpoint " << m;
       EXPECT_EQ(bad, 0) << file << " midpoint " << m;
     }
@@ -652,10 +708,12 @@ CommandResult run(const std::string& command) { return test::runCommand(command)
 TEST(GlslCli, RenderOfAGoldenSceneFileWritesTheGoldenBits) {
   REQUIRE_GL();
   const fs::path dir = test::freshDir("glsl_cli");
-  const CommandResult r = run(std::string(FOLAR_GL_EXE) + " render " + FOLAR_GOLDEN_DIR + "/group3-sigma1-64.json --out " +
-                              (dir / "g3.exr").string() + " --tables-dir " + (dir / "tables").string());
+  const CommandResult r =
+      run(std::string(FOLAR_GL_EXE) + " render " + FOLAR_GOLDEN_DIR + "/group3-sigma1-64.json --out " +
+          (dir / "g3.exr").string() + " --tables-dir " + (dir / "tables").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const FrameAgreement a = agreement(goldenImage("group3-sigma1-64"), inRgbaOrder(readExr((dir / "g3.exr").string())));
+  const FrameAgreement a =
+      agreement(goldenImage("group3-sigma1-64"), inRgbaOrder(readExr((dir / "g3.exr").string())));
   EXPECT_EQ(a.identical, a.pixels);
   fs::remove_all(dir);
 }
@@ -666,8 +724,9 @@ TEST(GoldenSceneFiles, FolarRenderOfEachReproducesItsGoldenImage) {
   const fs::path dir = test::freshDir("golden_files");
   for (const char* name : kGoldens) {
     const std::string out = (dir / (std::string(name) + ".exr")).string();
-    const CommandResult r = run(std::string(FOLAR_EXE) + " render " + FOLAR_GOLDEN_DIR + "/" + name + ".json --out " +
-                                out + " --tables-dir " + (dir / "tables").string() + " --threads 2");
+    const CommandResult r =
+        run(std::string(FOLAR_EXE) + " render " + FOLAR_GOLDEN_DIR + "/" + name + ".json --out " + out +
+            " --tables-dir " + (dir / "tables").string() + " --threads 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const FrameAgreement a = agreement(goldenImage(name), inRgbaOrder(readExr(out)));
     EXPECT_EQ(a.identical, a.pixels) << name;
@@ -685,9 +744,9 @@ TEST(GlslCli, AnyLlvmpipeThreadCountGivesTheSameBits) {
     ImageF first;
     for (int threads : {1, 2, 3}) {
       const std::string out = (dir / ("t" + std::to_string(threads) + ".exr")).string();
-      const CommandResult r = run("LP_NUM_THREADS=" + std::to_string(threads) + " " + FOLAR_GL_EXE + " render " +
-                                  FOLAR_GOLDEN_DIR + "/" + name + ".json --raster " + raster + " --out " + out +
-                                  " --tables-dir " + (dir / "tables").string());
+      const CommandResult r = run("LP_NUM_THREADS=" + std::to_string(threads) + " " + FOLAR_GL_EXE +
+                                  " render " + FOLAR_GOLDEN_DIR + "/" + name + ".json --raster " + raster +
+                                  " --out " + out + " --tables-dir " + (dir / "tables").string());
       ASSERT_EQ(r.exitCode, 0) << r.output;
       const ImageF img = inRgbaOrder(readExr(out));
       if (threads == 1) {
@@ -709,9 +768,10 @@ TEST(GlslCli, AnyLlvmpipeThreadCountGivesTheSameBits) {
 // step failed and which packages provide it, and writes nothing.
 TEST(GlslCli, NoEglDisplayFailsSayingWhatIsMissing) {
   const fs::path dir = test::freshDir("glsl_noegl");
-  const CommandResult r = run("__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json " + std::string(FOLAR_GL_EXE) +
-                              " render " + FOLAR_GOLDEN_DIR + "/group1-sigma1-64.json --out " + (dir / "x.exr").string() +
-                              " --tables-dir " + (dir / "tables").string());
+  const CommandResult r =
+      run("__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json " + std::string(FOLAR_GL_EXE) +
+          " render " + FOLAR_GOLDEN_DIR + "/group1-sigma1-64.json --out " + (dir / "x.exr").string() +
+          " --tables-dir " + (dir / "tables").string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("no EGL display"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("libegl-mesa0"), std::string::npos) << r.output;
@@ -721,8 +781,8 @@ TEST(GlslCli, NoEglDisplayFailsSayingWhatIsMissing) {
 
 TEST(GlslCli, BadModesAndScenesAreRefusedNamingWhatIsAllowed) {
   const fs::path dir = test::freshDir("glsl_bad");
-  const std::string exe = std::string(FOLAR_GL_EXE) + " render " + FOLAR_GOLDEN_DIR + "/group1-sigma1-64.json --out " +
-                          (dir / "x.exr").string();
+  const std::string exe = std::string(FOLAR_GL_EXE) + " render " + FOLAR_GOLDEN_DIR +
+                          "/group1-sigma1-64.json --out " + (dir / "x.exr").string();
   CommandResult r = run(exe + " --filtering linear");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--filtering"), std::string::npos) << r.output;
@@ -734,9 +794,13 @@ TEST(GlslCli, BadModesAndScenesAreRefusedNamingWhatIsAllowed) {
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("LP_NUM_THREADS"), std::string::npos) << r.output;
   std::FILE* f = std::fopen((dir / "bad.json").c_str(), "w");
-  std::fputs("{\"camera\": {\"position\": [0, 0, 2], \"direction\": [0, 0, -1], \"up\": [0, 1, 0]}, \"fog\": {\"sigma\": 500}}", f);
+  std::fputs(
+      "{\"camera\": {\"position\": [0, 0, 2], \"direction\": [0, 0, -1], \"up\": [0, 1, 0]}, \"fog\": "
+      "{\"sigma\": 500}}",
+      f);
   std::fclose(f);
-  r = run(std::string(FOLAR_GL_EXE) + " render " + (dir / "bad.json").string() + " --out " + (dir / "x.exr").string());
+  r = run(std::string(FOLAR_GL_EXE) + " render " + (dir / "bad.json").string() + " --out " +
+          (dir / "x.exr").string());
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("/fog/sigma"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[0.01, 100]"), std::string::npos) << r.output;

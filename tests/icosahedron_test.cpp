@@ -1,11 +1,11 @@
 #include "icosahedron.h"
 
-#include <glm/glm.hpp>
-#include <glm/gtx/intersect.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
+#include <glm/gtx/intersect.hpp>
 #include <set>
 #include <vector>
 
@@ -18,8 +18,8 @@ const double kPhi = (1.0 + std::sqrt(5.0)) / 2.0;
 
 glm::dvec3 exactVertex(int k) {
   const double n = std::sqrt(1.0 + kPhi * kPhi), A = kPhi / n, B = 1.0 / n;
-  const glm::dvec3 v[12] = {{-A, -B, 0}, {-A, B, 0}, {A, -B, 0}, {A, B, 0}, {0, -A, -B}, {0, -A, B},
-                            {0, A, -B},  {0, A, B},  {-B, 0, -A}, {B, 0, -A}, {-B, 0, A}, {B, 0, A}};
+  const glm::dvec3 v[12] = {{-A, -B, 0}, {-A, B, 0}, {A, -B, 0},  {A, B, 0},  {0, -A, -B}, {0, -A, B},
+                            {0, A, -B},  {0, A, B},  {-B, 0, -A}, {B, 0, -A}, {-B, 0, A},  {B, 0, A}};
   return v[k];
 }
 
@@ -32,7 +32,9 @@ std::vector<int> facetVertices(int f) {
 
 const double kEdge = glm::distance(exactVertex(0), exactVertex(1));  // 1.0515 for the unit icosahedron
 
-bool adjacent(int a, int b) { return a != b && std::fabs(glm::distance(exactVertex(a), exactVertex(b)) - kEdge) < 1e-9; }
+bool adjacent(int a, int b) {
+  return a != b && std::fabs(glm::distance(exactVertex(a), exactVertex(b)) - kEdge) < 1e-9;
+}
 
 // Facets hit by the ray from the centre along w, brute force against all 20 triangles: a
 // barycentric test with a margin (negative: hit by at least that much; positive: allowance).
@@ -87,7 +89,9 @@ TEST(Icosahedron, GroupFramesAreOrthonormalWithRightEqualNCrossUp) {
     EXPECT_NEAR(glm::dot(up, right), 0.0, 1e-7);
     const glm::dvec3 expected = glm::cross(n, up);
     EXPECT_NEAR(glm::distance(right, expected), 0.0, 1e-7);
-    const glm::dvec3 expectedUp = k < 4 ? glm::dvec3(0, 0, 1) : k < 8 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 expectedUp = k < 4   ? glm::dvec3(0, 0, 1)
+                                  : k < 8 ? glm::dvec3(1, 0, 0)
+                                          : glm::dvec3(0, 1, 0);
     EXPECT_EQ(up, expectedUp);
   }
 }
@@ -172,7 +176,8 @@ TEST(FacetTracing, EqualsBruteForceOnAndNearEveryVertexAndEdge) {
   EXPECT_GT(checked, 5000);
 }
 
-// The thesis's 4-digit condition normals (docs/method.md section 2), the reading the code rejects for phi exactly.
+// The thesis's 4-digit condition normals (docs/method.md section 2), the reading the code rejects for phi
+// exactly.
 int traceWithFourDigitNormals(const Vec3f& d) {
   const Vec3f normals[3] = {{-1.618f, 2.618f, 1.0f}, {1.0f, -1.618f, 2.618f}, {2.618f, 1.0f, -1.618f}};
   const int octant = (d.x < 0) + 2 * (d.y < 0) + 4 * (d.z < 0);

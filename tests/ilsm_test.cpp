@@ -2,12 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "reference_lookup.h"
-
 #include <cfloat>
 #include <cmath>
 #include <functional>
 
+#include "reference_lookup.h"
 #include "test_util.h"
 
 namespace folar {
@@ -29,8 +28,10 @@ double adaptiveSimpson(const std::function<double(double)>& f, double a, double 
         const double c = 0.5 * (a + b), d = 0.5 * (a + c), e = 0.5 * (c + b);
         const double fd = f(d), fe = f(e);
         const double left = (c - a) / 6 * (fa + 4 * fd + fc), right = (b - c) / 6 * (fc + 4 * fe + fb);
-        if (depth <= 0 || std::fabs(left + right - whole) <= 15 * eps) return left + right + (left + right - whole) / 15;
-        return rec(a, c, fa, fc, fd, left, eps / 2, depth - 1) + rec(c, b, fc, fb, fe, right, eps / 2, depth - 1);
+        if (depth <= 0 || std::fabs(left + right - whole) <= 15 * eps)
+          return left + right + (left + right - whole) / 15;
+        return rec(a, c, fa, fc, fd, left, eps / 2, depth - 1) +
+               rec(c, b, fc, fb, fe, right, eps / 2, depth - 1);
       };
   return rec(a, b, fa, fb, fc, whole, eps, depth);
 }
@@ -47,7 +48,8 @@ TEST(Ilsm, FirstSampleIsLTimesXZeroAndColumnsNeverDecrease) {
       const float stored = t.lnL[(slot * n + 0) * n + u];
       ASSERT_EQ(stored, static_cast<float>(std::log(std::max(first, double(FLT_MIN)))));
       for (int w = 1; w < n; ++w)
-        ASSERT_GE(t.lnL[(slot * n + w) * n + u], t.lnL[(slot * n + w - 1) * n + u]) << "u " << u << " w " << w;
+        ASSERT_GE(t.lnL[(slot * n + w) * n + u], t.lnL[(slot * n + w - 1) * n + u])
+            << "u " << u << " w " << w;
     }
   }
 }
@@ -70,7 +72,8 @@ TEST(Ilsm, AgreesWithAnAdaptiveQuadratureOfEquation21) {
     const LsmRow row = computeLsmRow(p.lsm, v, 2);
     const std::vector<double> column = integrateIlsmColumn(p, row.total, sigma, ui);
     auto integrand = [&](double s) {
-      return lut::interpolate(row.total.data(), n, lut::coordOfX(std::sqrt(x * x + s * s))) * std::exp(-sigma * s);
+      return lut::interpolate(row.total.data(), n, lut::coordOfX(std::sqrt(x * x + s * s))) *
+             std::exp(-sigma * s);
     };
     const double first = lut::interpolate(row.total.data(), n, lut::coordOfX(x)) * x0;
     const double rest = adaptiveSimpson(integrand, x0, lambda, 1e-10 * column[wi] + 1e-300, 45);
@@ -87,13 +90,14 @@ TEST(Ilsm, AgreesWithAnAdaptiveQuadratureOfEquation21) {
     }
     // And the stored float is that value's logarithm.
     const IlsmTable one = buildIlsm(p, sigmaSamplesFor({sigma}, n), {1, nullptr});
-    EXPECT_NEAR(one.lnL[(size_t(one.slotOf(vi)) * n + wi) * n + ui], std::log(std::max(column[wi], double(FLT_MIN))),
-                1e-5);
+    EXPECT_NEAR(one.lnL[(size_t(one.slotOf(vi)) * n + wi) * n + ui],
+                std::log(std::max(column[wi], double(FLT_MIN))), 1e-5);
     ++checked;
   }
-  std::printf("[ ilsm     ] %d random interior samples: worst relative error %.3g against the same integral from "
-              "X(0); against eq. 21 from 0: %.3g overall, %.3g for x >= 100 X(0)\n",
-              checked, worst, worstFromZero, worstFromZeroFarX);
+  std::printf(
+      "[ ilsm     ] %d random interior samples: worst relative error %.3g against the same integral from "
+      "X(0); against eq. 21 from 0: %.3g overall, %.3g for x >= 100 X(0)\n",
+      checked, worst, worstFromZero, worstFromZeroFarX);
   EXPECT_GT(checked, 40);
 }
 
@@ -118,7 +122,8 @@ TEST(Ilsm, PartialAndThreadedBuildsHoldTheSameSlices) {
   const size_t slice = size_t(p.resolution) * p.resolution;
   for (size_t slot = 0; slot < some.indices.size(); ++slot)
     for (size_t i = 0; i < slice; ++i)
-      ASSERT_EQ(test::bitsOf(part.lnL[slot * slice + i]), test::bitsOf(full.lnL[some.indices[slot] * slice + i]));
+      ASSERT_EQ(test::bitsOf(part.lnL[slot * slice + i]),
+                test::bitsOf(full.lnL[some.indices[slot] * slice + i]));
 }
 
 }  // namespace
@@ -139,11 +144,13 @@ TEST(Ilsm, FirstSampleBiasNearTheLaserIsAsDocumented) {
   auto bias = [&](double x) {
     const double first = test::lookup(lsm, 1.0, x) * x0;
     const double exact = adaptiveSimpson(
-        [&](double s) { return test::lookup(lsm, 1.0, std::sqrt(x * x + s * s)) * std::exp(-s); }, 0, x0, 1e-9 * first, 30);
+        [&](double s) { return test::lookup(lsm, 1.0, std::sqrt(x * x + s * s)) * std::exp(-s); }, 0, x0,
+        1e-9 * first, 30);
     return first / exact - 1;
   };
-  for (double x : {x0, 1e-4, 2e-4, 5e-4, 1e-3}) std::printf("[ ilsm     ] x %.3g: first-sample bias %.3f%%\n", x, 100 * bias(x));
-  EXPECT_NEAR(bias(x0), 0.268, 0.01);    // 26.8% at the smallest x
+  for (double x : {x0, 1e-4, 2e-4, 5e-4, 1e-3})
+    std::printf("[ ilsm     ] x %.3g: first-sample bias %.3f%%\n", x, 100 * bias(x));
+  EXPECT_NEAR(bias(x0), 0.268, 0.01);      // 26.8% at the smallest x
   EXPECT_NEAR(bias(2e-4), 0.0151, 0.002);  // 1.5%
   EXPECT_LT(std::fabs(bias(1e-3)), 1e-3);  // below 0.1% from x = 1e-3 on
 }

@@ -88,8 +88,8 @@ TEST(CompareCli, ExitCodesForEveryOutcome) {
   ImageF nan = a;
   nan.channels[1][7] = NAN;
   ImageF fewer(32, 16, {"R", "G"});
-  const std::string ps = save("slight.exr", slightly), pn = save("nan.exr", nan), pf = save("fewer.exr", fewer),
-                    psmall = save("small.exr", pattern(16, 16, 1, 0));
+  const std::string ps = save("slight.exr", slightly), pn = save("nan.exr", nan),
+                    pf = save("fewer.exr", fewer), psmall = save("small.exr", pattern(16, 16, 1, 0));
   EXPECT_EQ(runCompare(pa + " " + pa), 0);
   EXPECT_EQ(runCompare(pa + " " + ps + " --failpercent 1"), 1);  // over the threshold, within the percent
   EXPECT_EQ(runCompare(pa + " " + ps), 2);                       // over the threshold, no percent allowed
@@ -105,7 +105,9 @@ TEST(CompareCli, ExitCodesForEveryOutcome) {
   EXPECT_TRUE(fs::exists(dir / "d.exr"));
   EXPECT_TRUE(fs::exists(dir / "h.png"));
   const ImageF d = readExr((dir / "d.exr").string());
-  EXPECT_NEAR(d.channels[std::find(d.channelNames.begin(), d.channelNames.end(), "R") - d.channelNames.begin()][5], 0.01f, 1e-6f);
+  EXPECT_NEAR(
+      d.channels[std::find(d.channelNames.begin(), d.channelNames.end(), "R") - d.channelNames.begin()][5],
+      0.01f, 1e-6f);
   fs::remove_all(dir);
 }
 
@@ -113,7 +115,7 @@ TEST(CompareCli, ExitCodesForEveryOutcome) {
 // failPercent of the pixels (or allowFailures), and hardfail overrides the percent; warnings are the
 // same with their own thresholds; the verdict is the worst channel's.
 TEST(Tolerance, TiersFollowIdiffsRules) {
-  ImageF a = pattern(20, 10, 1, 0), b = a;  // 200 pixels
+  ImageF a = pattern(20, 10, 1, 0), b = a;                     // 200 pixels
   for (int i = 0; i < 6; ++i) b.channels[0][i * 17] += 0.01f;  // 3% of R moved by 0.01
   Tolerance t;
   t.all.fail = 0.004;
@@ -122,7 +124,8 @@ TEST(Tolerance, TiersFollowIdiffsRules) {
   t.failPercent = 10;
   EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Warning);  // within the failures, over the warnings
   t.warnPercent = 3;
-  EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Pass);  // idiff -fail 0.004 -failpercent 10 -warn 0.004 -warnpercent 3
+  EXPECT_EQ(judge(a, b, {"R"}, t).verdict,
+            Verdict::Pass);  // idiff -fail 0.004 -failpercent 10 -warn 0.004 -warnpercent 3
   t.all.hardFail = 0.005;
   EXPECT_EQ(judge(a, b, {"R"}, t).verdict, Verdict::Failure);
   t.allowFailures = 6;
@@ -151,7 +154,8 @@ TEST(Tolerance, NonFiniteValuesFailInTheirOwnChannel) {
   const ToleranceResult r = judge(a, b, {"R", "G", "B"}, Tolerance{});
   EXPECT_EQ(r.channels[1].verdict, Verdict::Failure);
   EXPECT_EQ(r.channels[1].nonFinite, 1);
-  EXPECT_NE(r.channels[1].firstNonFinite.find("second image, pixel (9, 0): nan"), std::string::npos) << r.channels[1].firstNonFinite;
+  EXPECT_NE(r.channels[1].firstNonFinite.find("second image, pixel (9, 0): nan"), std::string::npos)
+      << r.channels[1].firstNonFinite;
   EXPECT_EQ(r.channels[0].nonFinite, 0);
   EXPECT_EQ(judge(a, a, {"B"}, Tolerance{}).verdict, Verdict::Pass);  // -inf where L = 0, in both
 }
@@ -167,13 +171,15 @@ TEST(CompareCli, IdiffTiersPerChannelThresholdsAndJson) {
   writeExr(pb, b);
   const std::string both = pa + " " + pb;
   EXPECT_EQ(runCompare(both + " --fail 0.004 --failpercent 10 --hardfail 0.25"), 1);
-  EXPECT_EQ(runCompare(both + " --fail 0.004 --failpercent 10 --hardfail 0.25 --warn 0.004 --warnpercent 3"), 0);
+  EXPECT_EQ(runCompare(both + " --fail 0.004 --failpercent 10 --hardfail 0.25 --warn 0.004 --warnpercent 3"),
+            0);
   EXPECT_EQ(runCompare(both + " --fail 0.004 --fail R=0.02 --warn R=0.02"), 0);  // R's own threshold
   EXPECT_EQ(runCompare(both + " --failrelative 0.5 --warnrelative 0.5"), 0);
   EXPECT_EQ(runCompare(both + " --allowfailures 6"), 0);
   EXPECT_NE(runCompare(both + " --hardfail nan"), 0);
   EXPECT_NE(runCompare(both + " --fail G=abc"), 0);
-  const test::CommandResult j = test::runCommand(std::string(FOLAR_EXE) + " compare " + both + " --json --fail 0.004");
+  const test::CommandResult j =
+      test::runCommand(std::string(FOLAR_EXE) + " compare " + both + " --json --fail 0.004");
   EXPECT_EQ(j.exitCode, 2);
   EXPECT_NE(j.output.find("\"result\": \"FAILURE\""), std::string::npos) << j.output;
   EXPECT_NE(j.output.find("\"failing\": 6"), std::string::npos) << j.output;
@@ -182,8 +188,9 @@ TEST(CompareCli, IdiffTiersPerChannelThresholdsAndJson) {
   writeExr(pb, n);
   const test::CommandResult m = test::runCommand(std::string(FOLAR_EXE) + " compare " + both);
   EXPECT_EQ(m.exitCode, 2);
-  EXPECT_NE(m.output.find("G: 1 value(s) not allowed to be non-finite (first: second image, pixel (9, 0): nan)"),
-            std::string::npos)
+  EXPECT_NE(
+      m.output.find("G: 1 value(s) not allowed to be non-finite (first: second image, pixel (9, 0): nan)"),
+      std::string::npos)
       << m.output;
   fs::remove_all(dir);
 }

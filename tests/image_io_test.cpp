@@ -1,17 +1,11 @@
 #include "image_io.h"
 
-#include <sys/resource.h>
-#include <sys/stat.h>
-
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
-
-#include "errors.h"
-#include "output_files.h"
-#include "test_util.h"
-
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +13,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include "errors.h"
+#include "output_files.h"
+#include "test_util.h"
 
 namespace folar {
 namespace {
@@ -42,7 +40,8 @@ TEST(Exr, RoundTripsEveryBitIncludingNonFiniteValues) {
   ASSERT_EQ(back.channelNames.size(), 4u);
   for (size_t c = 0; c < 4; ++c) {
     // OpenEXR sorts channels by name: A B G R.
-    const size_t src = std::find(img.channelNames.begin(), img.channelNames.end(), back.channelNames[c]) - img.channelNames.begin();
+    const size_t src = std::find(img.channelNames.begin(), img.channelNames.end(), back.channelNames[c]) -
+                       img.channelNames.begin();
     ASSERT_EQ(0, std::memcmp(back.channels[c].data(), img.channels[src].data(), 15 * sizeof(float)));
   }
   Imf::InputFile file(path.c_str());
@@ -68,7 +67,8 @@ TEST(AtomicWrite, AFailedWriteKeepsThePreviousFile) {
   const fs::path dir = freshDir("keep");
   const std::string path = (dir / "out.txt").string();
   std::ofstream(path) << "previous";
-  EXPECT_THROW(writeAtomically(path, [](const std::string&) { throw std::runtime_error("x"); }), std::runtime_error);
+  EXPECT_THROW(writeAtomically(path, [](const std::string&) { throw std::runtime_error("x"); }),
+               std::runtime_error);
   std::ifstream in(path);
   std::string text;
   in >> text;
@@ -114,7 +114,8 @@ TEST(Exr, HostileFilesAreRefusedWithBoundedMemory) {
       EXPECT_NE(std::string(err.what()).find(e.path().string()), std::string::npos) << err.what();
     }
     getrusage(RUSAGE_SELF, &after);
-    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024) << e.path() << ": peak memory grew by " << after.ru_maxrss - before.ru_maxrss << " KiB";
+    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024)
+        << e.path() << ": peak memory grew by " << after.ru_maxrss - before.ru_maxrss << " KiB";
     ++files;
   }
   EXPECT_GE(files, 8);
@@ -140,7 +141,8 @@ TEST(OutputFiles, AFailedWriteLeavesNoTargetAndNoTemporary) {
     out.claim("--out", exr);
     out.claim("--png", png);
     out.writeExr(exr, ImageF(4, 4, {"R"}));
-    EXPECT_THROW(out.writePng(png, 4, 4, 3, std::vector<unsigned char>(5)), std::runtime_error);  // wrong size
+    EXPECT_THROW(out.writePng(png, 4, 4, 3, std::vector<unsigned char>(5)),
+                 std::runtime_error);  // wrong size
   }
   EXPECT_FALSE(fs::exists(exr));
   std::ifstream kept(png);
@@ -171,7 +173,8 @@ TEST(OutputFiles, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
   fs::create_hard_link(input, dir / "hard.exr");
   fs::create_symlink(input, dir / "soft.exr");
   OutputFiles out({input});
-  for (const std::string& bad : {input, (dir / "hard.exr").string(), (dir / "soft.exr").string(), (dir / "." / "scene.json").string()}) {
+  for (const std::string& bad : {input, (dir / "hard.exr").string(), (dir / "soft.exr").string(),
+                                 (dir / "." / "scene.json").string()}) {
     try {
       out.claim("--out", bad);
       ADD_FAILURE() << bad << " was accepted";
@@ -180,7 +183,8 @@ TEST(OutputFiles, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
     }
   }
   out.claim("--out", (dir / "x.exr").string());
-  EXPECT_THROW(out.claim("--png", (dir / "sub" / ".." / "x.exr").string()), InputError);  // the same file again
+  EXPECT_THROW(out.claim("--png", (dir / "sub" / ".." / "x.exr").string()),
+               InputError);  // the same file again
   EXPECT_THROW(out.claim("--out", ""), InputError);
   EXPECT_THROW(out.claim("--out", dir.string()), InputError);
   fs::remove_all(dir);
@@ -192,7 +196,8 @@ TEST(AtomicWrite, StaleTemporariesOfDeadProcessesAreRemoved) {
   const fs::path dir = test::freshDir("stale");
   const std::string target = (dir / "t.exr").string();
   // A pid that does not run: the largest pid_t the kernel could not have given out.
-  const fs::path dead = dir / ".t.exr.tmp.999999999", live = dir / (".t.exr.tmp." + std::to_string(::getppid()));
+  const fs::path dead = dir / ".t.exr.tmp.999999999",
+                 live = dir / (".t.exr.tmp." + std::to_string(::getppid()));
   std::ofstream(dead) << "x";
   std::ofstream(live) << "x";
   writeExr(target, ImageF(2, 2, {"R"}));

@@ -40,7 +40,8 @@ ImageF renderThroughKernels(const Scene& scene, const View& view, const FrameTab
           image.at(2, px, py) = scene.background->color.z, image.at(3, px, py) = 1.0f;
         }
   FolarScene fs;
-  fs.sigma = static_cast<float>(scene.sigma), fs.fog = scene.fog, fs.laser = scene.laser, fs.settings = scene.folar;
+  fs.sigma = static_cast<float>(scene.sigma), fs.fog = scene.fog, fs.laser = scene.laser,
+  fs.settings = scene.folar;
   fs.raymap = tables.raymap, fs.lsm = tables.lsm, fs.ilsm = tables.ilsm;
   ParticleScene ps;
   ps.sigma = fs.sigma, ps.fog = scene.fog, ps.laser = scene.laser, ps.lsm = tables.lsm;
@@ -74,19 +75,24 @@ ImageF renderThroughKernels(const Scene& scene, const View& view, const FrameTab
     std::vector<float> tau(n), L(n), cr(n), cg(n), cb(n), ca(n);
     const float radius = 0.5f * p.size;
     if (shader == Shader::Folar)
-      k.folar(fs, proj.camera.position, p.center, radius, n, x.data(), y.data(), z.data(), bg.data(), tau.data(), L.data());
+      k.folar(fs, proj.camera.position, p.center, radius, n, x.data(), y.data(), z.data(), bg.data(),
+              tau.data(), L.data());
     else
-      k.particle(ps, p.center, radius, toF(quad.right), toF(quad.up), n, x.data(), y.data(), z.data(), tau.data(), L.data());
-    if (realistic) k.realistic(scene.realistic, n, tau.data(), L.data(), cr.data(), cg.data(), cb.data(), ca.data());
+      k.particle(ps, p.center, radius, toF(quad.right), toF(quad.up), n, x.data(), y.data(), z.data(),
+                 tau.data(), L.data());
+    if (realistic)
+      k.realistic(scene.realistic, n, tau.data(), L.data(), cr.data(), cg.data(), cb.data(), ca.data());
     for (int i = 0; i < n; ++i) {
       const int px = pixel[i] % width, py = pixel[i] / width;
       if (!realistic) {
         image.at(0, px, py) += tau[i];
         image.at(1, px, py) += L[i];
       } else {
-        const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py), image.at(3, px, py)};
+        const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py),
+                              image.at(3, px, py)};
         const Rgba<float> out = blendOver(Rgba<float>{cr[i], cg[i], cb[i], ca[i]}, dst);
-        image.at(0, px, py) = out.r, image.at(1, px, py) = out.g, image.at(2, px, py) = out.b, image.at(3, px, py) = out.a;
+        image.at(0, px, py) = out.r, image.at(1, px, py) = out.g, image.at(2, px, py) = out.b,
+                        image.at(3, px, py) = out.a;
       }
     }
   }
@@ -104,15 +110,17 @@ void expectSameImage(const std::string& what, const ImageF& want, const ImageF& 
   ASSERT_EQ(want.width, got.width);
   ASSERT_EQ(want.height, got.height);
   for (size_t c = 0; c < want.channels.size(); ++c) {
-    const size_t src = std::find(got.channelNames.begin(), got.channelNames.end(), want.channelNames[c]) - got.channelNames.begin();
+    const size_t src = std::find(got.channelNames.begin(), got.channelNames.end(), want.channelNames[c]) -
+                       got.channelNames.begin();
     ASSERT_LT(src, got.channels.size());
     int moved = 0;
     std::string first;
     for (size_t i = 0; i < want.channels[c].size(); ++i)
       if (test::bitsOf(want.channels[c][i]) != test::bitsOf(got.channels[src][i]) && moved++ < 3)
-        first += " (" + std::to_string(i % want.width) + "," + std::to_string(i / want.width) + "): " +
-                 std::to_string(want.channels[c][i]) + " -> " + std::to_string(got.channels[src][i]);
-    EXPECT_EQ(moved, 0) << what << " channel " << want.channelNames[c] << ": " << moved << " pixels moved;" << first;
+        first += " (" + std::to_string(i % want.width) + "," + std::to_string(i / want.width) +
+                 "): " + std::to_string(want.channels[c][i]) + " -> " + std::to_string(got.channels[src][i]);
+    EXPECT_EQ(moved, 0) << what << " channel " << want.channelNames[c] << ": " << moved << " pixels moved;"
+                        << first;
   }
 }
 
@@ -135,7 +143,8 @@ class IsaFrames : public testing::TestWithParam<Isa> {
  protected:
   void SetUp() override {
     if (!isaSupported(GetParam()))
-      GTEST_SKIP() << "this CPU lacks " << isaMissingFeatures(GetParam()) << ": " << isaName(GetParam()) << " not tested";
+      GTEST_SKIP() << "this CPU lacks " << isaMissingFeatures(GetParam()) << ": " << isaName(GetParam())
+                   << " not tested";
   }
 };
 
@@ -154,7 +163,8 @@ TEST_P(IsaFrames, GoldenImagesComeOutBitForBit) {
               {"group3-sigma1-64", {0, 0, -1}, {0, 1, 0}}};
   for (const auto& m : mono) {
     const Scene s = thesisScene(m.view, m.up);
-    expectSameImage(m.name, readExr(dir + "/" + m.name + ".exr"), renderThroughKernels(s, monoView(s), tables, Shader::Folar, k));
+    expectSameImage(m.name, readExr(dir + "/" + m.name + ".exr"),
+                    renderThroughKernels(s, monoView(s), tables, Shader::Folar, k));
   }
   Scene s = thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851});
   StereoParams st;
@@ -180,15 +190,18 @@ TEST_P(IsaFrames, RealisticAndParticleFramesEqualTheRasterizers) {
   const FrameTables tables{&raymap, &lsm, &ilsm};
   Scene s = thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851});
   s.width = s.height = 72;
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}};
   s.background = Background{{0, -0.3 * 0.851, -0.3 * 0.526}, {0, 0.851, 0.526}, {0.1f, 0.2f, 0.3f}};
   for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic})
     for (int settings = 0; settings < 2; ++settings) {
       s.coloring = mode;
       s.folar.midpoint = settings ? MidpointMode::Exact : MidpointMode::Fragment;
       s.folar.attenuation = settings ? AttenuationMode::Thesis : AttenuationMode::Scaled;
-      const std::string what = std::string(mode == ColoringMode::Raw ? "raw" : "realistic") + " settings " + std::to_string(settings);
-      expectSameImage("folar " + what, renderFolar(s, tables, 2), renderThroughKernels(s, monoView(s), tables, Shader::Folar, k));
+      const std::string what = std::string(mode == ColoringMode::Raw ? "raw" : "realistic") + " settings " +
+                               std::to_string(settings);
+      expectSameImage("folar " + what, renderFolar(s, tables, 2),
+                      renderThroughKernels(s, monoView(s), tables, Shader::Folar, k));
       expectSameImage("particle " + what, renderParticleViews(s, {monoView(s)}, lsm, 2).front(),
                       renderThroughKernels(s, monoView(s), tables, Shader::Particle, k));
     }

@@ -2,9 +2,8 @@
 // IsaObjects.CheckFailsOnAFloatInstantiationAndAnFma runs tests/check_isa_objects.sh on it and
 // expects it to fail, naming the float instantiation of fbm (a weak symbol the linker could pick
 // for the scalar path, running AVX-512 code on any CPU) and the fused multiply-add.
-#include "simd/hwy_lanes.h"
-
 #include "density.h"
+#include "simd/hwy_lanes.h"
 
 namespace folar::HWY_NAMESPACE {
 

@@ -68,7 +68,8 @@ uint64_t battery(Isa isa, const test::TestTables& tables) {
   const RaymapSampler raymap(tables.raymap);
   const LsmSampler lsm(tables.lsm, 1.0);
   const IlsmSampler ilsm(tables.ilsm, 1.0);
-  k.raymapSample(raymap, n, group.data(), x.data(), y.data(), out.data(), out2.data()), h.add(out), h.add(out2);
+  k.raymapSample(raymap, n, group.data(), x.data(), y.data(), out.data(), out2.data()), h.add(out),
+      h.add(out2);
   for (int i = 0; i < n; ++i) x[i] = std::exp(rng.uniform(-12, 12)), y[i] = rng.uniform(-3, 3);
   k.lsmRadiance(lsm, n, x.data(), out.data()), h.add(out);
   k.ilsmIntegrated(ilsm, n, x.data(), y.data(), out.data()), h.add(out);
@@ -84,14 +85,16 @@ uint64_t battery(Isa isa, const test::TestTables& tables) {
     x[i] = rng.uniform(-0.9f, 0.9f), y[i] = rng.uniform(-0.45f, 0.45f), z[i] = rng.uniform(-0.9f, 0.9f);
     bg[i] = i % 5 ? INFINITY : 1.7f;
   }
-  sk.folar(scene, eye, Vec3f{0, 0, 0}, 1.0f, n, x.data(), y.data(), z.data(), bg.data(), out.data(), out2.data());
+  sk.folar(scene, eye, Vec3f{0, 0, 0}, 1.0f, n, x.data(), y.data(), z.data(), bg.data(), out.data(),
+           out2.data());
   h.add(out), h.add(out2);
-  sk.realistic(RealisticParams{}, n, out.data(), out2.data(), w.data(), w.data() + n, w.data() + 2 * n, w.data() + 3 * n);
+  sk.realistic(RealisticParams{}, n, out.data(), out2.data(), w.data(), w.data() + n, w.data() + 2 * n,
+               w.data() + 3 * n);
   h.add(w);
   ParticleScene ps;
   ps.laser = scene.laser, ps.lsm = &lsm;
-  sk.particle(ps, Vec3f{0, 0, 0}, 1.0f, Vec3f{1, 0, 0}, Vec3f{0, 0.526f, -0.851f}, n, x.data(), y.data(), z.data(),
-              out3.data(), out4.data());
+  sk.particle(ps, Vec3f{0, 0, 0}, 1.0f, Vec3f{1, 0, 0}, Vec3f{0, 0.526f, -0.851f}, n, x.data(), y.data(),
+              z.data(), out3.data(), out4.data());
   h.add(out3), h.add(out4);
   return h.h;
 }
@@ -110,7 +113,8 @@ int main() {
     return 2;
   }
   const test::TestTables tables = test::buildTestTables(32, 16);
-  std::printf("active %s %016" PRIx64 "\n", isaName(active), battery(Isa::Auto == active ? bestIsa() : active, tables));
+  std::printf("active %s %016" PRIx64 "\n", isaName(active),
+              battery(Isa::Auto == active ? bestIsa() : active, tables));
   for (Isa isa : supportedIsas()) std::printf("hash %s %016" PRIx64 "\n", isaName(isa), battery(isa, tables));
   return 0;
 }

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "kernels.h"
 #include "folar_plus_shader.h"
+#include "kernels.h"
 #include "shade.h"
 #include "test_tables.h"
 #include "test_util.h"
@@ -25,7 +25,8 @@ using Floats = std::vector<float>;
 // ---- The dispatch API ----
 
 TEST(Isa, NamesRoundTripAndUnknownNamesAreRefused) {
-  for (Isa i : {Isa::Auto, Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512}) EXPECT_EQ(parseIsa(isaName(i)), i);
+  for (Isa i : {Isa::Auto, Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512})
+    EXPECT_EQ(parseIsa(isaName(i)), i);
   EXPECT_THROW(parseIsa("avx3"), std::invalid_argument);
   EXPECT_EQ(isaWidth(Isa::Scalar), 1);
   EXPECT_EQ(isaWidth(Isa::Avx512), 16);
@@ -71,11 +72,48 @@ TEST(Isa, UnsupportedSetsAreRefusedWithTheMissingFeatures) {
 // ---- Inputs ----
 
 Floats edgeFloats() {
-  return {0.0f,    -0.0f,   1.0f,     -1.0f,     0.5f,        -0.5f,        1e-45f,        -1e-45f,
-          1e-40f,  -1e-40f, 1.17549435e-38f, -1.17549435e-38f, 3.4e38f, -3.4e38f, INFINITY, -INFINITY,
-          NAN,     -NAN,    88.7f,    88.8f,     -103.9f,     -104.5f,      8388608.0f,    -8388607.5f,
-          16777216.0f, 2.5f, -2.5f,  1e-7f,     0.9999999f,  1.0000001f,   289.0f,        -289.0f,
-          48.99999f, 49.0f, 2.0f, 7.0f, 1.4142135f, 1.4142137f, 2.4142137f, 0.41421357f, 3.0e9f, -3.0e9f};
+  return {0.0f,
+          -0.0f,
+          1.0f,
+          -1.0f,
+          0.5f,
+          -0.5f,
+          1e-45f,
+          -1e-45f,
+          1e-40f,
+          -1e-40f,
+          1.17549435e-38f,
+          -1.17549435e-38f,
+          3.4e38f,
+          -3.4e38f,
+          INFINITY,
+          -INFINITY,
+          NAN,
+          -NAN,
+          88.7f,
+          88.8f,
+          -103.9f,
+          -104.5f,
+          8388608.0f,
+          -8388607.5f,
+          16777216.0f,
+          2.5f,
+          -2.5f,
+          1e-7f,
+          0.9999999f,
+          1.0000001f,
+          289.0f,
+          -289.0f,
+          48.99999f,
+          49.0f,
+          2.0f,
+          7.0f,
+          1.4142135f,
+          1.4142137f,
+          2.4142137f,
+          0.41421357f,
+          3.0e9f,
+          -3.0e9f};
 }
 
 // Edge values, their pairwise combinations and random values (uniform, and arbitrary bit patterns).
@@ -136,7 +174,6 @@ Points noisePoints() {
 
 // ---- Comparison ----
 
-
 class IsaBits : public testing::TestWithParam<Isa> {
  protected:
   void SetUp() override {
@@ -164,17 +201,19 @@ void expectSameBits(const std::string& what, const Floats& got, const Floats& wa
   ASSERT_EQ(got.size(), want.size());
   int bad = 0;
   for (size_t i = 0; i < got.size(); ++i)
-    if (test::bitsOf(got[i]) != test::bitsOf(want[i]) && (exactNaN(i) || !(std::isnan(got[i]) && std::isnan(want[i])))) {
+    if (test::bitsOf(got[i]) != test::bitsOf(want[i]) &&
+        (exactNaN(i) || !(std::isnan(got[i]) && std::isnan(want[i])))) {
       if (bad++ < 5)
-        ADD_FAILURE() << what << " at " << describe(i) << ": " << got[i] << " (0x" << std::hex << test::bitsOf(got[i])
-                      << ") instead of " << want[i] << " (0x" << test::bitsOf(want[i]) << std::dec << ")";
+        ADD_FAILURE() << what << " at " << describe(i) << ": " << got[i] << " (0x" << std::hex
+                      << test::bitsOf(got[i]) << ") instead of " << want[i] << " (0x" << test::bitsOf(want[i])
+                      << std::dec << ")";
     }
   EXPECT_EQ(bad, 0) << what << ": " << bad << " of " << got.size() << " differ";
 }
 
 const char* unaryName(UnaryOp op) {
-  static const char* names[] = {"neg", "abs", "floor", "sqrt", "exp", "log", "atan", "trunc", "toFloat", "gather",
-                                "gatherInt"};
+  static const char* names[] = {"neg",  "abs",   "floor",   "sqrt",   "exp",      "log",
+                                "atan", "trunc", "toFloat", "gather", "gatherInt"};
   return names[static_cast<int>(op)];
 }
 
@@ -190,22 +229,25 @@ TEST_P(IsaBits, LaneOperationsAndElementaryFunctions) {
     Floats got(n), want(n);
     k().unary(op, n, in.data(), got.data());
     s().unary(op, n, in.data(), want.data());
-    expectSameBits(unaryName(op), got, want, [&](size_t i) { return std::to_string(in[i]); },
-                   [](size_t) { return true; });
+    expectSameBits(
+        unaryName(op), got, want, [&](size_t i) { return std::to_string(in[i]); },
+        [](size_t) { return true; });
   }
   for (int op = 0; op <= static_cast<int>(BinaryOp::NotMask); ++op) {
     Floats got(n), want(n);
     k().binary(static_cast<BinaryOp>(op), n, p.a.data(), p.b.data(), got.data());
     s().binary(static_cast<BinaryOp>(op), n, p.a.data(), p.b.data(), want.data());
-    expectSameBits("binary op " + std::to_string(op), got, want,
-                   [&](size_t i) { return "(" + std::to_string(p.a[i]) + ", " + std::to_string(p.b[i]) + ")"; },
-                   [&](size_t i) { return !(std::isnan(p.a[i]) && std::isnan(p.b[i])); });
+    expectSameBits(
+        "binary op " + std::to_string(op), got, want,
+        [&](size_t i) { return "(" + std::to_string(p.a[i]) + ", " + std::to_string(p.b[i]) + ")"; },
+        [&](size_t i) { return !(std::isnan(p.a[i]) && std::isnan(p.b[i])); });
   }
 }
 
 // The rules the wrapper must keep against its library's defaults.
 TEST_P(IsaBits, NegationNotEqualMinMaxAndAnyFollowTheScalarRules) {
-  const Floats a{0.0f, -0.0f, NAN, 1.0f, NAN, 2.0f, -0.0f, 0.0f}, b{1.0f, 1.0f, NAN, NAN, 3.0f, NAN, 0.0f, -0.0f};
+  const Floats a{0.0f, -0.0f, NAN, 1.0f, NAN, 2.0f, -0.0f, 0.0f},
+      b{1.0f, 1.0f, NAN, NAN, 3.0f, NAN, 0.0f, -0.0f};
   const int n = static_cast<int>(a.size());
   Floats r(n);
   k().unary(UnaryOp::Neg, n, a.data(), r.data());
@@ -235,21 +277,26 @@ TEST_P(IsaBits, NegationNotEqualMinMaxAndAnyFollowTheScalarRules) {
 TEST_P(IsaBits, NoiseAndFbm) {
   const Points p = noisePoints();
   const int n = p.size();
-  auto where = [&](size_t i) { return std::to_string(p.x[i]) + "," + std::to_string(p.y[i]) + "," + std::to_string(p.z[i]); };
+  auto where = [&](size_t i) {
+    return std::to_string(p.x[i]) + "," + std::to_string(p.y[i]) + "," + std::to_string(p.z[i]);
+  };
   Floats got(n), want(n);
   k().snoise(n, p.x.data(), p.y.data(), p.z.data(), got.data());
   s().snoise(n, p.x.data(), p.y.data(), p.z.data(), want.data());
   expectSameBits("snoise", got, want, where);
   // The scalar kernel is the float template itself.
-  for (int i = 0; i < n; i += 97) ASSERT_EQ(test::bitsOf(want[i]), test::bitsOf(snoise(Vec3f{p.x[i], p.y[i], p.z[i]})));
+  for (int i = 0; i < n; i += 97)
+    ASSERT_EQ(test::bitsOf(want[i]), test::bitsOf(snoise(Vec3f{p.x[i], p.y[i], p.z[i]})));
   k().fbm(n, p.x.data(), p.y.data(), p.z.data(), got.data());
   s().fbm(n, p.x.data(), p.y.data(), p.z.data(), want.data());
   expectSameBits("fbm", got, want, where);
-  for (int i = 0; i < n; i += 97) ASSERT_EQ(test::bitsOf(want[i]), test::bitsOf(fbm(Vec3f{p.x[i], p.y[i], p.z[i]})));
+  for (int i = 0; i < n; i += 97)
+    ASSERT_EQ(test::bitsOf(want[i]), test::bitsOf(fbm(Vec3f{p.x[i], p.y[i], p.z[i]})));
   // Every form of the noise, in this set and in the scalar path, gives the same bits.
   Floats wantSnoise(n);
   s().snoise(n, p.x.data(), p.y.data(), p.z.data(), wantSnoise.data());
-  for (NoiseForm form : {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
+  for (NoiseForm form :
+       {NoiseForm::Table, NoiseForm::Arithmetic, NoiseForm::Gradient49, NoiseForm::TableGradient49}) {
     const std::string name = "form " + std::to_string(static_cast<int>(form));
     for (const CoreKernels* kk : {&k(), &s()}) {
       kk->snoiseAs(form, n, p.x.data(), p.y.data(), p.z.data(), got.data());
@@ -266,7 +313,9 @@ TEST_P(IsaBits, DensityTextureDistribAndTheRayMarchSum) {
   for (int i = 0; i < 8000; ++i) p.add(rng.vec3(-1.1f, 1.1f));
   for (float t : edgeFloats()) p.add({t, 0.1f, 0.2f});
   const int n = p.size();
-  auto where = [&](size_t i) { return std::to_string(p.x[i]) + "," + std::to_string(p.y[i]) + "," + std::to_string(p.z[i]); };
+  auto where = [&](size_t i) {
+    return std::to_string(p.x[i]) + "," + std::to_string(p.y[i]) + "," + std::to_string(p.z[i]);
+  };
   std::vector<FogParams> fogs(3);
   fogs[1].alpha = 1.7f, fogs[1].s0 = 2.3f, fogs[1].v0 = {3, -7, 11}, fogs[1].intensity = 0.8f;
   fogs[2].alpha = 0.0f;
@@ -371,12 +420,13 @@ std::vector<FragmentCase> fragmentCases() {
     f.centre = c % 3 ? rng.vec3(-0.5f, 0.5f) : Vec3f{0, 0, 0};
     f.radius = c % 4 ? rng.uniform(0.3f, 1.5f) : 1.0f;
     const int kind = c % 5;
-    f.eye = kind == 1 ? f.centre + rng.vec3(-0.3f, 0.3f) * f.radius : f.centre + rng.direction() * (1.73f * f.radius);
+    f.eye = kind == 1 ? f.centre + rng.vec3(-0.3f, 0.3f) * f.radius
+                      : f.centre + rng.direction() * (1.73f * f.radius);
     const int count = 1 + static_cast<int>(rng.bits() % 70);
     for (int i = 0; i < count; ++i) {
       Vec3f p = f.centre + rng.vec3(-1, 1) * f.radius;
-      if (kind == 2) p = {-0.310f, -0.252f, p.z};                   // on the laser line
-      if (kind == 3 && i % 2) p = {f.eye.x, f.eye.y, p.z};          // ray parallel to the laser
+      if (kind == 2) p = {-0.310f, -0.252f, p.z};           // on the laser line
+      if (kind == 3 && i % 2) p = {f.eye.x, f.eye.y, p.z};  // ray parallel to the laser
       f.x.push_back(p.x), f.y.push_back(p.y), f.z.push_back(p.z);
       const float dist = length(f.eye - p);
       f.bg.push_back(kind == 4 ? dist + rng.uniform(0.0f, 0.5f) : (i % 7 == 0 ? dist : INFINITY));
@@ -387,11 +437,13 @@ std::vector<FragmentCase> fragmentCases() {
   return cases;
 }
 
-FolarScene folarScene(const RaymapSampler& raymap, const LsmSampler& lsm, const IlsmSampler& ilsm, int variant) {
+FolarScene folarScene(const RaymapSampler& raymap, const LsmSampler& lsm, const IlsmSampler& ilsm,
+                      int variant) {
   FolarScene s;
   s.sigma = variant == 2 ? 2.5f : 1.0f;
   s.fog.alpha = variant == 2 ? 1.3f : 1.0f;
-  s.laser = variant == 3 ? makeLaserFrame({0.1, 0.2, -0.3}, {0.3, -0.2, 0.9}) : makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+  s.laser = variant == 3 ? makeLaserFrame({0.1, 0.2, -0.3}, {0.3, -0.2, 0.9})
+                         : makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
   s.settings.midpoint = variant == 1 ? MidpointMode::Exact : MidpointMode::Fragment;
   s.settings.attenuation = variant == 2 ? AttenuationMode::Thesis : AttenuationMode::Scaled;
   s.raymap = &raymap;
@@ -414,12 +466,15 @@ TEST_P(IsaBits, FolarFragmentEveryStageAndSettings) {
                std::to_string(f.y[i]) + "," + std::to_string(f.z[i]);
       };
       Floats tau(n), L(n), tauS(n), LS(n);
-      sk().folar(scene, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(), L.data());
-      ss().folar(scene, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tauS.data(), LS.data());
+      sk().folar(scene, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(),
+                 tau.data(), L.data());
+      ss().folar(scene, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(),
+                 tauS.data(), LS.data());
       expectSameBits("folar tau", tau, tauS, where);
       expectSameBits("folar L", L, LS, where);
       for (int i = 0; i < n; ++i) {
-        const RawFragment<float> one = folarFragment(scene, f.eye, Vec3f{f.x[i], f.y[i], f.z[i]}, f.centre, f.radius, f.bg[i]);
+        const RawFragment<float> one =
+            folarFragment(scene, f.eye, Vec3f{f.x[i], f.y[i], f.z[i]}, f.centre, f.radius, f.bg[i]);
         ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i]));
         ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i]));
         lit += one.L > 0;
@@ -427,10 +482,10 @@ TEST_P(IsaBits, FolarFragmentEveryStageAndSettings) {
       total += n;
       // The enclosing form (an eye inside the particle), from an eye moved into it.
       const Vec3f inside = f.centre + (f.eye - f.centre) * (0.5f * f.radius / length(f.eye - f.centre));
-      sk().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(),
-                          L.data());
-      ss().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tauS.data(),
-                          LS.data());
+      sk().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(),
+                          f.bg.data(), tau.data(), L.data());
+      ss().folarEnclosing(scene, inside, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(),
+                          f.bg.data(), tauS.data(), LS.data());
       expectSameBits("folar enclosing tau", tau, tauS, where);
       expectSameBits("folar enclosing L", L, LS, where);
       for (int i = 0; i < n; ++i) {
@@ -439,8 +494,10 @@ TEST_P(IsaBits, FolarFragmentEveryStageAndSettings) {
         ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i]));
         ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i]));
       }
-      sk().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tau.data(), L.data());
-      ss().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(), LS.data());
+      sk().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tau.data(),
+                       L.data());
+      ss().facetSample(raymap, f.eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(),
+                       LS.data());
       expectSameBits("facet sample tau", tau, tauS, where);
       expectSameBits("facet sample r", L, LS, where);
       if (HasFailure()) return;
@@ -471,13 +528,15 @@ TEST_P(IsaBits, FolarPlusFragmentAndItsEnclosingForm) {
         const auto kernel = enclosing ? sk().folarEnclosing : sk().folar;
         const auto scalar = enclosing ? ss().folarEnclosing : ss().folar;
         Floats tau(n), L(n), tauS(n), LS(n);
-        kernel(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(), L.data());
-        scalar(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tauS.data(), LS.data());
+        kernel(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(), tau.data(),
+               L.data());
+        scalar(scene, eye, f.centre, f.radius, n, f.x.data(), f.y.data(), f.z.data(), f.bg.data(),
+               tauS.data(), LS.data());
         expectSameBits(enclosing ? "plus enclosing tau" : "plus tau", tau, tauS, where);
         expectSameBits(enclosing ? "plus enclosing L" : "plus L", L, LS, where);
         for (int i = 0; i < n; ++i) {
-          const RawFragment<float> one =
-              folarPlusFragment(scene, eye, Vec3f{f.x[i], f.y[i], f.z[i]}, f.centre, f.radius, f.bg[i], enclosing);
+          const RawFragment<float> one = folarPlusFragment(scene, eye, Vec3f{f.x[i], f.y[i], f.z[i]},
+                                                           f.centre, f.radius, f.bg[i], enclosing);
           ASSERT_EQ(test::bitsOf(one.tau), test::bitsOf(tauS[i])) << where(i);
           ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i])) << where(i);
           lit += one.L > 0;
@@ -502,9 +561,13 @@ TEST_P(IsaBits, ParticleFragmentAndRealisticColoring) {
     const Vec3f right = normalize(rng.direction()), up = normalize(cross(rng.direction(), right));
     const int n = static_cast<int>(f.x.size());
     Floats tau(n), L(n), tauS(n), LS(n);
-    auto where = [&](size_t i) { return std::to_string(f.x[i]) + "," + std::to_string(f.y[i]) + "," + std::to_string(f.z[i]); };
-    sk().particle(scene, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tau.data(), L.data());
-    ss().particle(scene, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(), LS.data());
+    auto where = [&](size_t i) {
+      return std::to_string(f.x[i]) + "," + std::to_string(f.y[i]) + "," + std::to_string(f.z[i]);
+    };
+    sk().particle(scene, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tau.data(),
+                  L.data());
+    ss().particle(scene, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(),
+                  LS.data());
     expectSameBits("particle tau", tau, tauS, where);
     expectSameBits("particle L", L, LS, where);
     for (int i = 0; i < n; ++i) {
@@ -514,10 +577,10 @@ TEST_P(IsaBits, ParticleFragmentAndRealisticColoring) {
       ASSERT_EQ(test::bitsOf(one.L), test::bitsOf(LS[i]));
     }
     const Vec3f inside = f.centre + (f.eye - f.centre) * (0.5f * f.radius / length(f.eye - f.centre));
-    sk().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tau.data(),
-                           L.data());
-    ss().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(), f.z.data(), tauS.data(),
-                           LS.data());
+    sk().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(),
+                           f.z.data(), tau.data(), L.data());
+    ss().particleEnclosing(scene, inside, f.centre, f.radius, right, up, n, f.x.data(), f.y.data(),
+                           f.z.data(), tauS.data(), LS.data());
     expectSameBits("particle enclosing tau", tau, tauS, where);
     expectSameBits("particle enclosing L", L, LS, where);
   }
@@ -531,7 +594,8 @@ TEST_P(IsaBits, ParticleFragmentAndRealisticColoring) {
   sk().realistic(params, n, p.a.data(), p.b.data(), c[0].data(), c[1].data(), c[2].data(), c[3].data());
   ss().realistic(params, n, p.a.data(), p.b.data(), c[4].data(), c[5].data(), c[6].data(), c[7].data());
   auto where = [&](size_t i) { return std::to_string(p.a[i]) + "," + std::to_string(p.b[i]); };
-  for (int ch = 0; ch < 4; ++ch) expectSameBits("realistic channel " + std::to_string(ch), c[ch], c[ch + 4], where);
+  for (int ch = 0; ch < 4; ++ch)
+    expectSameBits("realistic channel " + std::to_string(ch), c[ch], c[ch + 4], where);
   for (int i = 0; i < n; i += 37) {
     const Rgba<float> one = realisticColor(params, p.a[i], p.b[i]);
     ASSERT_EQ(test::bitsOf(one.a), test::bitsOf(c[7][i]));

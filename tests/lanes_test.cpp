@@ -19,9 +19,9 @@ constexpr int W = 8;
 using FL = FloatLanes<W>;
 
 std::vector<float> edgeInputs() {
-  return {0.0f,   -0.0f,  1.0f,   -1.0f,     0.5f,      -0.5f,   1e-45f,   -1e-45f,   1e-40f,
-          -1e-40f, 1.17549435e-38f, 3.4e38f, -3.4e38f, INFINITY, -INFINITY, NAN, 88.7f, -103.9f,
-          8388608.0f, -8388607.5f, 16777216.0f, 2.5f, -2.5f, 1e-7f};
+  return {0.0f,       -0.0f,           1.0f,        -1.0f,    0.5f,     -0.5f,     1e-45f, -1e-45f, 1e-40f,
+          -1e-40f,    1.17549435e-38f, 3.4e38f,     -3.4e38f, INFINITY, -INFINITY, NAN,    88.7f,   -103.9f,
+          8388608.0f, -8388607.5f,     16777216.0f, 2.5f,     -2.5f,    1e-7f};
 }
 
 std::vector<float> mixedInputs(uint32_t seed, int count) {
@@ -35,7 +35,8 @@ std::vector<float> mixedInputs(uint32_t seed, int count) {
   return v;
 }
 
-template <class Fn> void expectLanesMatchScalar(const char* name, Fn fn) {
+template <class Fn>
+void expectLanesMatchScalar(const char* name, Fn fn) {
   const std::vector<float> in = mixedInputs(11, 20000);
   for (size_t i = 0; i < in.size(); i += W) {
     const FL r = fn(FL::load(&in[i]));
@@ -62,7 +63,8 @@ TEST(Lanes, ElementaryFunctionsMatchScalarBitForBit) {
   expectLanesMatchScalar("log", [](auto x) { return logLane(x); });
   expectLanesMatchScalar("expm1", [](auto x) { return expm1Lane(x); });
   expectLanesMatchScalar("atan", [](auto x) { return atanLane(x); });
-  expectLanesMatchScalar("atan2", [](auto x) { return atan2Lane(x, x * decltype(x)(0.37f) - decltype(x)(1)); });
+  expectLanesMatchScalar("atan2",
+                         [](auto x) { return atan2Lane(x, x * decltype(x)(0.37f) - decltype(x)(1)); });
   expectLanesMatchScalar("sqrt", [](auto x) { return sqrtLane(x); });
 }
 

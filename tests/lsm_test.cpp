@@ -2,11 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "reference_lookup.h"
-
 #include <cmath>
 #include <cstring>
 
+#include "reference_lookup.h"
 #include "test_util.h"
 
 namespace folar {
@@ -114,14 +113,17 @@ TEST(Lsm, RegularisationTestVectorTellsTheRuleFromTheOtherFloor) {
   const LsmRow row = computeLsmRow(p, 0.0, 2);
   const double ours = row.iterates[1][0];
   const double otherFloor = naiveIterates(p, 0.0, /*floorX1AtHalfCell=*/true)[1][0];
-  std::printf("[ lsm      ] L_1(sigma=0.01, x=X(0)) = %.4g (independent ~3.61e4); with X1 floored at l/2: %.4g (independent ~227)\n",
-              ours, otherFloor);
+  std::printf(
+      "[ lsm      ] L_1(sigma=0.01, x=X(0)) = %.4g (independent ~3.61e4); with X1 floored at l/2: %.4g "
+      "(independent ~227)\n",
+      ours, otherFloor);
   EXPECT_NEAR(ours, 3.61e4, 0.01 * 3.61e4);
   EXPECT_NEAR(otherFloor, 227, 0.01 * 227);
 }
 
 TEST(Lsm, MagnitudesMatchTheIndependentFiguresNearSigmaOne) {
-  // docs/method.md section 3.2: near sigma = 1 the series has converged by e = 2 and L is 1.016-1.022 times L_0.
+  // docs/method.md section 3.2: near sigma = 1 the series has converged by e = 2 and L is 1.016-1.022 times
+  // L_0.
   const LsmParams p = smallParams(32);
   const LsmRow row = computeLsmRow(p, 0.5, 2);  // sigma = 1
   double lo = 1e9, hi = 0;
@@ -130,7 +132,8 @@ TEST(Lsm, MagnitudesMatchTheIndependentFiguresNearSigmaOne) {
     const double ratio = row.total[s] / row.iterates[0][s];
     lo = std::min(lo, ratio), hi = std::max(hi, ratio);
   }
-  std::printf("[ lsm      ] sigma 1: L / L_0 in [%.4f, %.4f]; L_10 at x = X(0): %.3g\n", lo, hi, row.iterates[10][0]);
+  std::printf("[ lsm      ] sigma 1: L / L_0 in [%.4f, %.4f]; L_10 at x = X(0): %.3g\n", lo, hi,
+              row.iterates[10][0]);
   EXPECT_GE(lo, 1.0);
   EXPECT_LE(hi, 1.03);
   EXPECT_LT(row.iterates[10][0], 1e-12 * row.iterates[0][0]);

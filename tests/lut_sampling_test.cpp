@@ -2,14 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "reference_lookup.h"
-
 #include <cmath>
 
 #include "icosahedron.h"
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
+#include "reference_lookup.h"
 #include "test_util.h"
 
 namespace folar {
@@ -71,7 +70,8 @@ TEST(LsmSampler, MatchesTheDoubleLookupAndTheLanes) {
       ASSERT_EQ(test::bitsOf(lanes[k]), test::bitsOf(got));
       // Against the double lookup at x within the float error of u = (log x + 10)/20: the
       // values between x (1 - 1e-6) and x (1 + 1e-6), widened by float rounding.
-      const double a = test::lookup(t, sigma, xs[k] * (1 - 1e-6)), b = test::lookup(t, sigma, xs[k] * (1 + 1e-6));
+      const double a = test::lookup(t, sigma, xs[k] * (1 - 1e-6)),
+                   b = test::lookup(t, sigma, xs[k] * (1 + 1e-6));
       ASSERT_GE(got, std::min(a, b) * (1 - 2e-5) - 1e-37) << xs[k];
       ASSERT_LE(got, std::max(a, b) * (1 + 2e-5) + 1e-37) << xs[k];
     }
@@ -147,7 +147,9 @@ TEST(IlsmSampler, IncreaseIsNeverNegativeAndMatchesTheDoubleLookupsWhereTheDiffe
         // The double lookups' increase with each end and x moved by up to d (relative), the float
         // coordinates' own error: the extremes over x(1 - d), x, x(1 + d).
         constexpr double d = 4e-6;
-        auto at = [&](double x, double mu, double move) { return test::lookup(t, sigma, x, mu * (1 + move)); };
+        auto at = [&](double x, double mu, double move) {
+          return test::lookup(t, sigma, x, mu * (1 + move));
+        };
         double lower = INFINITY, upper = -INFINITY, magnitude = 0;
         for (const double x : {xs[k] * (1 - d), double(xs[k]), xs[k] * (1 + d)}) {
           lower = std::min(lower, at(x, his[k], his[k] > 0 ? -d : d) - at(x, los[k], los[k] > 0 ? d : -d));
@@ -168,8 +170,9 @@ TEST(IlsmSampler, IncreaseIsNeverNegativeAndMatchesTheDoubleLookupsWhereTheDiffe
       }
     }
   }
-  std::printf("[ ilsm     ] %d intervals: the difference of two lookups is negative at %d, outside the bound at %d\n",
-              checked, differenceNegative, differenceOutside);
+  std::printf(
+      "[ ilsm     ] %d intervals: the difference of two lookups is negative at %d, outside the bound at %d\n",
+      checked, differenceNegative, differenceOutside);
   EXPECT_GT(differenceNegative, 0);
   EXPECT_GT(differenceOutside, differenceNegative);
 }

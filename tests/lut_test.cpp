@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include "reference_lookup.h"
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
+#include "reference_lookup.h"
 #include "tables.h"
 #include "test_util.h"
 
@@ -152,7 +151,8 @@ TEST_F(LutRefusals, ParameterMismatchNamesTheParameter) {
   expectRefusal([&] { loadRaymap(path, other); }, path, "parameter 'fog.alpha' is '1', expected '0.5'");
   other = f.raymap;
   other.resolution = 32;
-  expectRefusal([&] { loadRaymap(path, other); }, path, "parameter 'raymap.resolution' is '16', expected '32'");
+  expectRefusal([&] { loadRaymap(path, other); }, path,
+                "parameter 'raymap.resolution' is '16', expected '32'");
   other = f.raymap;
   other.step = 0.01f;
   expectRefusal([&] { loadRaymap(path, other); }, path, "parameter 'raymap.step'");

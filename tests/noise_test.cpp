@@ -1,10 +1,10 @@
 #include "noise.h"
 
-#include <glm/gtc/noise.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <glm/gtc/noise.hpp>
 #include <vector>
 
 #include "keijiro_reference.h"
@@ -76,11 +76,12 @@ TEST(Snoise, ExactTieDecisionMakesDoubleAgreeWithFloat) {
     }
     literalDoubleFlips += std::fabs(keijiroDouble(v) - f) > 1e-3;
   }
-  std::printf("[ double   ] max |double - float| %.3g in the same simplex; %d points above 3e-5; %d points "
-              "where float and double pick different simplices (max diff there %.3g); literal double "
-              "differs (>1e-3) at %d points (%.1f%%)\n",
-              maxDiff, over3e5, otherSimplex, maxDiffOtherSimplex, literalDoubleFlips,
-              100.0 * literalDoubleFlips / kPoints);
+  std::printf(
+      "[ double   ] max |double - float| %.3g in the same simplex; %d points above 3e-5; %d points "
+      "where float and double pick different simplices (max diff there %.3g); literal double "
+      "differs (>1e-3) at %d points (%.1f%%)\n",
+      maxDiff, over3e5, otherSimplex, maxDiffOtherSimplex, literalDoubleFlips,
+      100.0 * literalDoubleFlips / kPoints);
   EXPECT_LE(maxDiff, 2.5e-4);
   EXPECT_LE(over3e5, 10);
   EXPECT_LE(otherSimplex, 10);
@@ -103,9 +104,10 @@ TEST(Snoise, AgreesWithGlmSimplexWhereNoContributingCornerHasATie) {
     maxDiff = std::max(maxDiff, static_cast<double>(std::fabs(ours - theirs)));
     ASSERT_LE(std::fabs(ours - theirs), 1e-5f) << v.x << " " << v.y << " " << v.z;
   }
-  std::printf("[ glm      ] max diff %.3g away from ties; %lld tie points, of which glm differs by >1e-5 "
-              "at %lld\n",
-              maxDiff, static_cast<long long>(tiePoints), static_cast<long long>(tieDisagreements));
+  std::printf(
+      "[ glm      ] max diff %.3g away from ties; %lld tie points, of which glm differs by >1e-5 "
+      "at %lld\n",
+      maxDiff, static_cast<long long>(tiePoints), static_cast<long long>(tieDisagreements));
   EXPECT_GT(tieDisagreements, 0);  // glm's truncated 1/7 takes the other branch at some ties
 }
 

@@ -70,8 +70,10 @@ TEST(ParticleShader, OpticalDepthIsSigmaTimesTheSliceDensityTimesTheSpheresChord
 TEST(ParticleShader, NoLightBehindTheLasersOrigin) {
   const ParticleScene& s = setup().scene;
   const Vec3f c{-0.31f, -0.252f, 0.0f};
-  const RawFragment<float> front = particleFragment(s, Vec3f{-0.3f, -0.25f, 0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
-  const RawFragment<float> behind = particleFragment(s, Vec3f{-0.3f, -0.25f, -0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
+  const RawFragment<float> front =
+      particleFragment(s, Vec3f{-0.3f, -0.25f, 0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
+  const RawFragment<float> behind =
+      particleFragment(s, Vec3f{-0.3f, -0.25f, -0.01f}, c, 0.5f, kRight, Vec3f{0, 0, 1});
   EXPECT_GT(front.L, 0);
   EXPECT_GT(behind.tau, 0);
   EXPECT_EQ(behind.L, 0);
@@ -104,8 +106,8 @@ TEST(ParticleShader, LanesGiveTheScalarBits) {
     x[k] = p.x, y[k] = p.y, z[k] = p.z;
   }
   const Vec3f right = normalize(Vec3f{1, 0.2f, 0}), up = normalize(cross(Vec3f{0, 0, 1}, right));
-  const RawFragment<FL> lanes = particleFragment(s, Vec3T<FL>{FL::load(x), FL::load(y), FL::load(z)}, Vec3T<FL>(c), FL(0.9f),
-                                              Vec3T<FL>(right), Vec3T<FL>(up));
+  const RawFragment<FL> lanes = particleFragment(s, Vec3T<FL>{FL::load(x), FL::load(y), FL::load(z)},
+                                                 Vec3T<FL>(c), FL(0.9f), Vec3T<FL>(right), Vec3T<FL>(up));
   for (int k = 0; k < 8; ++k) {
     const RawFragment<float> one = particleFragment(s, Vec3f{x[k], y[k], z[k]}, c, 0.9f, right, up);
     EXPECT_EQ(test::bitsOf(one.tau), test::bitsOf(lanes.tau[k])) << k;

@@ -1,17 +1,16 @@
 // The rasterizer: coverage, perspective-correct varyings, clipping, determinism, golden images.
 #include "pipeline.h"
 
-#include "binning.h"
-
-#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <utility>
 
+#include "binning.h"
 #include "ilsm.h"
 #include "lsm.h"
 #include "raymap.h"
@@ -30,7 +29,8 @@ glm::dvec3 g(const Vec3f& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 pixelRay(const Scene& s, int px, int py) {
   const double f = 1.0 / std::tan(s.fovYDeg * M_PI / 360.0), aspect = double(s.width) / s.height;
   const double nx = (px + 0.5) / s.width * 2 - 1, ny = 1 - (py + 0.5) / s.height * 2;
-  return glm::normalize(g(s.camera.forward) + g(s.camera.right) * (nx * aspect / f) + g(s.camera.up) * (ny / f));
+  return glm::normalize(g(s.camera.forward) + g(s.camera.right) * (nx * aspect / f) +
+                        g(s.camera.up) * (ny / f));
 }
 
 // Where the pixel ray meets the quad (corners counter-clockwise), or no hit; margin > 0 demands
@@ -79,7 +79,8 @@ TEST(Coverage, TwoTrianglesShadeEveryCoveredPixelExactlyOnce) {
   for (int trial = 0; trial < 40; ++trial) {
     Scene s = baseScene(96);
     const Vec3f dir = rng.direction();
-    s.camera = makeCameraBasis({-dir.x * 3.0, -dir.y * 3.0, -dir.z * 3.0}, {dir.x, dir.y, dir.z}, {0.3, 1, 0.2});
+    s.camera =
+        makeCameraBasis({-dir.x * 3.0, -dir.y * 3.0, -dir.z * 3.0}, {dir.x, dir.y, dir.z}, {0.3, 1, 0.2});
     const Particle p{rng.vec3(-0.5f, 0.5f), rng.uniform(0.3f, 1.5f)};
     const Raster r = rasterParticle(s, p);
     const auto quad = billboardCorners(p, s.camera);
@@ -105,8 +106,9 @@ TEST(Coverage, TwoTrianglesShadeEveryCoveredPixelExactlyOnce) {
         }
       }
   }
-  std::printf("[ coverage ] %lld inside pixels checked, %lld of them within half a pixel of the shared diagonal\n",
-              static_cast<long long>(insideChecked), static_cast<long long>(diagonalPixels));
+  std::printf(
+      "[ coverage ] %lld inside pixels checked, %lld of them within half a pixel of the shared diagonal\n",
+      static_cast<long long>(insideChecked), static_cast<long long>(diagonalPixels));
   EXPECT_GT(insideChecked, 20000);
   EXPECT_GT(diagonalPixels, 50);
 }
@@ -129,7 +131,8 @@ TEST(Setup, SteppedEdgePlanesEqualTheEdgeFunctionAtEveryPixel) {
         Int128 e[3] = {row[0], row[1], row[2]};
         for (int px = t.minX; px <= t.maxX; ++px) {
           const Coverage c = coverage(t, px, py);
-          for (int i = 0; i < 3; ++i) ASSERT_EQ(static_cast<int64_t>(e[i]), c.e[i]) << px << "," << py << " edge " << i;
+          for (int i = 0; i < 3; ++i)
+            ASSERT_EQ(static_cast<int64_t>(e[i]), c.e[i]) << px << "," << py << " edge " << i;
           ASSERT_EQ(covers(t, e), c.covered);
           ++pixels, covered += c.covered;
           for (int i = 0; i < 3; ++i) e[i] += t.edgeStepX[i];
@@ -148,7 +151,8 @@ TEST(Binning, EachTileListsEveryTriangleThatCoversItsPixelsInSubmissionOrder) {
   test::Random rng(13);
   Scene s = baseScene(200);  // 4 x 4 tiles, the last row and column partial
   s.camera = makeCameraBasis({0, 0, 4}, {0, 0, -1}, {0, 1, 0});
-  for (int i = 0; i < 60; ++i) s.particles.push_back(Particle{rng.vec3(-1.5f, 1.5f), rng.uniform(0.05f, 1.2f)});
+  for (int i = 0; i < 60; ++i)
+    s.particles.push_back(Particle{rng.vec3(-1.5f, 1.5f), rng.uniform(0.05f, 1.2f)});
   const ViewGeometry geometry = setupView(s, monoView(s));
   const TileGrid grid(s.width, s.height);
   const TileBins bins = binTriangles(geometry.triangles, grid);
@@ -162,7 +166,8 @@ TEST(Binning, EachTileListsEveryTriangleThatCoversItsPixelsInSubmissionOrder) {
       for (int py = r.y0; py <= r.y1 && !coversTile; ++py)
         for (int px = r.x0; px <= r.x1 && !coversTile; ++px) coversTile = coverage(t, px, py).covered;
       const bool boxMeets = t.minX <= r.x1 && t.maxX >= r.x0 && t.minY <= r.y1 && t.maxY >= r.y0;
-      const std::vector<int32_t> list(bins.indices.begin() + bins.offsets[tile], bins.indices.begin() + bins.offsets[tile + 1]);
+      const std::vector<int32_t> list(bins.indices.begin() + bins.offsets[tile],
+                                      bins.indices.begin() + bins.offsets[tile + 1]);
       const bool listed = std::find(list.begin(), list.end(), int32_t(i)) != list.end();
       if (coversTile) {
         EXPECT_TRUE(listed) << "triangle " << i << " covers tile " << tile << " but is not in its bin";
@@ -172,7 +177,8 @@ TEST(Binning, EachTileListsEveryTriangleThatCoversItsPixelsInSubmissionOrder) {
       }
       checked += coversTile;
     }
-    EXPECT_TRUE(std::is_sorted(bins.indices.begin() + bins.offsets[tile], bins.indices.begin() + bins.offsets[tile + 1]));
+    EXPECT_TRUE(std::is_sorted(bins.indices.begin() + bins.offsets[tile],
+                               bins.indices.begin() + bins.offsets[tile + 1]));
   }
   EXPECT_GT(checked, 100);
   // Particles are back to front from the eye.
@@ -202,7 +208,8 @@ TEST(Varyings, PerspectiveCorrectWorldPositionIsExact) {
         for (int i = 0; i < 3; ++i) affine += g(t.v[i].world) * (double(c.e[i]) / double(t.area));
         worstAffine = std::max(worstAffine, glm::distance(affine, exact));
       }
-  std::printf("[ varyings ] max error perspective-correct %.3g, affine %.3g (world units)\n", worst, worstAffine);
+  std::printf("[ varyings ] max error perspective-correct %.3g, affine %.3g (world units)\n", worst,
+              worstAffine);
   EXPECT_LT(worst, 1e-4);  // limited by 1/256-pixel vertex snapping
   EXPECT_GT(worstAffine, 100 * worst);
 }
@@ -223,8 +230,10 @@ TEST(Clipping, NearPlaneWithTheEyeInsideOrBehindABillboard) {
         n += count;
         glm::dvec3 hit(0);
         const glm::dvec3 ray = pixelRay(s, px, py);
-        const bool in = rayHitsQuad(glm::dvec3(0), ray, quad, 1e-3, &hit) && glm::dot(hit, glm::dvec3(0, 0, -1)) > s.nearPlane * 1.01;
-        const bool out = !rayHitsQuad(glm::dvec3(0), ray, quad, -1e-3, &hit) || glm::dot(hit, glm::dvec3(0, 0, -1)) < s.nearPlane * 0.99;
+        const bool in = rayHitsQuad(glm::dvec3(0), ray, quad, 1e-3, &hit) &&
+                        glm::dot(hit, glm::dvec3(0, 0, -1)) > s.nearPlane * 1.01;
+        const bool out = !rayHitsQuad(glm::dvec3(0), ray, quad, -1e-3, &hit) ||
+                         glm::dot(hit, glm::dvec3(0, 0, -1)) < s.nearPlane * 0.99;
         if ((in && count != 1) || (out && count != 0)) ++mismatches;
       }
     EXPECT_EQ(mismatches, 0);
@@ -260,16 +269,20 @@ TEST(Binning, TheUnbinnedFallbackGivesTheBinnedBits) {
   const LsmSampler lsm(frame().lsm, 1.0);
   const IlsmSampler ilsm(frame().ilsm, 1.0);
   Scene s = baseScene(150);
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}};
   RasterSettings capped;
   capped.maxBinEntries = 1;
   const TileGrid grid(s.width, s.height);
   EXPECT_TRUE(binTriangles(setupView(s, monoView(s)).triangles, grid, 1).all);
   for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
     s.coloring = mode;
-    const ImageF binned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2), scanned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2, nullptr, capped);
+    const ImageF binned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2),
+                 scanned = renderFolar(s, {&raymap, &lsm, &ilsm}, 2, nullptr, capped);
     for (size_t c = 0; c < 4; ++c)
-      ASSERT_EQ(0, std::memcmp(binned.channels[c].data(), scanned.channels[c].data(), binned.channels[c].size() * 4)) << c;
+      ASSERT_EQ(0, std::memcmp(binned.channels[c].data(), scanned.channels[c].data(),
+                               binned.channels[c].size() * 4))
+          << c;
   }
 }
 
@@ -282,12 +295,14 @@ TEST(Render, FragmentEstimateBoundsTheFragmentsShadedAndTheLimitRefuses) {
   test::Random rng(21);
   for (int trial = 0; trial < 6; ++trial) {
     Scene s = baseScene(100);
-    for (int i = 0; i < 20 * trial; ++i) s.particles.push_back(Particle{rng.vec3(-1, 1), rng.uniform(0.05f, 1.0f)});
+    for (int i = 0; i < 20 * trial; ++i)
+      s.particles.push_back(Particle{rng.vec3(-1, 1), rng.uniform(0.05f, 1.0f)});
     RenderStats stats;
     renderFolar(s, {&raymap, &lsm, &ilsm}, 2, &stats);
     const int64_t estimate = estimateFragments(setupView(s, monoView(s)));
     EXPECT_GE(estimate, stats.fragments) << trial;
-    EXPECT_LE(double(estimate), 1.5 * double(stats.fragments)) << trial;  // off-screen parts of triangles count
+    EXPECT_LE(double(estimate), 1.5 * double(stats.fragments))
+        << trial;  // off-screen parts of triangles count
     RasterSettings limited;
     limited.workLimit = stats.fragments / 2;
     EXPECT_THROW(renderFolar(s, {&raymap, &lsm, &ilsm}, 2, nullptr, limited), InputError);
@@ -306,7 +321,8 @@ TEST(Render, RawResolveWritesTheLogOfTheSummedRadiance) {
   both.particles = {near, far};
   back.particles = {far};
   front.particles = {near};
-  const ImageF b = renderFolar(both, {&raymap, &lsm, &ilsm}, 2), f = renderFolar(front, {&raymap, &lsm, &ilsm}, 2),
+  const ImageF b = renderFolar(both, {&raymap, &lsm, &ilsm}, 2),
+               f = renderFolar(front, {&raymap, &lsm, &ilsm}, 2),
                k = renderFolar(back, {&raymap, &lsm, &ilsm}, 2);
   int overlapping = 0;
   for (size_t i = 0; i < b.channels[1].size(); ++i) {
@@ -322,7 +338,8 @@ TEST(Render, RawResolveWritesTheLogOfTheSummedRadiance) {
 
 TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
   Scene s = baseScene(150);  // not a multiple of the tile size
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}};
   for (FolarVariant variant : {FolarVariant::Thesis, FolarVariant::Plus})
     for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic}) {
       s.folar.variant = variant;
@@ -331,8 +348,10 @@ TEST(Render, IdenticalBitsForOneTwoThreeAndEightThreads) {
       for (int threads : {2, 3, 8}) {
         const ImageF many = render(s, threads);
         for (size_t c = 0; c < 4; ++c)
-          ASSERT_EQ(0, std::memcmp(one.channels[c].data(), many.channels[c].data(), one.channels[c].size() * 4))
-              << "channel " << c << " with " << threads << " threads" << (variant == FolarVariant::Plus ? ", plus" : "");
+          ASSERT_EQ(0,
+                    std::memcmp(one.channels[c].data(), many.channels[c].data(), one.channels[c].size() * 4))
+              << "channel " << c << " with " << threads << " threads"
+              << (variant == FolarVariant::Plus ? ", plus" : "");
       }
     }
 }
@@ -344,8 +363,10 @@ TEST(Render, EveryPixelIsAFragmentInTheThesisViewAndOnlyLnLMayBeInfinite) {
   EXPECT_EQ(stats.fragments, 64 * 64);  // the quad slightly overfills the 60-degree view
   int64_t lit = 0;
   for (size_t i = 0; i < img.channels[0].size(); ++i) {
-    ASSERT_TRUE(std::isfinite(img.channels[0][i]) && std::isfinite(img.channels[1][i]) && img.channels[3][i] == 1.0f);
-    ASSERT_TRUE(std::isfinite(img.channels[2][i]) || (img.channels[1][i] == 0 && img.channels[2][i] == -INFINITY));
+    ASSERT_TRUE(std::isfinite(img.channels[0][i]) && std::isfinite(img.channels[1][i]) &&
+                img.channels[3][i] == 1.0f);
+    ASSERT_TRUE(std::isfinite(img.channels[2][i]) ||
+                (img.channels[1][i] == 0 && img.channels[2][i] == -INFINITY));
     lit += img.channels[1][i] > 0;
   }
   EXPECT_GT(lit, 500);
@@ -360,7 +381,8 @@ TEST(Render, BackgroundHidesFragmentsBehindItAndEndsTheRays) {
   const ImageF walled = render(s, 2, &stats);
   EXPECT_EQ(stats.fragments, 64 * 64);  // the billboard lies in front of the wall
   double openL = 0, walledL = 0;
-  for (size_t i = 0; i < open.channels[1].size(); ++i) openL += open.channels[1][i], walledL += walled.channels[1][i];
+  for (size_t i = 0; i < open.channels[1].size(); ++i)
+    openL += open.channels[1][i], walledL += walled.channels[1][i];
   EXPECT_LT(walledL, openL);
   // A wall in front of the billboard hides every fragment.
   s.background = Background{{0, 0.5, 0.3}, {0, 0.851, 0.526}, {0, 0, 0}};
@@ -377,16 +399,19 @@ void checkGoldenImage(const std::string& name, const ImageF& img) {
   const ImageF golden = readExr(path);
   ASSERT_EQ(golden.width, img.width);
   for (size_t c = 0; c < golden.channels.size(); ++c) {
-    const size_t src = std::find(img.channelNames.begin(), img.channelNames.end(), golden.channelNames[c]) - img.channelNames.begin();
+    const size_t src = std::find(img.channelNames.begin(), img.channelNames.end(), golden.channelNames[c]) -
+                       img.channelNames.begin();
     int moved = 0;
     std::string first;
     for (size_t i = 0; i < golden.channels[c].size(); ++i)
       if (test::bitsOf(golden.channels[c][i]) != test::bitsOf(img.channels[src][i])) {
         if (moved++ < 3)
-          first += " (" + std::to_string(i % img.width) + "," + std::to_string(i / img.width) + "): " +
-                   std::to_string(golden.channels[c][i]) + " -> " + std::to_string(img.channels[src][i]);
+          first += " (" + std::to_string(i % img.width) + "," + std::to_string(i / img.width) +
+                   "): " + std::to_string(golden.channels[c][i]) + " -> " +
+                   std::to_string(img.channels[src][i]);
       }
-    EXPECT_EQ(moved, 0) << name << " channel " << golden.channelNames[c] << ": " << moved << " pixels moved;" << first;
+    EXPECT_EQ(moved, 0) << name << " channel " << golden.channelNames[c] << ": " << moved << " pixels moved;"
+                        << first;
   }
 }
 
@@ -399,7 +424,9 @@ Scene thesisScene(const Vec3d& view, const Vec3d& up) {
   return s;
 }
 
-TEST(Golden, Group1) { checkGolden("group1-sigma1-64", thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851})); }
+TEST(Golden, Group1) {
+  checkGolden("group1-sigma1-64", thesisScene({0, -0.851, -0.526}, {0, -0.526, -0.851}));
+}
 // Stereo for ports of the VR path: Group 1 through the headset preset's asymmetric frusta (left
 // eye's angles, right eye mirrored), ipd 0.064, billboards facing each eye; the two eyes side by
 // side (left | right), 64 x 64 each.
@@ -449,17 +476,25 @@ TEST(Render, TheScalarPathGivesEveryInstructionSetsBitsOnTheGoldenScenes) {
           if (isa == Isa::Scalar) continue;
           const ImageF lanes = renderWith(isa);
           for (size_t c = 0; c < 4; ++c)
-            ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(), scalar.channels[c].size() * 4))
-                << "channel " << c << (classic ? " classic " : shader == 1 ? " FOLAR plus " : " FOLAR ") << isaName(isa);
+            ASSERT_EQ(0, std::memcmp(scalar.channels[c].data(), lanes.channels[c].data(),
+                                     scalar.channels[c].size() * 4))
+                << "channel " << c
+                << (classic       ? " classic "
+                    : shader == 1 ? " FOLAR plus "
+                                  : " FOLAR ")
+                << isaName(isa);
           ++compared;
         }
       }
     }
   EXPECT_EQ(compared, 18 * int(supportedIsas().size() - 1));
-  if (supportedIsas().size() < 4) std::printf("[ isa ] this CPU lacks some vector sets; compared %d frames\n", compared);
+  if (supportedIsas().size() < 4)
+    std::printf("[ isa ] this CPU lacks some vector sets; compared %d frames\n", compared);
 }
 
-TEST(Golden, Group2) { checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
+TEST(Golden, Group2) {
+  checkGolden("group2-sigma1-64", thesisScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}));
+}
 TEST(Golden, Group3) { checkGolden("group3-sigma1-64", thesisScene({0, 0, -1}, {0, 1, 0})); }
 
 // The plus variant's golden images (docs/method.md section 8): the same three views.
@@ -468,8 +503,12 @@ Scene plusScene(const Vec3d& view, const Vec3d& up) {
   s.folar.variant = FolarVariant::Plus;
   return s;
 }
-TEST(Golden, Group1Plus) { checkGolden("group1-sigma1-plus-64", plusScene({0, -0.851, -0.526}, {0, -0.526, -0.851})); }
-TEST(Golden, Group2Plus) { checkGolden("group2-sigma1-plus-64", plusScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408})); }
+TEST(Golden, Group1Plus) {
+  checkGolden("group1-sigma1-plus-64", plusScene({0, -0.851, -0.526}, {0, -0.526, -0.851}));
+}
+TEST(Golden, Group2Plus) {
+  checkGolden("group2-sigma1-plus-64", plusScene({0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}));
+}
 TEST(Golden, Group3Plus) { checkGolden("group3-sigma1-plus-64", plusScene({0, 0, -1}, {0, 1, 0})); }
 
 }  // namespace

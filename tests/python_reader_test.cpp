@@ -41,10 +41,12 @@ TEST(PythonReader, SamplesEveryTableAsTheCppSamplersDo) {
     csv << "ilsm," << x << "," << mu << ",0," << ilsm.integrated(x, mu) << "\n";
   }
   csv.close();
-  const test::CommandResult r = test::runCommand("/usr/bin/python3 " + std::string(FOLAR_PYTHON_READER) + " check " +
-                                                 raymapPath + " " + lsmPath + " " + ilsmPath + " 1 " + points);
-  EXPECT_EQ(r.exitCode, 0) << r.output
-                           << "\n(the reader needs Debian's python3-openimageio and python3-numpy: bash .ci/setup installs them)";
+  const test::CommandResult r =
+      test::runCommand("/usr/bin/python3 " + std::string(FOLAR_PYTHON_READER) + " check " + raymapPath + " " +
+                       lsmPath + " " + ilsmPath + " 1 " + points);
+  EXPECT_EQ(r.exitCode, 0)
+      << r.output
+      << "\n(the reader needs Debian's python3-openimageio and python3-numpy: bash .ci/setup installs them)";
   EXPECT_NE(r.output.find("1800 samples"), std::string::npos) << r.output;
   std::printf("%s", r.output.c_str());
   fs::remove_all(dir);

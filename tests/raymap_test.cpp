@@ -104,7 +104,8 @@ TEST(Raymap, NoisyTexelsMatchAFineDoubleQuadratureWithinTheStepError) {
     worstRatio = std::max(worstRatio, err / tolerance);
     ++checked;
   }
-  std::printf("[ raymap   ] %d noisy texels within tolerance; worst error/tolerance %.3f\n", checked, worstRatio);
+  std::printf("[ raymap   ] %d noisy texels within tolerance; worst error/tolerance %.3f\n", checked,
+              worstRatio);
   EXPECT_GT(checked, 100);
 }
 
@@ -130,9 +131,11 @@ TEST(Raymap, ChordIntegralsThroughEveryIsaGiveTheScalarBits) {
         f[m] = density(fog, Vec3f{v.x + n.x * t, v.y + n.y * t, v.z + n.z * t});
       }
       double sum = 0.0;
-      for (int m = 0; m < steps / 2; ++m) sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
+      for (int m = 0; m < steps / 2; ++m)
+        sum += static_cast<double>(f[m]) + static_cast<double>(f[steps - 1 - m]);
       if (steps % 2) sum += f[steps / 2];
-      ASSERT_EQ(test::bitsOf(got.tau), test::bitsOf(static_cast<float>(sum * (2.0 * h / steps)))) << isaName(isa);
+      ASSERT_EQ(test::bitsOf(got.tau), test::bitsOf(static_cast<float>(sum * (2.0 * h / steps))))
+          << isaName(isa);
     }
   }
   setIsa(Isa::Auto);
@@ -154,7 +157,8 @@ TEST(Raymap, AntipodalTexturesAreExactMirrorImages) {
       }
   }
   for (size_t ch = 0; ch < direct.channels.size(); ++ch)
-    ASSERT_EQ(0, std::memcmp(direct.channels[ch].data(), mirrored.channels[ch].data(), direct.channels[ch].size() * 4));
+    ASSERT_EQ(0, std::memcmp(direct.channels[ch].data(), mirrored.channels[ch].data(),
+                             direct.channels[ch].size() * 4));
 }
 
 std::string fileBytes(const std::string& path) {
@@ -167,7 +171,8 @@ TEST(Raymap, OneAndSeveralThreadsWriteIdenticalFiles) {
   const auto dir = test::freshDir("raymap_threads");
   saveRaymap((dir / "one.exr").string(), buildRaymap(p, {1, nullptr}));
   saveRaymap((dir / "three.exr").string(), buildRaymap(p, {3, nullptr}));
-  const std::string one = fileBytes((dir / "one.exr").string()), three = fileBytes((dir / "three.exr").string());
+  const std::string one = fileBytes((dir / "one.exr").string()),
+                    three = fileBytes((dir / "three.exr").string());
   EXPECT_GT(one.size(), 1000u);
   EXPECT_EQ(one, three);
   std::filesystem::remove_all(dir);

@@ -47,7 +47,9 @@ inline double lookup(const IlsmTable& t, double s, double x, double lambda) {
     const size_t base = (static_cast<size_t>(t.slotOf(sigmaIndex)) * n + w) * n;
     return lut::interpolate(&t.lnL[base], n, tu);
   };
-  auto atW = [&](int sigmaIndex) { return (1.0 - fw) * column(sigmaIndex, bw.lo) + fw * column(sigmaIndex, bw.hi); };
+  auto atW = [&](int sigmaIndex) {
+    return (1.0 - fw) * column(sigmaIndex, bw.lo) + fw * column(sigmaIndex, bw.hi);
+  };
   const double lnValue = (1.0 - fv) * atW(bv.lo) + fv * atW(bv.hi);
   const double value = std::exp(lnValue);
   return lambda < x0 ? value * (lambda / x0) : value;

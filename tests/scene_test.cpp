@@ -72,7 +72,8 @@ TEST(Scene, ParsesEveryFieldAndTargetReplacesDirection) {
   EXPECT_NEAR(s.camera.up.y, 0.5258, 1e-4);
   EXPECT_EQ(s.tables.raymap, 16);
   std::string withTarget = kGood;
-  withTarget.replace(withTarget.find("\"direction\": [0, -0.851, -0.526]"), 32, "\"target\": [0, 0, 0]           ");
+  withTarget.replace(withTarget.find("\"direction\": [0, -0.851, -0.526]"), 32,
+                     "\"target\": [0, 0, 0]           ");
   const Scene t = parseScene(withTarget, "target.json");
   EXPECT_NEAR(t.camera.forward.y, -1.472 / std::sqrt(1.472 * 1.472 + 0.910 * 0.910), 1e-6);
 }
@@ -107,7 +108,8 @@ TEST(Scene, TablesAutoOrAbsentAreAutomaticAndExplicitNumbersAreKept) {
     parseScene(bad, "bad.json");
     FAIL() << "\"tables\": \"big\" was accepted";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json: /tables: expected \"auto\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json: /tables: expected \"auto\""), std::string::npos)
+        << e.what();
   }
   // A scene made in code keeps the thesis's tables.
   EXPECT_FALSE(Scene{}.tables.automatic);
@@ -147,7 +149,8 @@ TEST(Scene, StereoSectionDefaultsMirroringPresetAndSquarePixels) {
   EXPECT_EQ(d.stereo->facing, BillboardFacing::Center);
   // One set of angles is the left eye's; the right eye mirrors it. The width follows the
   // frustum's aspect for square pixels: 64 * (tan 45 + tan 40) / (tan 45 + tan 45) = 58.85.
-  const Scene m = withStereo(R"({"ipd": 0.07, "fov_deg": {"left": 45, "right": 40, "up": 45, "down": 45}, "height": 64,
+  const Scene m =
+      withStereo(R"({"ipd": 0.07, "fov_deg": {"left": 45, "right": 40, "up": 45, "down": 45}, "height": 64,
                                  "billboard_facing": "eye"})");
   EXPECT_EQ(m.stereo->fovLeft->left, 45);
   EXPECT_EQ(m.stereo->fovLeft->right, 40);
@@ -185,9 +188,9 @@ TEST_P(SceneRefusal, RenderExitsNonZeroNamingFilePathAndRangeAndWritesNothing) {
   const fs::path dir = test::freshDir(std::string("scene_") + c.name);
   const std::string scenePath = (dir / "bad.json").string();
   std::ofstream(scenePath) << text;
-  const test::CommandResult r =
-      test::runCommand(std::string(FOLAR_EXE) + " render " + scenePath + " --out " + (dir / "out.exr").string() + " --png " +
-                       (dir / "out.png").string() + " --tables-dir " + (dir / "tables").string());
+  const test::CommandResult r = test::runCommand(
+      std::string(FOLAR_EXE) + " render " + scenePath + " --out " + (dir / "out.exr").string() + " --png " +
+      (dir / "out.png").string() + " --tables-dir " + (dir / "tables").string());
   const std::string& out = r.output;
   EXPECT_NE(r.exitCode, 0) << out;
   EXPECT_NE(out.find(scenePath), std::string::npos) << out;
@@ -202,65 +205,76 @@ TEST_P(SceneRefusal, RenderExitsNonZeroNamingFilePathAndRangeAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Malformed, SceneRefusal,
     ::testing::Values(
-        BadScene{"UnknownKey", "\"coloring\": \"raw\"", "\"colour\": \"raw\"", "/colour", "allowed keys here"},
-        BadScene{"UnknownNestedKey", "\"opacity\": 1.0", "\"opacity\": 1.0, \"density\": 2", "/fog/density", "allowed keys"},
+        BadScene{"UnknownKey", "\"coloring\": \"raw\"", "\"colour\": \"raw\"", "/colour",
+                 "allowed keys here"},
+        BadScene{"UnknownNestedKey", "\"opacity\": 1.0", "\"opacity\": 1.0, \"density\": 2", "/fog/density",
+                 "allowed keys"},
         BadScene{"WrongType", "\"sigma\": 1.0", "\"sigma\": \"thick\"", "/fog/sigma", "[0.01, 100]"},
-        BadScene{"WrongVectorLength", "\"origin\": [-0.310, -0.252, 0]", "\"origin\": [-0.310, -0.252]", "/laser/origin",
-                 "array of 3 numbers"},
+        BadScene{"WrongVectorLength", "\"origin\": [-0.310, -0.252, 0]", "\"origin\": [-0.310, -0.252]",
+                 "/laser/origin", "array of 3 numbers"},
         // JSON cannot spell inf or NaN; an overflowing literal is the non-finite case (the parser
         // reports the token, not a JSON path).
         BadScene{"NonFiniteNumber", "\"s0\": 1.0", "\"s0\": 1e999", "'1e999'", "must be a finite double"},
-        BadScene{"ZeroDirection", "\"direction\": [0, 0, 1]", "\"direction\": [0, 0, 0]", "/laser/direction", "zero vector"},
-        BadScene{"UpParallelToView", "\"up\": [0, -0.526, -0.851]", "\"up\": [0, -1.702, -1.052]", "/camera/up", "parallel"},
+        BadScene{"ZeroDirection", "\"direction\": [0, 0, 1]", "\"direction\": [0, 0, 0]", "/laser/direction",
+                 "zero vector"},
+        BadScene{"UpParallelToView", "\"up\": [0, -0.526, -0.851]", "\"up\": [0, -1.702, -1.052]",
+                 "/camera/up", "parallel"},
         BadScene{"SizeOutOfRange", "\"size\": 2.0", "\"size\": -1", "/particles/0/size", "[0.0001, 10000]"},
         BadScene{"ResolutionOutOfRange", "\"width\": 32", "\"width\": 0", "/camera/width", "[1, 8192]"},
         BadScene{"DensityOutOfRange", "\"sigma\": 1.0", "\"sigma\": 500", "/fog/sigma", "[0.01, 100]"},
-        BadScene{"NoParticles", "[{\"center\": [0, 0, 0], \"size\": 2.0}]", "[]", "/particles", "1 to 100000"},
-        BadScene{"BadColoring", "\"coloring\": \"raw\"", "\"coloring\": \"fancy\"", "/coloring", "\"realistic\""},
-        BadScene{"BadFolarSetting", "\"coloring\": \"raw\"", "\"folar\": {\"midpoint\": \"centre\"}", "/folar/midpoint",
-                 "\"exact\""},
-        BadScene{"BadFolarVariant", "\"coloring\": \"raw\"", "\"folar\": {\"variant\": \"best\"}", "/folar/variant",
-                 "\"thesis\", \"plus\""},
+        BadScene{"NoParticles", "[{\"center\": [0, 0, 0], \"size\": 2.0}]", "[]", "/particles",
+                 "1 to 100000"},
+        BadScene{"BadColoring", "\"coloring\": \"raw\"", "\"coloring\": \"fancy\"", "/coloring",
+                 "\"realistic\""},
+        BadScene{"BadFolarSetting", "\"coloring\": \"raw\"", "\"folar\": {\"midpoint\": \"centre\"}",
+                 "/folar/midpoint", "\"exact\""},
+        BadScene{"BadFolarVariant", "\"coloring\": \"raw\"", "\"folar\": {\"variant\": \"best\"}",
+                 "/folar/variant", "\"thesis\", \"plus\""},
         BadScene{"PlusVariantWithAThesisSetting", "\"coloring\": \"raw\"",
                  "\"folar\": {\"variant\": \"plus\", \"attenuation\": \"thesis\"}", "/folar/attenuation",
                  "variant \"thesis\" only"},
         BadScene{"MissingRequiredKey", "\"sigma\": 1.0, ", "", "/fog/sigma", "required"},
         BadScene{"NotJson", "\"coloring\": \"raw\"", "\"coloring\": raw", "bad.json", "not valid JSON"},
-        BadScene{"StereoNegativeIpd", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd\": -0.064}",
-                 "/stereo/ipd", "[0, 10]"},
+        BadScene{"StereoNegativeIpd", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"ipd\": -0.064}", "/stereo/ipd", "[0, 10]"},
         BadScene{"StereoFovNotAFrustum", "\"coloring\": \"raw\"",
-                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": -30, \"right\": 20, \"up\": 45, \"down\": 45}}",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": -30, \"right\": 20, \"up\": "
+                 "45, \"down\": 45}}",
                  "/stereo/fov_deg", "left + right >= 1"},
         BadScene{"StereoFovUpDownNotAFrustum", "\"coloring\": \"raw\"",
-                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left_eye\": {\"left\": 45, \"right\": 40, \"up\": 45, "
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left_eye\": {\"left\": 45, \"right\": "
+                 "40, \"up\": 45, "
                  "\"down\": 45}, \"right_eye\": {\"left\": 40, \"right\": 45, \"up\": -20, \"down\": 10}}}",
                  "/stereo/fov_deg/right_eye", "up + down >= 1"},
         BadScene{"StereoFovAngleOutOfRange", "\"coloring\": \"raw\"",
-                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 95, \"down\": 45}}",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 95, "
+                 "\"down\": 45}}",
                  "/stereo/fov_deg/up", "[-89, 89]"},
-        BadScene{"StereoFovMissingAngle", "\"coloring\": \"raw\"",
-                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 45}}",
-                 "/stereo/fov_deg/down", "required"},
-        BadScene{"StereoNonFinite", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd\": 1e999}", "'1e999'",
-                 "must be a finite double"},
+        BadScene{
+            "StereoFovMissingAngle", "\"coloring\": \"raw\"",
+            "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": {\"left\": 45, \"right\": 40, \"up\": 45}}",
+            "/stereo/fov_deg/down", "required"},
+        BadScene{"StereoNonFinite", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"ipd\": 1e999}", "'1e999'", "must be a finite double"},
         BadScene{"StereoBadFacing", "\"coloring\": \"raw\"",
-                 "\"coloring\": \"raw\", \"stereo\": {\"billboard_facing\": \"camera\"}", "/stereo/billboard_facing",
-                 "\"center\", \"eye\""},
-        BadScene{"StereoUnknownKey", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"ipd_mm\": 64}",
-                 "/stereo/ipd_mm", "allowed keys"},
+                 "\"coloring\": \"raw\", \"stereo\": {\"billboard_facing\": \"camera\"}",
+                 "/stereo/billboard_facing", "\"center\", \"eye\""},
+        BadScene{"StereoUnknownKey", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"ipd_mm\": 64}", "/stereo/ipd_mm", "allowed keys"},
         BadScene{"DuplicateKey", "\"sigma\": 1.0", "\"sigma\": 5.0, \"sigma\": 1.0", "/fog", "at most once"},
         BadScene{"DuplicateKeyInAnArray", "\"size\": 2.0", "\"size\": 2.0, \"size\": 1.0", "/particles/0",
                  "at most once"},
         BadScene{"LaserDirectionUnderflows", "\"direction\": [0, 0, 1]", "\"direction\": [0, 0, 1e-200]",
                  "/laser/direction", "too short"},
-        BadScene{"CameraDirectionUnderflows", "\"direction\": [0, -0.851, -0.526]", "\"direction\": [0, 0, 1e-200]",
-                 "/camera/direction", "too short"},
+        BadScene{"CameraDirectionUnderflows", "\"direction\": [0, -0.851, -0.526]",
+                 "\"direction\": [0, 0, 1e-200]", "/camera/direction", "too short"},
         BadScene{"WidthBeyondInt64", "\"width\": 32", "\"width\": 18446744073709551615", "/camera/width",
                  "value 18446744073709551615 outside the allowed range [1, 8192]"},
-        BadScene{"KeyWithATerminalEscape", "\"coloring\": \"raw\"", "\"\\u001b[31m\": 1, \"coloring\": \"raw\"",
-                 "/\\x1b[31m", "unknown key"},
-        BadScene{"StereoBadPreset", "\"coloring\": \"raw\"", "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": \"wide\"}",
-                 "/stereo/fov_deg", "\"headset\""}),
+        BadScene{"KeyWithATerminalEscape", "\"coloring\": \"raw\"",
+                 "\"\\u001b[31m\": 1, \"coloring\": \"raw\"", "/\\x1b[31m", "unknown key"},
+        BadScene{"StereoBadPreset", "\"coloring\": \"raw\"",
+                 "\"coloring\": \"raw\", \"stereo\": {\"fov_deg\": \"wide\"}", "/stereo/fov_deg",
+                 "\"headset\""}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -2,12 +2,12 @@
 // independently written formulas (glm's lookAt and frustum), ipd 0 = mono bit for bit, head
 // translation moves the image as a pinhole predicts, billboard facing modes, the classic particle
 // fog turning with the head while the ray-march and FOLAR stay fixed in the world, determinism.
-#include <glm/glm.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 
 #include "image_compare.h"
@@ -58,7 +58,8 @@ std::vector<ImageF> render(const Scene& s, const std::vector<View>& views, Metho
 bool sameBits(const ImageF& a, const ImageF& b) {
   if (a.width != b.width || a.height != b.height || a.channels.size() != b.channels.size()) return false;
   for (size_t c = 0; c < a.channels.size(); ++c)
-    if (std::memcmp(a.channels[c].data(), b.channels[c].data(), a.channels[c].size() * sizeof(float)) != 0) return false;
+    if (std::memcmp(a.channels[c].data(), b.channels[c].data(), a.channels[c].size() * sizeof(float)) != 0)
+      return false;
   return true;
 }
 
@@ -102,7 +103,8 @@ TEST(Eyes, SitAtHalfTheIpdAlongTheHeadsRightVector) {
     EXPECT_EQ(c.right.z, s.camera.right.z);
   }
   // The left eye is on the left: a point straight ahead of the head is right of the left eye's centre.
-  const Vec3d ahead{s.camera.position.x + 2.0 * s.camera.forward.x, s.camera.position.y + 2.0 * s.camera.forward.y,
+  const Vec3d ahead{s.camera.position.x + 2.0 * s.camera.forward.x,
+                    s.camera.position.y + 2.0 * s.camera.forward.y,
                     s.camera.position.z + 2.0 * s.camera.forward.z};
   const ClipVertex l = views[0].projection.toClip(ahead), r = views[1].projection.toClip(ahead);
   EXPECT_GT(l.x / l.w, 0);
@@ -146,7 +148,8 @@ TEST(Projection, FourAnglesMatchGlmsOffAxisFrustum) {
   // The frustum's edges are the four angles (right = +x, up = +y here): the left edge of a
   // frustum whose "left" is -10 degrees lies 10 degrees to the right of the view axis.
   const Projection p = makeFovProjection(axisAligned, {-10, 50, 30, 5}, 64, 64);
-  const ClipVertex left = p.toClip({std::tan(10 * kDeg), 0, -1}), right = p.toClip({std::tan(50 * kDeg), 0, -1});
+  const ClipVertex left = p.toClip({std::tan(10 * kDeg), 0, -1}),
+                   right = p.toClip({std::tan(50 * kDeg), 0, -1});
   const ClipVertex up = p.toClip({0, std::tan(30 * kDeg), -1}), down = p.toClip({0, -std::tan(5 * kDeg), -1});
   EXPECT_NEAR(left.x / left.w, -1.0, 1e-12);
   EXPECT_NEAR(right.x / right.w, 1.0, 1e-12);
@@ -162,7 +165,8 @@ TEST(Projection, SceneFieldOfViewGivesTheLeftEyeItsAnglesAndTheRightEyeTheMirror
   st.width = 60, st.height = 64;
   s.stereo = st;
   const auto views = stereoViews(s);
-  const glm::dvec3 p = g(s.camera.position) + g(s.camera.forward) * 2.0 + g(s.camera.right) * 0.3 + g(s.camera.up) * -0.2;
+  const glm::dvec3 p =
+      g(s.camera.position) + g(s.camera.forward) * 2.0 + g(s.camera.right) * 0.3 + g(s.camera.up) * -0.2;
   const EyeFov want[2] = {{45, 40, 45, 45}, {40, 45, 45, 45}};
   for (int e = 0; e < 2; ++e) {
     EXPECT_EQ(views[e].projection.width, 60);
@@ -208,7 +212,8 @@ TEST(Stereo, AnEyeFacingItsBillboardsIsTheMonoRenderFromTheEyesPosition) {
       Scene moved = s;
       moved.stereo.reset();
       moved.camera.position = eyePosition(s.camera, 0.3, e == 0 ? -1 : 1);
-      EXPECT_TRUE(sameBits(eyes[e], render(moved, {monoView(moved)}, m).front())) << methodName(m) << " eye " << e;
+      EXPECT_TRUE(sameBits(eyes[e], render(moved, {monoView(moved)}, m).front()))
+          << methodName(m) << " eye " << e;
     }
   }
 }
@@ -271,7 +276,9 @@ TEST(Billboards, CentreModeFacesTheHeadAndEyeModeFacesEachEye) {
     s.stereo = st;
     const auto views = stereoViews(s);
     for (int e = 0; e < 2; ++e) {
-      const glm::dvec3 target = facing == BillboardFacing::Center ? g(s.camera.position) : g(eyePosition(s.camera, 0.5, e == 0 ? -1 : 1));
+      const glm::dvec3 target = facing == BillboardFacing::Center
+                                    ? g(s.camera.position)
+                                    : g(eyePosition(s.camera, 0.5, e == 0 ? -1 : 1));
       const Billboard b = billboardQuad(p, views[e].facing);
       const glm::dvec3 toTarget = glm::normalize(target - g(p.center));
       EXPECT_GT(glm::dot(quadNormal(b.corners), toTarget), 1 - 1e-12) << int(facing) << " eye " << e;
@@ -323,10 +330,11 @@ TEST(Billboards, AQuadOfSide2RCutsTheSilhouetteOfANearSphere) {
   const ImageF m = render(mono, {monoView(mono)}, Method::Raymarch).front();
   const ImageF f = render(mono, {monoView(mono)}, Method::Folar).front();
   int monoMissed = 0;
-  for (size_t i = 0; i < m.channels[0].size(); ++i) monoMissed += f.channels[0][i] == 0 && m.channels[0][i] > 0;
+  for (size_t i = 0; i < m.channels[0].size(); ++i)
+    monoMissed += f.channels[0][i] == 0 && m.channels[0][i] > 0;
   EXPECT_EQ(monoMissed, 0);
-  std::printf("headset frustum: FOLAR misses %d pixels holding %.1f%% of the ray-march's optical depth\n", missedPixels,
-              100 * missed / total);
+  std::printf("headset frustum: FOLAR misses %d pixels holding %.1f%% of the ray-march's optical depth\n",
+              missedPixels, 100 * missed / total);
 }
 
 // The R (tau) channel of img rotated as a 90-degree head roll turns the screen: out(px, py) =
@@ -334,7 +342,8 @@ TEST(Billboards, AQuadOfSide2RCutsTheSilhouetteOfANearSphere) {
 std::vector<float> rolledBack(const ImageF& img) {
   std::vector<float> out(img.channels[0].size());
   for (int py = 0; py < img.height; ++py)
-    for (int px = 0; px < img.width; ++px) out[size_t(py) * img.width + px] = img.at(0, img.width - 1 - py, px);
+    for (int px = 0; px < img.width; ++px)
+      out[size_t(py) * img.width + px] = img.at(0, img.width - 1 - py, px);
   return out;
 }
 
@@ -379,7 +388,8 @@ TEST(HeadRoll, ClassicFogTurnsWithTheHeadWhileTheRayMarchAndFolarStayFixedInTheW
 
 TEST(Stereo, IdenticalBitsForOneTwoAndThreeThreads) {
   Scene s = groupScene(70);  // two tiles wide per eye, not a multiple of the tile size
-  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f}, Particle{{-0.4f, 0, 0.3f}, 0.8f}};
+  s.particles = {Particle{{0, 0, 0}, 2.0f}, Particle{{0.3f, 0.1f, -0.2f}, 1.2f},
+                 Particle{{-0.4f, 0, 0.3f}, 0.8f}};
   StereoParams st;
   st.fovLeft = EyeFov{50, 44, 46, 50};
   st.fovRight = mirrored(*st.fovLeft);
@@ -388,12 +398,14 @@ TEST(Stereo, IdenticalBitsForOneTwoAndThreeThreads) {
   s.stereo = st;
   for (ColoringMode mode : {ColoringMode::Raw, ColoringMode::Realistic})
     for (Method m : {Method::Folar, Method::Particle, Method::Raymarch}) {
-      if (m == Method::Raymarch && mode == ColoringMode::Realistic) continue;  // the slowest; raw covers its path
+      if (m == Method::Raymarch && mode == ColoringMode::Realistic)
+        continue;  // the slowest; raw covers its path
       s.coloring = mode;
       const auto one = renderStereo(s, m, samplers().frame(), 0.02, 1);
       for (int threads : {2, 3}) {
         const auto many = renderStereo(s, m, samplers().frame(), 0.02, threads);
-        EXPECT_TRUE(sameBits(one[0], many[0]) && sameBits(one[1], many[1])) << methodName(m) << " " << threads;
+        EXPECT_TRUE(sameBits(one[0], many[0]) && sameBits(one[1], many[1]))
+            << methodName(m) << " " << threads;
       }
     }
 }

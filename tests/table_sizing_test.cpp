@@ -29,7 +29,8 @@ TEST(TableSizing, FootprintIsTheSilhouetteDiameterInPixels) {
   const TableNeeds n = tableNeeds(groupOne(128));
   // 2 * (128/2) * (1/tan 30) * R / sqrt(d^2 - R^2), d = |(0, 1.472, 0.910)|.
   const double d = std::sqrt(1.472 * 1.472 + 0.910 * 0.910);
-  EXPECT_NEAR(n.footprintPx, 128 / std::tan(M_PI / 6) / std::sqrt(d * d - 1), 1e-4);  // the camera is stored in float
+  EXPECT_NEAR(n.footprintPx, 128 / std::tan(M_PI / 6) / std::sqrt(d * d - 1),
+              1e-4);  // the camera is stored in float
   EXPECT_NEAR(n.footprintPx, 157.0, 0.5);
   EXPECT_NEAR(tableNeeds(groupOne(512)).footprintPx, 4 * n.footprintPx, 1e-6);
 }
@@ -71,12 +72,12 @@ TEST(TableSizing, RaymapFollowsNoiseAmplitudeTimesFrequency) {
     n.alpha = alpha, n.s0 = s0;
     return sizeTables(n).raymap;
   };
-  EXPECT_EQ(raymap(0, 1), 64);    // no noise: the smooth profile alone
+  EXPECT_EQ(raymap(0, 1), 64);  // no noise: the smooth profile alone
   EXPECT_EQ(raymap(0.5, 1), 96);
   EXPECT_EQ(raymap(1, 1), 128);
   EXPECT_EQ(raymap(1, 2), 192);
-  EXPECT_EQ(raymap(1, 4), 384);   // 320 rounded up on the grid
-  EXPECT_EQ(raymap(1, 8), 512);   // 576: capped at the thesis's size
+  EXPECT_EQ(raymap(1, 4), 384);  // 320 rounded up on the grid
+  EXPECT_EQ(raymap(1, 8), 512);  // 576: capped at the thesis's size
   EXPECT_EQ(raymap(4, 8), 512);
 }
 
@@ -138,7 +139,8 @@ TEST(TableSizing, ExplicitTablesAreKeptAndSaidToComeFromTheFile) {
   EXPECT_EQ(resolvedTables(s).raymap, 200);
   EXPECT_EQ(describeTables(s), "raymap 200^2, LSM 256^2, ILSM 256^3 (from the scene file)");
   EXPECT_EQ(describeTables(groupOne(128)),
-            "raymap 128^2, LSM 128^2, ILSM 128^3 (auto: largest particle 157 px on screen, noise alpha 1 s0 1, sigma 1)");
+            "raymap 128^2, LSM 128^2, ILSM 128^3 (auto: largest particle 157 px on screen, noise alpha 1 s0 "
+            "1, sigma 1)");
 }
 
 }  // namespace

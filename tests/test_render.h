@@ -18,17 +18,20 @@ inline const char* methodName(Method m) {
 inline std::vector<ImageF> renderViews(const Scene& scene, const std::vector<View>& views, Method method,
                                        const FrameTables& tables, double step, int threads) {
   switch (method) {
-    case Method::Folar: return renderFolarViews(scene, views, tables, threads);
-    case Method::Particle: return renderParticleViews(scene, views, *tables.lsm, threads);
-    case Method::Raymarch: break;
+    case Method::Folar:
+      return renderFolarViews(scene, views, tables, threads);
+    case Method::Particle:
+      return renderParticleViews(scene, views, *tables.lsm, threads);
+    case Method::Raymarch:
+      break;
   }
   RaymarchSettings settings;
   settings.step = step;
   return renderRaymarchViews(scene, views, *tables.lsm, settings, threads);
 }
 
-inline std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables, double step,
-                                          int threads) {
+inline std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables,
+                                          double step, int threads) {
   const std::array<View, 2> eyes = stereoViews(scene);
   std::vector<ImageF> images = renderViews(scene, {eyes[0], eyes[1]}, method, tables, step, threads);
   return {std::move(images[0]), std::move(images[1])};

@@ -6,8 +6,8 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -29,7 +29,8 @@ class Random {
   Vec3f direction() {
     const double z = 2.0 * unit() - 1.0, phi = 6.283185307179586 * unit();
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    return {static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)), static_cast<float>(z)};
+    return {static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
+            static_cast<float>(z)};
   }
   uint32_t bits() { return engine_(); }
 

@@ -20,9 +20,11 @@
 namespace folar {
 namespace {
 
-template <class F> inline constexpr int kBatchWidth = LaneTraits<F>::kWidth;
+template <class F>
+inline constexpr int kBatchWidth = LaneTraits<F>::kWidth;
 
-template <class F> F loadBatch(const float* p, int i, int n) {
+template <class F>
+F loadBatch(const float* p, int i, int n) {
   if constexpr (std::is_same_v<F, float>) {
     (void)n;
     return p[i];
@@ -35,7 +37,8 @@ template <class F> F loadBatch(const float* p, int i, int n) {
   }
 }
 
-template <class F> IntOf<F> loadBatchInt(const int32_t* p, int i, int n) {
+template <class F>
+IntOf<F> loadBatchInt(const int32_t* p, int i, int n) {
   if constexpr (std::is_same_v<F, float>) {
     (void)n;
     return p[i];
@@ -49,11 +52,13 @@ template <class F> IntOf<F> loadBatchInt(const int32_t* p, int i, int n) {
   }
 }
 
-template <class F> Vec3T<F> loadBatch3(const float* x, const float* y, const float* z, int i, int n) {
+template <class F>
+Vec3T<F> loadBatch3(const float* x, const float* y, const float* z, int i, int n) {
   return {loadBatch<F>(x, i, n), loadBatch<F>(y, i, n), loadBatch<F>(z, i, n)};
 }
 
-template <class F> void storeBatch(const F& v, float* p, int i, int n) {
+template <class F>
+void storeBatch(const F& v, float* p, int i, int n) {
   if constexpr (std::is_same_v<F, float>) {
     (void)n;
     p[i] = v;
@@ -66,7 +71,8 @@ template <class F> void storeBatch(const F& v, float* p, int i, int n) {
   }
 }
 
-template <class F> void storeBatchInt(const IntOf<F>& v, int32_t* p, int i, int n) {
+template <class F>
+void storeBatchInt(const IntOf<F>& v, int32_t* p, int i, int n) {
   if constexpr (std::is_same_v<F, float>) {
     (void)n;
     p[i] = v;
@@ -80,7 +86,8 @@ template <class F> void storeBatchInt(const IntOf<F>& v, int32_t* p, int i, int 
 }
 
 // fn(i) for i = 0, W, 2W, ... < n
-template <class F, class Fn> inline void forEachBatch(int n, Fn&& fn) {
+template <class F, class Fn>
+inline void forEachBatch(int n, Fn&& fn) {
   for (int i = 0; i < n; i += kBatchWidth<F>) fn(i);
 }
 

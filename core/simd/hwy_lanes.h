@@ -29,7 +29,8 @@
 
 // The target the build asked for (FOLAR_HWY_TARGET, set per unit by CMake) must be the one
 // Highway chose from the compiler flags; Highway silently falls back to a narrower one otherwise.
-static_assert(HWY_TARGET == FOLAR_HWY_TARGET, "Highway's static target is not the one this unit is built for");
+static_assert(HWY_TARGET == FOLAR_HWY_TARGET,
+              "Highway's static target is not the one this unit is built for");
 
 namespace folar::HWY_NAMESPACE {
 
@@ -54,7 +55,7 @@ struct SimdFloat {
   SimdFloat() = default;
   explicit SimdFloat(VF x) : v(x) {}
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   explicit SimdFloat(T s) : v(hn::Set(DF(), static_cast<float>(s))) {}
   static SimdFloat load(const float* p) { return SimdFloat(hn::LoadU(DF(), p)); }
   void store(float* p) const { hn::StoreU(v, DF(), p); }
@@ -89,7 +90,8 @@ struct SimdInt {
 }  // namespace folar::HWY_NAMESPACE
 
 namespace folar {
-template <> struct LaneTraits<HWY_NAMESPACE::SimdFloat> {
+template <>
+struct LaneTraits<HWY_NAMESPACE::SimdFloat> {
   using Int = HWY_NAMESPACE::SimdInt;
   using Mask = HWY_NAMESPACE::SimdMask;
   static constexpr int kWidth = HWY_NAMESPACE::SimdFloat::kWidth;
@@ -143,7 +145,9 @@ inline SimdMask operator||(SimdMask a, SimdMask b) { return {hn::Or(a.m, b.m)}; 
 inline SimdMask operator!(SimdMask a) { return {hn::Not(a.m)}; }
 inline bool anyOf(SimdMask a) { return !hn::AllFalse(DF(), a.m); }
 
-inline SimdFloat select(SimdMask m, SimdFloat a, SimdFloat b) { return SimdFloat(hn::IfThenElse(m.m, a.v, b.v)); }
+inline SimdFloat select(SimdMask m, SimdFloat a, SimdFloat b) {
+  return SimdFloat(hn::IfThenElse(m.m, a.v, b.v));
+}
 inline SimdInt select(SimdMask m, SimdInt a, SimdInt b) {
   return SimdInt(hn::IfThenElse(hn::RebindMask(DI(), m.m), a.v, b.v));
 }
@@ -192,9 +196,15 @@ inline SimdInt maxInt(SimdInt a, SimdInt b) { return SimdInt(hn::Max(a.v, b.v));
 inline __m256i gatherAvx2(const void* t, __m256i i, bool isFloat) {
   __m256i r, mask = _mm256_set1_epi32(-1);
   if (isFloat)
-    asm("vgatherdps %[m], (%[t],%[i],4), %[r]" : [r] "=&x"(r), [m] "+&x"(mask) : [t] "r"(t), [i] "x"(i) : "xmm4");
+    asm("vgatherdps %[m], (%[t],%[i],4), %[r]"
+        : [r] "=&x"(r), [m] "+&x"(mask)
+        : [t] "r"(t), [i] "x"(i)
+        : "xmm4");
   else
-    asm("vpgatherdd %[m], (%[t],%[i],4), %[r]" : [r] "=&x"(r), [m] "+&x"(mask) : [t] "r"(t), [i] "x"(i) : "xmm4");
+    asm("vpgatherdd %[m], (%[t],%[i],4), %[r]"
+        : [r] "=&x"(r), [m] "+&x"(mask)
+        : [t] "r"(t), [i] "x"(i)
+        : "xmm4");
   return r;
 }
 inline SimdInt gatherTable(const int32_t* t, SimdInt i) { return SimdInt(VI{gatherAvx2(t, i.v.raw, false)}); }
@@ -235,10 +245,13 @@ inline SimdFloat gatherGradient49(const float* t, SimdInt j) {
 namespace folar {
 // The noise form of each set (measured, benchmarks/RESULTS.md).
 #if HWY_TARGET == HWY_AVX3
-template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Gradient49;
+template <>
+inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Gradient49;
 #elif HWY_TARGET == HWY_AVX2
-template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
+template <>
+inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
 #else
-template <> inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
+template <>
+inline constexpr NoiseForm kNoiseForm<HWY_NAMESPACE::SimdFloat> = NoiseForm::Table;
 #endif
 }  // namespace folar

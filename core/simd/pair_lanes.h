@@ -14,11 +14,13 @@
 
 namespace folar {
 
-template <class F> struct PairMask {
+template <class F>
+struct PairMask {
   MaskOf<F> a, b;
 };
 
-template <class F> struct PairInt {
+template <class F>
+struct PairInt {
   using I = IntOf<F>;
   static constexpr int kWidth = 2 * F::kWidth;
   I a, b;
@@ -30,30 +32,36 @@ template <class F> struct PairInt {
   int32_t operator[](int i) const { return i < F::kWidth ? a[i] : b[i - F::kWidth]; }
 };
 
-template <class F> struct PairFloat {
+template <class F>
+struct PairFloat {
   static constexpr int kWidth = 2 * F::kWidth;
   F a, b;
   PairFloat() = default;
   PairFloat(F x, F y) : a(x), b(y) {}
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   explicit PairFloat(T s) : a(s), b(s) {}
   static PairFloat load(const float* p) { return {F::load(p), F::load(p + F::kWidth)}; }
   void store(float* p) const { a.store(p), b.store(p + F::kWidth); }
   float operator[](int i) const { return i < F::kWidth ? a[i] : b[i - F::kWidth]; }
 };
 
-template <class F> struct LaneTraits<PairFloat<F>> {
+template <class F>
+struct LaneTraits<PairFloat<F>> {
   using Int = PairInt<F>;
   using Mask = PairMask<F>;
   static constexpr int kWidth = 2 * F::kWidth;
   static constexpr int kMantissaBits = 23;
   static constexpr int32_t kSignMask = INT32_MIN;
 };
-template <class F> inline constexpr NoiseForm kNoiseForm<PairFloat<F>> = kNoiseForm<F>;
+template <class F>
+inline constexpr NoiseForm kNoiseForm<PairFloat<F>> = kNoiseForm<F>;
 
-#define FOLAR_PAIR_BINARY(T, R, OP) \
-  template <class F> inline R<F> operator OP(T<F> x, T<F> y) { return {x.a OP y.a, x.b OP y.b}; }
+#define FOLAR_PAIR_BINARY(T, R, OP)         \
+  template <class F>                        \
+  inline R<F> operator OP(T<F> x, T<F> y) { \
+    return {x.a OP y.a, x.b OP y.b};        \
+  }
 FOLAR_PAIR_BINARY(PairFloat, PairFloat, +)
 FOLAR_PAIR_BINARY(PairFloat, PairFloat, -)
 FOLAR_PAIR_BINARY(PairFloat, PairFloat, *)
@@ -79,25 +87,57 @@ FOLAR_PAIR_BINARY(PairMask, PairMask, &&)
 FOLAR_PAIR_BINARY(PairMask, PairMask, ||)
 #undef FOLAR_PAIR_BINARY
 
-template <class F> inline PairFloat<F>& operator+=(PairFloat<F>& x, PairFloat<F> y) { return x = x + y; }
-template <class F> inline PairFloat<F>& operator-=(PairFloat<F>& x, PairFloat<F> y) { return x = x - y; }
-template <class F> inline PairFloat<F>& operator*=(PairFloat<F>& x, PairFloat<F> y) { return x = x * y; }
-template <class F> inline PairFloat<F>& operator/=(PairFloat<F>& x, PairFloat<F> y) { return x = x / y; }
-template <class F> inline PairFloat<F> operator-(PairFloat<F> x) { return {-x.a, -x.b}; }
-template <class F> inline PairInt<F> operator<<(PairInt<F> x, int s) { return {x.a << s, x.b << s}; }
-template <class F> inline PairInt<F> operator>>(PairInt<F> x, int s) { return {x.a >> s, x.b >> s}; }
-template <class F> inline PairMask<F> operator!(PairMask<F> m) { return {!m.a, !m.b}; }
-template <class F> inline bool anyOf(PairMask<F> m) { return anyOf(m.a || m.b); }
+template <class F>
+inline PairFloat<F>& operator+=(PairFloat<F>& x, PairFloat<F> y) {
+  return x = x + y;
+}
+template <class F>
+inline PairFloat<F>& operator-=(PairFloat<F>& x, PairFloat<F> y) {
+  return x = x - y;
+}
+template <class F>
+inline PairFloat<F>& operator*=(PairFloat<F>& x, PairFloat<F> y) {
+  return x = x * y;
+}
+template <class F>
+inline PairFloat<F>& operator/=(PairFloat<F>& x, PairFloat<F> y) {
+  return x = x / y;
+}
+template <class F>
+inline PairFloat<F> operator-(PairFloat<F> x) {
+  return {-x.a, -x.b};
+}
+template <class F>
+inline PairInt<F> operator<<(PairInt<F> x, int s) {
+  return {x.a << s, x.b << s};
+}
+template <class F>
+inline PairInt<F> operator>>(PairInt<F> x, int s) {
+  return {x.a >> s, x.b >> s};
+}
+template <class F>
+inline PairMask<F> operator!(PairMask<F> m) {
+  return {!m.a, !m.b};
+}
+template <class F>
+inline bool anyOf(PairMask<F> m) {
+  return anyOf(m.a || m.b);
+}
 
-template <class F> inline PairFloat<F> select(PairMask<F> m, PairFloat<F> x, PairFloat<F> y) {
+template <class F>
+inline PairFloat<F> select(PairMask<F> m, PairFloat<F> x, PairFloat<F> y) {
   return {select(m.a, x.a, y.a), select(m.b, x.b, y.b)};
 }
-template <class F> inline PairInt<F> select(PairMask<F> m, PairInt<F> x, PairInt<F> y) {
+template <class F>
+inline PairInt<F> select(PairMask<F> m, PairInt<F> x, PairInt<F> y) {
   return {select(m.a, x.a, y.a), select(m.b, x.b, y.b)};
 }
 
 #define FOLAR_PAIR_UNARY(R, NAME, T) \
-  template <class F> inline R<F> NAME(T<F> x) { return {NAME(x.a), NAME(x.b)}; }
+  template <class F>                 \
+  inline R<F> NAME(T<F> x) {         \
+    return {NAME(x.a), NAME(x.b)};   \
+  }
 FOLAR_PAIR_UNARY(PairInt, asInt, PairFloat)
 FOLAR_PAIR_UNARY(PairFloat, asFloat, PairInt)
 FOLAR_PAIR_UNARY(PairInt, truncToInt, PairFloat)
@@ -107,27 +147,45 @@ FOLAR_PAIR_UNARY(PairFloat, floorLane, PairFloat)
 FOLAR_PAIR_UNARY(PairFloat, absLane, PairFloat)
 #undef FOLAR_PAIR_UNARY
 
-template <class F> inline PairFloat<F> copySign(PairFloat<F> x, PairFloat<F> y) {
+template <class F>
+inline PairFloat<F> copySign(PairFloat<F> x, PairFloat<F> y) {
   return {copySign(x.a, y.a), copySign(x.b, y.b)};
 }
-template <class F> inline PairFloat<F> minLane(PairFloat<F> x, PairFloat<F> y) {
+template <class F>
+inline PairFloat<F> minLane(PairFloat<F> x, PairFloat<F> y) {
   return {minLane(x.a, y.a), minLane(x.b, y.b)};
 }
-template <class F> inline PairFloat<F> maxLane(PairFloat<F> x, PairFloat<F> y) {
+template <class F>
+inline PairFloat<F> maxLane(PairFloat<F> x, PairFloat<F> y) {
   return {maxLane(x.a, y.a), maxLane(x.b, y.b)};
 }
-template <class F> inline PairInt<F> minInt(PairInt<F> x, PairInt<F> y) { return {minInt(x.a, y.a), minInt(x.b, y.b)}; }
-template <class F> inline PairInt<F> maxInt(PairInt<F> x, PairInt<F> y) { return {maxInt(x.a, y.a), maxInt(x.b, y.b)}; }
+template <class F>
+inline PairInt<F> minInt(PairInt<F> x, PairInt<F> y) {
+  return {minInt(x.a, y.a), minInt(x.b, y.b)};
+}
+template <class F>
+inline PairInt<F> maxInt(PairInt<F> x, PairInt<F> y) {
+  return {maxInt(x.a, y.a), maxInt(x.b, y.b)};
+}
 
-template <class F> inline PairInt<F> gatherTable(const int32_t* t, PairInt<F> i) {
+template <class F>
+inline PairInt<F> gatherTable(const int32_t* t, PairInt<F> i) {
   return {gatherTable(t, i.a), gatherTable(t, i.b)};
 }
-template <class F> inline PairFloat<F> gatherTable(const float* t, PairInt<F> i) {
+template <class F>
+inline PairFloat<F> gatherTable(const float* t, PairInt<F> i) {
   return {gatherTable(t, i.a), gatherTable(t, i.b)};
 }
-template <class F> inline PairFloat<F> lookup32(const float* t, PairInt<F> i) { return {lookup32(t, i.a), lookup32(t, i.b)}; }
-template <class F> inline PairInt<F> lookup32(const int32_t* t, PairInt<F> i) { return {lookup32(t, i.a), lookup32(t, i.b)}; }
-template <class F> inline PairFloat<F> gatherGradient49(const float* t, PairInt<F> j) {
+template <class F>
+inline PairFloat<F> lookup32(const float* t, PairInt<F> i) {
+  return {lookup32(t, i.a), lookup32(t, i.b)};
+}
+template <class F>
+inline PairInt<F> lookup32(const int32_t* t, PairInt<F> i) {
+  return {lookup32(t, i.a), lookup32(t, i.b)};
+}
+template <class F>
+inline PairFloat<F> gatherGradient49(const float* t, PairInt<F> j) {
   return {gatherGradient49(t, j.a), gatherGradient49(t, j.b)};
 }
 

@@ -27,7 +27,8 @@ CLI::Validator finiteIn(double lo, double hi) {
         } catch (...) {
           return "'" + s + "' is not a number; allowed range " + text;
         }
-        if (!std::isfinite(v) || v < lo || v > hi) return "value " + s + " is outside the allowed range " + text;
+        if (!std::isfinite(v) || v < lo || v > hi)
+          return "value " + s + " is outside the allowed range " + text;
         return {};
       },
       "NUMBER in " + text);
@@ -49,10 +50,13 @@ std::string CommonOptions::applyIsa() const {
 }
 
 void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool isa) {
-  cmd.add_flag_callback("-q,--quiet", [&options] { options.verbosity = 0; }, "Print only errors");
-  cmd.add_flag_callback("-v,--verbose", [&options] { options.verbosity = 2; }, "Also print what is reused or built");
+  cmd.add_flag_callback(
+      "-q,--quiet", [&options] { options.verbosity = 0; }, "Print only errors");
+  cmd.add_flag_callback(
+      "-v,--verbose", [&options] { options.verbosity = 2; }, "Also print what is reused or built");
   if (isa)
-    cmd.add_option("--isa", options.isa, "Instruction set of the per-fragment kernels (default: the best this CPU has)")
+    cmd.add_option("--isa", options.isa,
+                   "Instruction set of the per-fragment kernels (default: the best this CPU has)")
         ->check(CLI::IsMember({"auto", "scalar", "sse4", "avx2", "avx512"}))
         ->capture_default_str();
 }
@@ -68,7 +72,8 @@ void requireExtension(const std::string& flag, const std::string& path, const st
   std::string got = std::filesystem::path(path).extension().string();
   for (char& ch : got) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (got != ext)
-    throw InputError(flag + " " + path + ": writes " + ext.substr(1) + " files; give a name ending in " + ext);
+    throw InputError(flag + " " + path + ": writes " + ext.substr(1) + " files; give a name ending in " +
+                     ext);
 }
 
 std::string formatMs(double seconds) {
@@ -94,8 +99,8 @@ void printChannelSummary(std::ostream& log, const ImageF& img) {
       lo = std::min(lo, double(v)), hi = std::max(hi, double(v)), sum += v, ++finite;
     }
     char line[200];
-    std::snprintf(line, sizeof line, "  %-8s min %-13.6g max %-13.6g mean %-13.6g non-finite %zu\n", img.channelNames[c].c_str(),
-                  lo, hi, finite ? sum / finite : NAN, nonFinite);
+    std::snprintf(line, sizeof line, "  %-8s min %-13.6g max %-13.6g mean %-13.6g non-finite %zu\n",
+                  img.channelNames[c].c_str(), lo, hi, finite ? sum / finite : NAN, nonFinite);
     log << line;
   }
 }

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <ostream>
 #include <string>
 
@@ -22,8 +21,8 @@ inline CLI::Range rangeOf(limits::Range<int> r) { return CLI::Range(r.lo, r.hi);
 struct CommonOptions {
   int verbosity = 1;  // 0 quiet, 1 normal, 2 verbose
   std::string isa = "auto";
-  std::ostream& info() const;     // the normal output (a null stream with -q)
-  std::ostream& detail() const;   // only with -v
+  std::ostream& info() const;    // the normal output (a null stream with -q)
+  std::ostream& detail() const;  // only with -v
   // Applies --isa (refusing a set the CPU lacks, naming what it lacks); returns the set in use.
   std::string applyIsa() const;
 };

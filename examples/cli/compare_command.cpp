@@ -1,12 +1,11 @@
 // folar compare: OpenEXR images against a reference, with the thesis's normalised SSE
 // (docs/method.md section 6) and OpenImageIO idiff's pass / warn / fail tiers, per channel; or a
 // port's images against a golden set's manifest (--manifest).
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_util.h"
@@ -26,7 +25,8 @@ using nlohmann::json;
 std::string checkThresholdItem(std::string& item) {
   const size_t eq = item.find('=');
   const std::string number = eq == std::string::npos ? item : item.substr(eq + 1);
-  if (eq == 0 || (eq != std::string::npos && number.empty())) return "'" + item + "' is not NUMBER or CHANNEL=NUMBER";
+  if (eq == 0 || (eq != std::string::npos && number.empty()))
+    return "'" + item + "' is not NUMBER or CHANNEL=NUMBER";
   try {
     size_t used = 0;
     const double v = std::stod(number, &used);
@@ -47,7 +47,8 @@ void applyThreshold(const std::vector<std::string>& items, double ChannelThresho
       continue;
     }
     const std::string channel = item.substr(0, eq);
-    auto it = std::find_if(tol.byChannel.begin(), tol.byChannel.end(), [&](const auto& kv) { return kv.first == channel; });
+    auto it = std::find_if(tol.byChannel.begin(), tol.byChannel.end(),
+                           [&](const auto& kv) { return kv.first == channel; });
     if (it == tol.byChannel.end()) {
       tol.byChannel.emplace_back(channel, tol.all);
       it = tol.byChannel.end() - 1;
@@ -113,17 +114,19 @@ Outcome compareOne(const std::string& refPath, const std::string& imgPath, const
     const ChannelThresholds& t = tol.of(c.name);
     if (!jsonOut) {
       char line[512];
-      std::snprintf(line, sizeof line,
-                    "  %-3s SSE %s (over %lld px)  RMSE %.6g  PSNR %.2f dB  mean abs %.6g  max abs %.6g at (%d, %d)  "
-                    "mean rel %.6g  SSIM %.5f  failing %lld (%.3f%%) warning %lld (%.3f%%)  %s\n",
-                    c.name.c_str(), c.sse.defined ? std::to_string(c.sse.value).c_str() : "undefined (constant channel)",
-                    static_cast<long long>(c.sse.count), c.rmse, c.psnr, c.meanAbs, c.maxAbs, c.maxX, c.maxY,
-                    c.meanRelative, c.ssim, static_cast<long long>(v.failing), 100.0 * v.failing / pixels,
-                    static_cast<long long>(v.warning), 100.0 * v.warning / pixels, verdictName(v.verdict));
+      std::snprintf(
+          line, sizeof line,
+          "  %-3s SSE %s (over %lld px)  RMSE %.6g  PSNR %.2f dB  mean abs %.6g  max abs %.6g at (%d, %d)  "
+          "mean rel %.6g  SSIM %.5f  failing %lld (%.3f%%) warning %lld (%.3f%%)  %s\n",
+          c.name.c_str(),
+          c.sse.defined ? std::to_string(c.sse.value).c_str() : "undefined (constant channel)",
+          static_cast<long long>(c.sse.count), c.rmse, c.psnr, c.meanAbs, c.maxAbs, c.maxX, c.maxY,
+          c.meanRelative, c.ssim, static_cast<long long>(v.failing), 100.0 * v.failing / pixels,
+          static_cast<long long>(v.warning), 100.0 * v.warning / pixels, verdictName(v.verdict));
       log << line;
       if (v.nonFinite)
-        log << "  " << c.name << ": " << v.nonFinite << " value(s) not allowed to be non-finite (first: " << v.firstNonFinite
-            << ")\n";
+        log << "  " << c.name << ": " << v.nonFinite
+            << " value(s) not allowed to be non-finite (first: " << v.firstNonFinite << ")\n";
     }
     json cj = {{"name", c.name},
                {"sse", c.sse.defined ? json(c.sse.value) : json(nullptr)},
@@ -137,8 +140,11 @@ Outcome compareOne(const std::string& refPath, const std::string& imgPath, const
                {"failing", v.failing},
                {"warning", v.warning},
                {"nonFinite", v.nonFinite},
-               {"thresholds", {{"fail", t.fail}, {"failRelative", t.failRelative}, {"warn", t.warn},
-                               {"warnRelative", t.warnRelative}}},
+               {"thresholds",
+                {{"fail", t.fail},
+                 {"failRelative", t.failRelative},
+                 {"warn", t.warn},
+                 {"warnRelative", t.warnRelative}}},
                {"verdict", verdictName(v.verdict)}};
     if (std::isfinite(t.hardFail)) cj["thresholds"]["hardFail"] = t.hardFail;
     if (v.nonFinite) cj["firstNonFinite"] = v.firstNonFinite;
@@ -190,37 +196,48 @@ Tolerance toleranceFrom(const json& tier) {
 }  // namespace
 
 CLI::App* CompareCommand::add(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "compare",
-      "Compare OpenEXR images with idiff's tiers (exit 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error)");
+  CLI::App* cmd = app.add_subcommand("compare",
+                                     "Compare OpenEXR images with idiff's tiers (exit 0 pass, 1 warning, 2 "
+                                     "failure, 3 mismatch, 4 file error)");
   cmd->add_option("IMAGES", images, "REFERENCE IMAGE, or with --manifest the images to check")->required();
   cmd->add_option("--channels", channels, "Comma-separated channels (default: all)");
-  cmd->add_option("--manifest", manifest, "A golden set's manifest.json: check each IMAGE against its golden file");
+  cmd->add_option("--manifest", manifest,
+                  "A golden set's manifest.json: check each IMAGE against its golden file");
   cmd->add_option("--tier", tier, "With --manifest: the manifest's tolerance tier")->capture_default_str();
   const CLI::Validator item(checkThresholdItem, "NUMBER or CHANNEL=NUMBER");
   const char* perChannel = " (NUMBER, or CHANNEL=NUMBER for one channel; comma-separated)";
-  cmd->add_option("--fail", fail, std::string("Absolute difference over which a pixel fails (default 1e-6)") + perChannel)
+  cmd->add_option("--fail", fail,
+                  std::string("Absolute difference over which a pixel fails (default 1e-6)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--failrelative", failRelative,
-                  std::string("Relative difference a failing pixel must also exceed (default 0)") + perChannel)
+  cmd->add_option(
+         "--failrelative", failRelative,
+         std::string("Relative difference a failing pixel must also exceed (default 0)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--warn", warn, std::string("Absolute difference over which a pixel warns (default 1e-6)") + perChannel)
+  cmd->add_option("--warn", warn,
+                  std::string("Absolute difference over which a pixel warns (default 1e-6)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--warnrelative", warnRelative,
-                  std::string("Relative difference a warning pixel must also exceed (default 0)") + perChannel)
+  cmd->add_option(
+         "--warnrelative", warnRelative,
+         std::string("Relative difference a warning pixel must also exceed (default 0)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--hardfail", hardFail, std::string("Fail if any pixel differs by more (default inf)") + perChannel)
+  cmd->add_option("--hardfail", hardFail,
+                  std::string("Fail if any pixel differs by more (default inf)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--hardwarn", hardWarn, std::string("Warn if any pixel differs by more (default inf)") + perChannel)
+  cmd->add_option("--hardwarn", hardWarn,
+                  std::string("Warn if any pixel differs by more (default inf)") + perChannel)
       ->delimiter(',')
       ->check(item);
-  cmd->add_option("--failpercent", failPercent, "Percent of pixels that may fail")->check(finiteIn(0, 100))->capture_default_str();
-  cmd->add_option("--warnpercent", warnPercent, "Percent of pixels that may warn")->check(finiteIn(0, 100))->capture_default_str();
+  cmd->add_option("--failpercent", failPercent, "Percent of pixels that may fail")
+      ->check(finiteIn(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--warnpercent", warnPercent, "Percent of pixels that may warn")
+      ->check(finiteIn(0, 100))
+      ->capture_default_str();
   cmd->add_option("--allowfailures", allowFailures, "Number of pixels that may fail by any amount")
       ->check(CLI::Range(int64_t(0), int64_t(1) << 40))
       ->capture_default_str();
@@ -275,7 +292,8 @@ int CompareCommand::run() const {
       std::ifstream in(manifest);
       if (!in) throw std::runtime_error("cannot open it");
       m = nlohmann::json::parse(in);
-      if (!m.contains("files") || !m["files"].is_array()) throw std::runtime_error("it has no \"files\" list");
+      if (!m.contains("files") || !m["files"].is_array())
+        throw std::runtime_error("it has no \"files\" list");
       if (!m.contains("tiers") || !m["tiers"].contains(tier))
         throw std::runtime_error("it has no tolerance tier \"" + tier + "\"");
     } catch (const std::exception& e) {
@@ -292,7 +310,8 @@ int CompareCommand::run() const {
         if (f.value("kind", "") == "image" && std::filesystem::path(f.value("path", "")).filename() == name)
           golden = (base / f.value("path", "")).string();
       if (golden.empty()) {
-        std::cerr << "folar compare: " << image << ": no golden image called " << name << " in " << manifest << "\n";
+        std::cerr << "folar compare: " << image << ": no golden image called " << name << " in " << manifest
+                  << "\n";
         out["images"].push_back({{"image", image}, {"error", "not in the manifest"}, {"exit", kMismatch}});
         code = std::max(code, kMismatch);
         continue;

@@ -15,19 +15,27 @@
 namespace folar::cli {
 
 CLI::App* DensitySliceCommand::add(CLI::App& app) {
-  CLI::App* cmd =
-      app.add_subcommand("density-slice", "Write the fog spheroid's density on a plane through its centre (OpenEXR + PNG)");
+  CLI::App* cmd = app.add_subcommand(
+      "density-slice", "Write the fog spheroid's density on a plane through its centre (OpenEXR + PNG)");
   cmd->add_option("--out", out, "OpenEXR output path")->capture_default_str();
   cmd->add_option("--png", png, "PNG preview path")->capture_default_str();
   cmd->add_flag("--no-png", noPng, "Do not write the PNG preview");
-  cmd->add_option("--res", resolution, "Image width and height in pixels")->check(CLI::Range(1, 16384))->capture_default_str();
+  cmd->add_option("--res", resolution, "Image width and height in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
   cmd->add_option("--plane", plane, "Slice plane through the centre")
       ->check(CLI::IsMember({"xy", "xz", "yz"}))
       ->capture_default_str();
-  cmd->add_option("--alpha", alpha, "Noise amplitude (0 = no noise)")->check(finiteIn(limits::kNoiseAlpha))->capture_default_str();
-  cmd->add_option("--s0", s0, "Noise frequency scale")->check(finiteIn(limits::kNoiseScale))->capture_default_str();
+  cmd->add_option("--alpha", alpha, "Noise amplitude (0 = no noise)")
+      ->check(finiteIn(limits::kNoiseAlpha))
+      ->capture_default_str();
+  cmd->add_option("--s0", s0, "Noise frequency scale")
+      ->check(finiteIn(limits::kNoiseScale))
+      ->capture_default_str();
   cmd->add_option("--v0", v0, "Noise offset x y z")->expected(3)->check(finiteIn(limits::kNoiseOffset));
-  cmd->add_option("--intensity", intensity, "Peak density at the centre")->check(finiteIn(limits::kIntensity))->capture_default_str();
+  cmd->add_option("--intensity", intensity, "Peak density at the centre")
+      ->check(finiteIn(limits::kIntensity))
+      ->capture_default_str();
   addThreadsOption(*cmd, threads);
   addCommonOptions(*cmd, common, true);
   return cmd;
@@ -61,10 +69,13 @@ int DensitySliceCommand::run() const {
 
   std::ostringstream params;
   params.precision(9);
-  params << "alpha=" << fog.alpha << " s0=" << fog.s0 << " v0=(" << fog.v0.x << "," << fog.v0.y << "," << fog.v0.z
-         << ") intensity=" << fog.intensity << " plane=" << slicePlaneName(slicePlane) << " resolution=" << resolution;
-  outputs.writeExr(out, image, {{"folar.kind", "density-slice"}, {"folar.parameters", params.str()},
-                        {"folar.channels", "R=Density G=Texture B=Distrib A=1"}});
+  params << "alpha=" << fog.alpha << " s0=" << fog.s0 << " v0=(" << fog.v0.x << "," << fog.v0.y << ","
+         << fog.v0.z << ") intensity=" << fog.intensity << " plane=" << slicePlaneName(slicePlane)
+         << " resolution=" << resolution;
+  outputs.writeExr(out, image,
+                   {{"folar.kind", "density-slice"},
+                    {"folar.parameters", params.str()},
+                    {"folar.channels", "R=Density G=Texture B=Distrib A=1"}});
   if (!noPng) {
     // PNG preview: density / max density of the image, linear 8-bit gray.
     std::vector<unsigned char> gray(density.size());

@@ -5,12 +5,11 @@
 // tiers a port should use) and a README. tests/golden is such a set (--no-tables).
 #include <openssl/evp.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_util.h"
@@ -46,13 +45,14 @@ struct GoldenSpec {
   Vec3d view, up;
   bool stereo, plus = false;
 };
-const GoldenSpec kGoldenScenes[] = {{"group1-sigma1", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false},
-                                    {"group1-sigma1-stereo-headset", {0, -0.851, -0.526}, {0, -0.526, -0.851}, true},
-                                    {"group2-sigma1", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false},
-                                    {"group3-sigma1", {0, 0, -1}, {0, 1, 0}, false},
-                                    {"group1-sigma1-plus", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false, true},
-                                    {"group2-sigma1-plus", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false, true},
-                                    {"group3-sigma1-plus", {0, 0, -1}, {0, 1, 0}, false, true}};
+const GoldenSpec kGoldenScenes[] = {
+    {"group1-sigma1", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false},
+    {"group1-sigma1-stereo-headset", {0, -0.851, -0.526}, {0, -0.526, -0.851}, true},
+    {"group2-sigma1", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false},
+    {"group3-sigma1", {0, 0, -1}, {0, 1, 0}, false},
+    {"group1-sigma1-plus", {0, -0.851, -0.526}, {0, -0.526, -0.851}, false, true},
+    {"group2-sigma1-plus", {0.577, -0.577, 0.577}, {0.408, 0.816, 0.408}, false, true},
+    {"group3-sigma1-plus", {0, 0, -1}, {0, 1, 0}, false, true}};
 
 // The scene file of a spec: every number written so that it reads back to the same double (the
 // camera 1.73 from the particle along -normalize(view), as the thesis places it).
@@ -63,9 +63,11 @@ std::string sceneText(const GoldenSpec& g, int size, int tables) {
   s += "  \"camera\": {\"position\": " + vec(position) + ", \"direction\": " + vec(g.view) + ",\n";
   s += "             \"up\": " + vec(g.up) + ", \"fov_y_deg\": 60, \"width\": " + n + ", \"height\": " + n +
        ", \"near\": 0.01},\n";
-  s += "  \"fog\": {\"sigma\": 1, \"alpha\": 1, \"s0\": 1, \"v0\": [0, 0, 0], \"intensity\": 1, \"color\": [0.800000012, "
+  s += "  \"fog\": {\"sigma\": 1, \"alpha\": 1, \"s0\": 1, \"v0\": [0, 0, 0], \"intensity\": 1, \"color\": "
+       "[0.800000012, "
        "0.800000012, 0.800000012], \"opacity\": 1},\n";
-  s += "  \"laser\": {\"origin\": [-0.31, -0.252, 0], \"direction\": [0, 0, 1], \"color\": [1, 0.100000001, 0.100000001]},\n";
+  s += "  \"laser\": {\"origin\": [-0.31, -0.252, 0], \"direction\": [0, 0, 1], \"color\": [1, 0.100000001, "
+       "0.100000001]},\n";
   s += "  \"particles\": [{\"center\": [0, 0, 0], \"size\": 2}],\n";
   s += "  \"coloring\": \"raw\",\n";
   s += g.plus ? "  \"folar\": {\"variant\": \"plus\"},\n"
@@ -117,14 +119,19 @@ json tiers() {
 }  // namespace
 
 CLI::App* GoldenCommand::add(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("golden", "Write a self-contained golden set for checking a port (docs/porting.md)");
+  CLI::App* cmd =
+      app.add_subcommand("golden", "Write a self-contained golden set for checking a port (docs/porting.md)");
   cmd->add_option("--out", out, "Folder of the golden set")->required();
-  cmd->add_option("--size", size, "Image width and height of the built-in scenes")->check(CLI::Range(8, 1024))->capture_default_str();
+  cmd->add_option("--size", size, "Image width and height of the built-in scenes")
+      ->check(CLI::Range(8, 1024))
+      ->capture_default_str();
   cmd->add_option("--tables-res", tablesRes, "Table resolution (all three) of the built-in scenes")
       ->check(rangeOf(limits::kIlsmResolution))
       ->capture_default_str();
-  cmd->add_option("--scenes", scenes, "Scene files to use instead of the built-in Groups 1-3 (copied as they are)");
-  cmd->add_flag("--no-tables", noTables, "Write the command that builds the tables instead of the table files");
+  cmd->add_option("--scenes", scenes,
+                  "Scene files to use instead of the built-in Groups 1-3 (copied as they are)");
+  cmd->add_flag("--no-tables", noTables,
+                "Write the command that builds the tables instead of the table files");
   addThreadsOption(*cmd, threads);
   addCommonOptions(*cmd, common, true);
   return cmd;
@@ -140,7 +147,8 @@ int GoldenCommand::run() const {
     for (const GoldenSpec& g : kGoldenScenes)
       sceneFiles.emplace_back(g.group + "-" + std::to_string(size), sceneText(g, size, tablesRes));
   } else {
-    for (const std::string& path : scenes) sceneFiles.emplace_back(fs::path(path).stem().string(), readFile(path));
+    for (const std::string& path : scenes)
+      sceneFiles.emplace_back(fs::path(path).stem().string(), readFile(path));
   }
   // Every output claimed before any work (inputs: the given scene files).
   OutputFiles outputs(scenes);
@@ -173,18 +181,23 @@ int GoldenCommand::run() const {
     const RaymapSampler raymap(set.raymap);
     const LsmSampler lsm(set.lsm, j.scene.sigma);
     const IlsmSampler ilsm(set.ilsm, j.scene.sigma);
-    const std::vector<std::string> keys = {fs::path(set.raymapPath).filename().string(), fs::path(set.lsmPath).filename().string(),
+    const std::vector<std::string> keys = {fs::path(set.raymapPath).filename().string(),
+                                           fs::path(set.lsmPath).filename().string(),
                                            fs::path(set.ilsmPath).filename().string()};
-    tableInfo[j.name] = {{"files", keys},
-                         {"command", "folar precompute --out tables --raymap-res " + std::to_string(request.raymap.resolution) +
-                                         " --lsm-res " + std::to_string(request.lsm.resolution) + " --ilsm-res " +
-                                         std::to_string(request.ilsm.resolution) + " --sigma " + num(j.scene.sigma)}};
+    tableInfo[j.name] = {
+        {"files", keys},
+        {"command", "folar precompute --out tables --raymap-res " +
+                        std::to_string(request.raymap.resolution) + " --lsm-res " +
+                        std::to_string(request.lsm.resolution) + " --ilsm-res " +
+                        std::to_string(request.ilsm.resolution) + " --sigma " + num(j.scene.sigma)}};
     // The tables are written by ensureTables into the set's tables/ (atomically, as any cache).
     if (!noTables)
       for (const std::string& k : keys)
         if (std::find(claimed.begin(), claimed.end(), "tables/" + k) == claimed.end()) {
           claimed.push_back("tables/" + k);
-          files.push_back({{"path", "tables/" + k}, {"kind", "table"}, {"description", "lookup table (docs/lut-format.md)"}});
+          files.push_back({{"path", "tables/" + k},
+                           {"kind", "table"},
+                           {"description", "lookup table (docs/lut-format.md)"}});
         }
     std::vector<View> views;
     if (j.scene.stereo) {
@@ -198,11 +211,12 @@ int GoldenCommand::run() const {
       Method method;
       ColoringMode coloring;
     };
-    const Variant variants[] = {{"", "FOLAR, raw coloring (R = tau, G = L, B = ln L, A = 1)", Method::Folar, ColoringMode::Raw},
-                                {"-realistic", "FOLAR, realistic coloring (premultiplied RGBA)", Method::Folar,
-                                 ColoringMode::Realistic},
-                                {"-raymarch", "the ray-march reference (step 0.01), raw coloring", Method::Raymarch,
-                                 ColoringMode::Raw}};
+    const Variant variants[] = {
+        {"", "FOLAR, raw coloring (R = tau, G = L, B = ln L, A = 1)", Method::Folar, ColoringMode::Raw},
+        {"-realistic", "FOLAR, realistic coloring (premultiplied RGBA)", Method::Folar,
+         ColoringMode::Realistic},
+        {"-raymarch", "the ray-march reference (step 0.01), raw coloring", Method::Raymarch,
+         ColoringMode::Raw}};
     for (const Variant& v : variants) {
       Scene s = j.scene;
       s.coloring = v.coloring;
@@ -231,23 +245,27 @@ int GoldenCommand::run() const {
   }
   // README of the set.
   std::ostringstream readme;
-  readme << "# A golden set of folar\n\n"
-         << "Made by `folar golden" << (noTables ? " --no-tables" : "") << " --size " << size << " --tables-res " << tablesRes
-         << "` (the version and commit are in manifest.json). For each scene file `NAME.json`:\n\n"
-         << "- `NAME.exr`: FOLAR, raw coloring (R = tau, G = L, B = ln L, -inf where L = 0, A = 1);\n"
-         << "- `NAME-realistic.exr`: FOLAR, realistic coloring (premultiplied RGBA);\n"
-         << "- `NAME-raymarch.exr`: the ray-march reference (step 0.01), raw coloring.\n\n"
-         << "Scenes named `*-plus` render FOLAR's plus variant (`\"folar\": {\"variant\": \"plus\"}`, docs/method.md "
-            "section 8 of the source); the others its thesis variant. The GLSL port renders the thesis variant only.\n\n"
-         << "Stereo scenes hold both eyes side by side (left | right). Every image carries its scene, camera "
-            "matrices and table files in its header. `manifest.json` lists each file with its SHA-256 and the "
-            "tolerance tiers a port should meet: `exact` (the same bits, for a port that interpolates in the "
-            "shader in the reference's order) and `port` (hardware filtering and rasterization).\n\n"
-         << "To check a port: render each scene with it, then\n\n"
-         << "    folar compare --manifest manifest.json --tier port PORT/NAME.exr ...\n\n"
-         << (noTables ? "The tables are not in the set; build them with the command in manifest.json (`tables`), "
-                        "e.g. `folar precompute --out tables --raymap-res 64 --lsm-res 64 --ilsm-res 64 --sigma 1`.\n"
-                      : "The tables used are in `tables/` (docs/lut-format.md).\n");
+  readme
+      << "# A golden set of folar\n\n"
+      << "Made by `folar golden" << (noTables ? " --no-tables" : "") << " --size " << size << " --tables-res "
+      << tablesRes << "` (the version and commit are in manifest.json). For each scene file `NAME.json`:\n\n"
+      << "- `NAME.exr`: FOLAR, raw coloring (R = tau, G = L, B = ln L, -inf where L = 0, A = 1);\n"
+      << "- `NAME-realistic.exr`: FOLAR, realistic coloring (premultiplied RGBA);\n"
+      << "- `NAME-raymarch.exr`: the ray-march reference (step 0.01), raw coloring.\n\n"
+      << "Scenes named `*-plus` render FOLAR's plus variant (`\"folar\": {\"variant\": \"plus\"}`, "
+         "docs/method.md "
+         "section 8 of the source); the others its thesis variant. The GLSL port renders the thesis variant "
+         "only.\n\n"
+      << "Stereo scenes hold both eyes side by side (left | right). Every image carries its scene, camera "
+         "matrices and table files in its header. `manifest.json` lists each file with its SHA-256 and the "
+         "tolerance tiers a port should meet: `exact` (the same bits, for a port that interpolates in the "
+         "shader in the reference's order) and `port` (hardware filtering and rasterization).\n\n"
+      << "To check a port: render each scene with it, then\n\n"
+      << "    folar compare --manifest manifest.json --tier port PORT/NAME.exr ...\n\n"
+      << (noTables
+              ? "The tables are not in the set; build them with the command in manifest.json (`tables`), "
+                "e.g. `folar precompute --out tables --raymap-res 64 --lsm-res 64 --ilsm-res 64 --sigma 1`.\n"
+              : "The tables used are in `tables/` (docs/lut-format.md).\n");
   outputs.writeText(readmePath, readme.str());
   // Hashes of everything but the manifest and README, once written (the temporaries hold them).
   for (json& f : files) {

@@ -14,7 +14,8 @@ namespace {
 
 void printTableSummary(std::ostream& log, const char* what, const std::string& path) {
   const ImageF img = readExr(path);
-  log << what << ": " << path << " (" << img.width << "x" << img.height << ", " << img.channels.size() << " channels)\n";
+  log << what << ": " << path << " (" << img.width << "x" << img.height << ", " << img.channels.size()
+      << " channels)\n";
   printChannelSummary(log, img);
 }
 
@@ -22,7 +23,8 @@ void printTableSummary(std::ostream& log, const char* what, const std::string& p
 
 CLI::App* PrecomputeCommand::add(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "precompute", "Build (or reuse from the cache folder) the ray-mapped textures and both light scattering models");
+      "precompute",
+      "Build (or reuse from the cache folder) the ray-mapped textures and both light scattering models");
   cmd->add_option("--out", out, "Cache folder for the tables")->capture_default_str();
   cmd->add_option("--raymap-res", raymapRes, "Ray-mapped texture width and height")
       ->check(rangeOf(limits::kRaymapResolution))
@@ -33,9 +35,14 @@ CLI::App* PrecomputeCommand::add(CLI::App& app) {
   cmd->add_option("--ilsm-res", ilsmRes, "Integrated model samples per axis")
       ->check(rangeOf(limits::kIlsmResolution))
       ->capture_default_str();
-  cmd->add_option("--sigma", sigmas, "Fog densities the scene uses (default: every density)")->check(finiteIn(limits::kSigma));
-  cmd->add_option("--alpha", alpha, "Noise amplitude of the fog spheroid")->check(finiteIn(limits::kNoiseAlpha))->capture_default_str();
-  cmd->add_option("--s0", s0, "Noise frequency scale")->check(finiteIn(limits::kNoiseScale))->capture_default_str();
+  cmd->add_option("--sigma", sigmas, "Fog densities the scene uses (default: every density)")
+      ->check(finiteIn(limits::kSigma));
+  cmd->add_option("--alpha", alpha, "Noise amplitude of the fog spheroid")
+      ->check(finiteIn(limits::kNoiseAlpha))
+      ->capture_default_str();
+  cmd->add_option("--s0", s0, "Noise frequency scale")
+      ->check(finiteIn(limits::kNoiseScale))
+      ->capture_default_str();
   addThreadsOption(*cmd, threads);
   addCommonOptions(*cmd, common, true);
   return cmd;
@@ -57,8 +64,8 @@ int PrecomputeCommand::run() const {
   const TableSet set = ensureTables(out, request, log);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   char line[160];
-  std::snprintf(line, sizeof line, "tables ready in %.2f s with %d thread(s), isa %s%s\n", seconds, request.threads,
-                isa.c_str(), sigmas.empty() ? " (every density)" : "");
+  std::snprintf(line, sizeof line, "tables ready in %.2f s with %d thread(s), isa %s%s\n", seconds,
+                request.threads, isa.c_str(), sigmas.empty() ? " (every density)" : "");
   log << line;
   printTableSummary(log, "raymap", set.raymapPath);
   printTableSummary(log, "lsm", set.lsmPath);

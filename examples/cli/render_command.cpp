@@ -14,8 +14,8 @@
 #include "lut_sampling.h"
 #include "methods.h"
 #include "output_files.h"
-#include "render_metadata.h"
 #include "parallel.h"
+#include "render_metadata.h"
 #include "table_sizing.h"
 #include "view.h"
 
@@ -24,22 +24,26 @@ namespace folar::cli {
 namespace {
 
 // Columns [x0, x0 + w) of an RGB buffer of the given width.
-std::vector<unsigned char> cropColumns(const std::vector<unsigned char>& rgb, int width, int height, int x0, int w) {
+std::vector<unsigned char> cropColumns(const std::vector<unsigned char>& rgb, int width, int height, int x0,
+                                       int w) {
   std::vector<unsigned char> out(size_t(3) * w * height);
-  for (int y = 0; y < height; ++y) std::copy_n(&rgb[3 * (size_t(y) * width + x0)], 3 * w, &out[3 * size_t(y) * w]);
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&rgb[3 * (size_t(y) * width + x0)], 3 * w, &out[3 * size_t(y) * w]);
   return out;
 }
 
 }  // namespace
 
 CLI::App* RenderCommand::add(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Render a scene file (FOLAR, ray-march or classic particle fog; mono or stereo; OpenEXR, optional PNG)");
+  CLI::App* cmd = app.add_subcommand("render",
+                                     "Render a scene file (FOLAR, ray-march or classic particle fog; mono or "
+                                     "stereo; OpenEXR, optional PNG)");
   cmd->add_option("SCENE", scene, "Scene file (JSON, docs/scene-format.md)")->required();
   cmd->add_option("--out", out, "OpenEXR output path")->required();
   cmd->add_option("--png", png, "PNG preview path");
   addThreadsOption(*cmd, threads);
-  cmd->add_option("--coloring", coloring, "Override the scene's coloring")->check(CLI::IsMember({"raw", "realistic"}));
+  cmd->add_option("--coloring", coloring, "Override the scene's coloring")
+      ->check(CLI::IsMember({"raw", "realistic"}));
   cmd->add_option("--tables-dir", tablesDir, "Lookup-table cache folder")->capture_default_str();
   cmd->add_option("--eyes-out", eyesOut, "Stereo scenes: also write PREFIX-left/-right .exr and .png");
   cmd->add_option("--anaglyph", anaglyph, "Stereo scenes: also write a red-cyan anaglyph PNG");
@@ -47,9 +51,12 @@ CLI::App* RenderCommand::add(CLI::App& app) {
   cmd->add_option("--method", method, "Rendering method (particle: classic billboard particle fog)")
       ->check(CLI::IsMember({"folar", "raymarch", "particle"}))
       ->capture_default_str();
-  cmd->add_option("--step", step, "Ray-march step (world units)")->check(finiteIn(limits::kMarchStep))->capture_default_str();
-  cmd->add_option("--work-limit", workLimit,
-                  "Refuse a frame estimated to shade more fragments (ray-march: density evaluations); 0 = no limit")
+  cmd->add_option("--step", step, "Ray-march step (world units)")
+      ->check(finiteIn(limits::kMarchStep))
+      ->capture_default_str();
+  cmd->add_option(
+         "--work-limit", workLimit,
+         "Refuse a frame estimated to shade more fragments (ray-march: density evaluations); 0 = no limit")
       ->check(CLI::Range(int64_t(0), int64_t(1) << 62))
       ->capture_default_str();
   addCommonOptions(*cmd, common, true);
@@ -94,8 +101,9 @@ int RenderCommand::run() const {
   // The work, estimated before the tables are built or anything is rendered.
   const int64_t estimate = estimateWork(s, views, m, step);
   if (workLimit > 0 && estimate > workLimit)
-    throw InputError(scene + ": this render would " + (m == Method::Raymarch ? "evaluate the density" : "shade") +
-                     " about " + std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
+    throw InputError(scene + ": this render would " +
+                     (m == Method::Raymarch ? "evaluate the density" : "shade") + " about " +
+                     std::to_string(estimate) + (m == Method::Raymarch ? " times" : " fragments") +
                      ", more than the work limit of " + std::to_string(workLimit) +
                      " (docs/reliability.md); raise it with --work-limit N, or 0 for none");
   common.info() << "tables: " << describeTables(s) << "\n";  // sized to the scene unless the file sets them
@@ -106,8 +114,8 @@ int RenderCommand::run() const {
   int64_t work = 0;
   const char* workName = m == Method::Raymarch ? "density samples" : "fragments";
   const auto start = std::chrono::steady_clock::now();
-  std::vector<ImageF> images =
-      renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work, RenderControl{workLimit, common.verbosity > 0});
+  std::vector<ImageF> images = renderViews(s, views, m, {&raymap, &lsm, &ilsm}, step, workers, &work,
+                                           RenderControl{workLimit, common.verbosity > 0});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The pair side by side, or the one mono image moved (not copied) out.
   const ImageF image = stereo ? sideBySide(images[0], images[1]) : std::move(images[0]);
@@ -127,7 +135,8 @@ int RenderCommand::run() const {
     info.method = method;
     info.coloring = s.coloring;
     info.layout = layout;
-    info.tables = {std::filesystem::path(set.raymapPath).filename().string(), std::filesystem::path(set.lsmPath).filename().string(),
+    info.tables = {std::filesystem::path(set.raymapPath).filename().string(),
+                   std::filesystem::path(set.lsmPath).filename().string(),
                    std::filesystem::path(set.ilsmPath).filename().string()};
     info.views = shown;
     info.nearPlane = s.nearPlane;
@@ -137,7 +146,9 @@ int RenderCommand::run() const {
   };
   const int eyeW = stereo ? images[0].width : image.width, eyeH = image.height;
   const std::string eyeSize = std::to_string(eyeW) + "x" + std::to_string(eyeH);
-  outputs.writeExr(out, image, attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono", views));
+  outputs.writeExr(
+      out, image,
+      attributes(stereo ? "stereo side by side: left eye | right eye, each " + eyeSize : "mono", views));
   // One preview of the pair, so both eyes share one normalisation.
   const std::vector<unsigned char> preview = previewRgb(image, realistic);
   if (!png.empty()) outputs.writePng(png, image.width, image.height, 3, preview);
@@ -148,12 +159,13 @@ int RenderCommand::run() const {
       outputs.writePng(name + ".png", eyeW, eyeH, 3, cropColumns(preview, image.width, eyeH, e * eyeW, eyeW));
     }
   }
-  if (stereo && !anaglyph.empty()) outputs.writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
+  if (stereo && !anaglyph.empty())
+    outputs.writePng(anaglyph, eyeW, eyeH, 3, anaglyphRgb(preview, image.width, eyeH));
   outputs.commit();
   std::ostream& log = common.info();
-  log << "rendered " << scene << " with " << method << ": " << (stereo ? "two eyes of " : "") << eyeSize << ", " << work
-      << " " << workName << ", " << workers << " thread(s), isa " << isa << ", " << formatMs(seconds) << " ms per frame ("
-      << (realistic ? "realistic" : "raw") << " coloring)\n";
+  log << "rendered " << scene << " with " << method << ": " << (stereo ? "two eyes of " : "") << eyeSize
+      << ", " << work << " " << workName << ", " << workers << " thread(s), isa " << isa << ", "
+      << formatMs(seconds) << " ms per frame (" << (realistic ? "realistic" : "raw") << " coloring)\n";
   for (const std::string& w : outputs.paths()) log << "  wrote " << w << "\n";
   return 0;
 }

@@ -8,8 +8,10 @@ Matrix44f worldToCamera(const View& view) {
   const CameraBasis& c = view.projection.camera;
   const Vec3d r(c.right), u(c.up), b = Vec3d(c.forward) * -1.0, e(c.position);
   // p_cam = (p - e) . (r, u, b): columns r, u, b; the last row is -e . (r, u, b).
-  return {float(r.x), float(u.x), float(b.x), 0.0f, float(r.y), float(u.y), float(b.y), 0.0f,
-          float(r.z), float(u.z), float(b.z), 0.0f, float(-dot(e, r)), float(-dot(e, u)), float(-dot(e, b)), 1.0f};
+  return {float(r.x),        float(u.x),        float(b.x),        0.0f,
+          float(r.y),        float(u.y),        float(b.y),        0.0f,
+          float(r.z),        float(u.z),        float(b.z),        0.0f,
+          float(-dot(e, r)), float(-dot(e, u)), float(-dot(e, b)), 1.0f};
 }
 
 Matrix44f worldToNdc(const View& view, double nearPlane) {

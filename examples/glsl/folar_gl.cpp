@@ -3,7 +3,6 @@
 // `folar render` (raw: R = tau, G = L, B = ln L, A = 1; realistic RGBA; stereo eyes side by side).
 // llvmpipe's thread count is the environment's LP_NUM_THREADS (there is no --threads).
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -46,17 +45,21 @@ int runRender(const RenderOptions& o) {
   const bool realistic = scene.coloring == folar::ColoringMode::Realistic;
   const char* threads = std::getenv("LP_NUM_THREADS");
   outputs.writeExr(o.out, image,
-                   {{"folar.kind", "render"}, {"folar.method", "folar-glsl"}, {"folar.scene", o.scene},
+                   {{"folar.kind", "render"},
+                    {"folar.method", "folar-glsl"},
+                    {"folar.scene", o.scene},
                     {"folar.channels", realistic ? "realistic RGBA" : "R=tau G=L B=ln L A=1"},
                     {"folar.layout", scene.stereo ? "stereo side by side: left eye | right eye" : "mono"},
                     {"folar.gl.renderer", context.renderer()},
                     {"folar.gl.filtering", o.filtering},
                     {"folar.gl.raster", o.raster}});
   outputs.commit();
-  std::printf("rendered %s with the GLSL port (%s filtering, %s raster) on %s, LP_NUM_THREADS=%s: %dx%d, %.1f ms "
-              "including the first frame's shader JIT (%s coloring)\n",
-              o.scene.c_str(), o.filtering.c_str(), o.raster.c_str(), context.renderer().c_str(),
-              threads ? threads : "(unset)", image.width, image.height, seconds * 1e3, realistic ? "realistic" : "raw");
+  std::printf(
+      "rendered %s with the GLSL port (%s filtering, %s raster) on %s, LP_NUM_THREADS=%s: %dx%d, %.1f ms "
+      "including the first frame's shader JIT (%s coloring)\n",
+      o.scene.c_str(), o.filtering.c_str(), o.raster.c_str(), context.renderer().c_str(),
+      threads ? threads : "(unset)", image.width, image.height, seconds * 1e3,
+      realistic ? "realistic" : "raw");
   std::printf("  wrote %s\n", o.out.c_str());
   return 0;
 }
@@ -71,17 +74,20 @@ int main(int argc, char** argv) {
   renderCmd->add_option("SCENE", render.scene, "Scene file (JSON, docs/scene-format.md)")->required();
   renderCmd->add_option("--out", render.out, "OpenEXR output path")->required();
   renderCmd->add_option("--tables-dir", render.tablesDir, "Lookup-table cache folder")->capture_default_str();
-  renderCmd->add_option("--filtering", render.filtering,
-                        "Table sampling: exact (texelFetch, the C++ interpolation) or hardware (GL_LINEAR)")
+  renderCmd
+      ->add_option("--filtering", render.filtering,
+                   "Table sampling: exact (texelFetch, the C++ interpolation) or hardware (GL_LINEAR)")
       ->check(CLI::IsMember({"exact", "hardware"}))
       ->capture_default_str();
-  renderCmd->add_option("--raster", render.raster,
-                        "Rasterization: exact (the CPU's coverage and double interpolation in the shader) or gl "
-                        "(GL's rasterizer and float varyings, as an engine)")
+  renderCmd
+      ->add_option("--raster", render.raster,
+                   "Rasterization: exact (the CPU's coverage and double interpolation in the shader) or gl "
+                   "(GL's rasterizer and float varyings, as an engine)")
       ->check(CLI::IsMember({"exact", "gl"}))
       ->capture_default_str();
   int threads = -1;
-  renderCmd->add_option("--threads", threads, "Not applicable: llvmpipe's threads are the environment's LP_NUM_THREADS");
+  renderCmd->add_option("--threads", threads,
+                        "Not applicable: llvmpipe's threads are the environment's LP_NUM_THREADS");
   CLI::App* infoCmd = app.add_subcommand("info", "Create the headless context and print the GL renderer");
   try {
     app.parse(argc, argv);
@@ -91,9 +97,10 @@ int main(int argc, char** argv) {
   try {
     if (*renderCmd) {
       if (threads != -1)
-        throw folar::InputError("--threads does not apply to folar-gl: llvmpipe's rasterizer threads are set by the "
-                                    "environment variable LP_NUM_THREADS when the context is created (for example "
-                                    "LP_NUM_THREADS=2 folar-gl render ...)");
+        throw folar::InputError(
+            "--threads does not apply to folar-gl: llvmpipe's rasterizer threads are set by the "
+            "environment variable LP_NUM_THREADS when the context is created (for example "
+            "LP_NUM_THREADS=2 folar-gl render ...)");
       return runRender(render);
     }
     if (*infoCmd) {

@@ -1,8 +1,8 @@
 #include "methods.h"
 
-#include "errors.h"
-
 #include <stdexcept>
+
+#include "errors.h"
 
 namespace folar {
 
@@ -15,9 +15,12 @@ Method parseMethod(const std::string& name) {
 
 const char* methodName(Method method) {
   switch (method) {
-    case Method::Folar: return "folar";
-    case Method::Raymarch: return "raymarch";
-    case Method::Particle: return "particle";
+    case Method::Folar:
+      return "folar";
+    case Method::Raymarch:
+      return "raymarch";
+    case Method::Particle:
+      return "particle";
   }
   return "?";
 }
@@ -54,15 +57,15 @@ std::vector<ImageF> renderViews(const Scene& scene, const std::vector<View>& vie
   Progress progress(methodName(method), frameTiles(views), !control.progress);
   settings.progress = &progress;
   RenderStats stats;
-  std::vector<ImageF> images = method == Method::Folar
-                                   ? renderFolarViews(scene, views, tables, threads, &stats, settings)
-                                   : renderParticleViews(scene, views, *tables.lsm, threads, &stats, settings);
+  std::vector<ImageF> images =
+      method == Method::Folar ? renderFolarViews(scene, views, tables, threads, &stats, settings)
+                              : renderParticleViews(scene, views, *tables.lsm, threads, &stats, settings);
   if (work) *work = stats.fragments;
   return images;
 }
 
-std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables, double step, int threads,
-                                   int64_t* work) {
+std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables, double step,
+                                   int threads, int64_t* work) {
   const std::array<View, 2> eyes = stereoViews(scene);
   std::vector<ImageF> images = renderViews(scene, {eyes[0], eyes[1]}, method, tables, step, threads, work);
   return {std::move(images[0]), std::move(images[1])};

@@ -33,7 +33,7 @@ std::vector<ImageF> renderViews(const Scene& scene, const std::vector<View>& vie
                                 const RenderControl& control = {});
 
 // The scene's two eyes (stereoViews) rendered in one job, left then right.
-std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables, double step, int threads,
-                                   int64_t* work = nullptr);
+std::array<ImageF, 2> renderStereo(const Scene& scene, Method method, const FrameTables& tables, double step,
+                                   int threads, int64_t* work = nullptr);
 
 }  // namespace folar

@@ -13,7 +13,9 @@ std::string number(double v) { return std::isfinite(v) ? fmt(v, "%.4g") : std::s
 
 }  // namespace
 
-bool targetMet(const Target& t) { return std::isfinite(t.thesis) && std::isfinite(t.plus) && t.plus <= t.bound * t.thesis; }
+bool targetMet(const Target& t) {
+  return std::isfinite(t.thesis) && std::isfinite(t.plus) && t.plus <= t.bound * t.thesis;
+}
 
 double targetRatio(const Target& t) {
   if (!std::isfinite(t.thesis) || !std::isfinite(t.plus)) return NAN;
@@ -46,7 +48,8 @@ std::vector<Target> plusTargets(const PlusMeasurements& m) {
 }
 
 bool allTargetsMet(const std::vector<Target>& targets) {
-  return !targets.empty() && std::all_of(targets.begin(), targets.end(), [](const Target& t) { return targetMet(t); });
+  return !targets.empty() &&
+         std::all_of(targets.begin(), targets.end(), [](const Target& t) { return targetMet(t); });
 }
 
 std::string plusVerdict(const std::vector<Target>& targets) {
@@ -60,14 +63,16 @@ std::string plusVerdict(const std::vector<Target>& targets) {
       ++met;
       continue;
     }
-    missed += (missed.empty() ? "" : "; ") + t.measure + " (plus " + number(t.plus) + ", thesis " + number(t.thesis) +
-              (std::isfinite(r) ? ", " + fmt(r, "%.3g") + " times" : std::string(", ratio undefined")) + "; criterion: " +
-              criterionWords(t.bound) + ")";
+    missed += (missed.empty() ? "" : "; ") + t.measure + " (plus " + number(t.plus) + ", thesis " +
+              number(t.thesis) +
+              (std::isfinite(r) ? ", " + fmt(r, "%.3g") + " times" : std::string(", ratio undefined")) +
+              "; criterion: " + criterionWords(t.bound) + ")";
   }
   const bool all = allTargetsMet(targets);
   std::string out = std::string("**Verdict: the plus variant's targets are ") + (all ? "met" : "not met") +
-                    "** (criterion: all " + std::to_string(targets.size()) + " targets met; measured: " +
-                    std::to_string(met) + " of " + std::to_string(targets.size()) + " met";
+                    "** (criterion: all " + std::to_string(targets.size()) +
+                    " targets met; measured: " + std::to_string(met) + " of " +
+                    std::to_string(targets.size()) + " met";
   if (std::isfinite(lo)) out += ", plus / thesis from " + fmt(lo, "%.3g") + " to " + fmt(hi, "%.3g");
   out += ")";
   if (!missed.empty()) out += "; missed: " + missed;

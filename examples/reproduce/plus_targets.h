@@ -16,7 +16,7 @@ namespace folar::study {
 struct Target {
   std::string measure;  // what is compared, e.g. "Group 1 SSE(L)"
   double thesis = NAN, plus = NAN;
-  double bound = 1;     // met when plus <= bound * thesis
+  double bound = 1;  // met when plus <= bound * thesis
 };
 
 // Met when both numbers are finite and plus <= bound * thesis; an undefined measure is not met.

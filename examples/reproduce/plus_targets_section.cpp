@@ -12,7 +12,9 @@ namespace folar::study {
 
 namespace {
 
-std::string num(double v, const char* format = "%.4f") { return std::isfinite(v) ? fmt(v, format) : std::string("undefined"); }
+std::string num(double v, const char* format = "%.4f") {
+  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
+}
 
 }  // namespace
 
@@ -42,22 +44,30 @@ Section plusTargetsSection(StudyContext& c) {
   int k = 0;
   for (const Target& t : targets) {
     const double r = targetRatio(t);
-    table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis, "%.4g") << " | " << num(t.plus, "%.4g") << " | " << num(r, "%.3g")
-          << " | " << comparedWord(t.thesis, t.plus) << " | " << criterionWords(t.bound) << " | "
-          << (targetMet(t) ? "**met**" : "**not met**") << " |\n";
-    csv << t.measure << "," << num(t.thesis, "%.6g") << "," << num(t.plus, "%.6g") << "," << num(r, "%.6g") << ","
-        << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "\n";
+    table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis, "%.4g") << " | "
+          << num(t.plus, "%.4g") << " | " << num(r, "%.3g") << " | " << comparedWord(t.thesis, t.plus)
+          << " | " << criterionWords(t.bound) << " | " << (targetMet(t) ? "**met**" : "**not met**")
+          << " |\n";
+    csv << t.measure << "," << num(t.thesis, "%.6g") << "," << num(t.plus, "%.6g") << "," << num(r, "%.6g")
+        << "," << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "\n";
   }
   std::ostringstream md;
   md << "## The plus variant against its targets\n\nFOLAR's plus variant (docs/method.md section 8, "
-     << "`\"folar\": {\"variant\": \"plus\"}`) against its thesis variant (default settings), both against the converged "
-     << "march (step " << c.options.convergedStep << "): SSE(L) and SSE(ln L) of Groups 1 and 3 at most half the thesis "
-     << "variant's and of Group 2 no higher (the groups' sigma-1 scenes at " << c.size << "^2, section \"Normalised SSE\"); "
-     << "the median and 90th-percentile SSE(L) over the failure map's " << (f.viewMap.count(kPlusLabel) ? f.viewMap.at(kPlusLabel).cases : 0)
-     << " view directions at most half (section \"Where each method fails\"). Every number below is this run's; "
+     << "`\"folar\": {\"variant\": \"plus\"}`) against its thesis variant (default settings), both against "
+        "the converged "
+     << "march (step " << c.options.convergedStep
+     << "): SSE(L) and SSE(ln L) of Groups 1 and 3 at most half the thesis "
+     << "variant's and of Group 2 no higher (the groups' sigma-1 scenes at " << c.size
+     << "^2, section \"Normalised SSE\"); "
+     << "the median and 90th-percentile SSE(L) over the failure map's "
+     << (f.viewMap.count(kPlusLabel) ? f.viewMap.at(kPlusLabel).cases : 0)
+     << " view directions at most half (section \"Where each method fails\"). Every number below is this "
+        "run's; "
      << "`plus_targets.csv`.\n\n"
-     << (missing.empty() ? std::string() : "Not measured in this run (missing from the scenes folder): " + missing + ".\n\n")
-     << table.str() << "\n" << plusVerdict(targets) << "\n";
+     << (missing.empty() ? std::string()
+                         : "Not measured in this run (missing from the scenes folder): " + missing + ".\n\n")
+     << table.str() << "\n"
+     << plusVerdict(targets) << "\n";
   return {md.str() + "\n", {{"plus_targets.csv", csv.str()}}, {}};
 }
 

@@ -1,11 +1,11 @@
 // Issue 16's targets (plus_targets.h) on given numbers: numbers that meet every target, numbers
 // that miss one by a little, undefined measures, and words that follow the numbers.
+#include "plus_targets.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
-
-#include "plus_targets.h"
 
 namespace folar::study {
 namespace {
@@ -30,8 +30,14 @@ size_t count(const std::string& text, const std::string& what) {
 TEST(PlusTargets, TheEightTargetsWithTheirBounds) {
   const std::vector<Target> t = plusTargets(passing());
   ASSERT_EQ(t.size(), 8u);
-  const char* measures[] = {"Group 1 SSE(L)", "Group 1 SSE(ln L)", "Group 2 SSE(L)", "Group 2 SSE(ln L)", "Group 3 SSE(L)",
-                            "Group 3 SSE(ln L)", "failure map median SSE(L)", "failure map 90th-percentile SSE(L)"};
+  const char* measures[] = {"Group 1 SSE(L)",
+                            "Group 1 SSE(ln L)",
+                            "Group 2 SSE(L)",
+                            "Group 2 SSE(ln L)",
+                            "Group 3 SSE(L)",
+                            "Group 3 SSE(ln L)",
+                            "failure map median SSE(L)",
+                            "failure map 90th-percentile SSE(L)"};
   const double bounds[] = {0.5, 0.5, 1, 1, 0.5, 0.5, 0.5, 0.5};
   for (size_t k = 0; k < t.size(); ++k) {
     EXPECT_EQ(t[k].measure, measures[k]);
@@ -75,9 +81,10 @@ TEST(PlusTargets, NumbersThatMissOneTarget) {
   std::string v = plusVerdict(t);
   EXPECT_NE(v.find("targets are not met**"), std::string::npos) << v;
   EXPECT_NE(v.find("measured: 7 of 8 met"), std::string::npos) << v;
-  EXPECT_NE(v.find("missed: Group 3 SSE(L) (plus 0.61, thesis 1.2, 0.508 times; criterion: at most half the thesis "
-                   "variant's)"),
-            std::string::npos)
+  EXPECT_NE(
+      v.find("missed: Group 3 SSE(L) (plus 0.61, thesis 1.2, 0.508 times; criterion: at most half the thesis "
+             "variant's)"),
+      std::string::npos)
       << v;
   EXPECT_EQ(count(v, "Group 3 SSE(L)"), 1u) << v;
   // Group 2 worse: the "no worse" target fails.
@@ -87,7 +94,8 @@ TEST(PlusTargets, NumbersThatMissOneTarget) {
   EXPECT_FALSE(targetMet(t[3]));
   EXPECT_STREQ(comparedWord(t[3].thesis, t[3].plus), "higher");
   v = plusVerdict(t);
-  EXPECT_NE(v.find("missed: Group 2 SSE(ln L) (plus 0.21, thesis 0.2, 1.05 times; criterion: no higher than the thesis "
+  EXPECT_NE(v.find("missed: Group 2 SSE(ln L) (plus 0.21, thesis 0.2, 1.05 times; criterion: no higher than "
+                   "the thesis "
                    "variant's)"),
             std::string::npos)
       << v;

@@ -13,11 +13,16 @@ namespace {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -29,7 +34,9 @@ std::string imageTag(const std::string& alt, const std::string& src, const std::
   std::ostringstream bytes;
   bytes << in.rdbuf();
   const std::string ext = path.extension().string();
-  const std::string mime = ext == ".png" ? "image/png" : ext == ".svg" ? "image/svg+xml" : "application/octet-stream";
+  const std::string mime = ext == ".png"   ? "image/png"
+                           : ext == ".svg" ? "image/svg+xml"
+                                           : "application/octet-stream";
   return "<img alt=\"" + escape(alt) + "\" src=\"data:" + mime + ";base64," + base64(bytes.str()) + "\">";
 }
 
@@ -97,7 +104,8 @@ std::string base64(const std::string& bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+    const unsigned v =
+        (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
     out += table[v >> 18], out += table[(v >> 12) & 63], out += table[(v >> 6) & 63], out += table[v & 63];
   }
   if (i + 1 == bytes.size()) {
@@ -110,12 +118,16 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string markdownToHtml(const std::string& markdown, const std::string& baseDir, const std::string& title) {
+std::string markdownToHtml(const std::string& markdown, const std::string& baseDir,
+                           const std::string& title) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
-       << "</title>\n<style>\nbody{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0 1em;line-height:1.4}\n"
-          "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}\nth,td{border:1px solid #bbb;padding:2px 6px;"
-          "vertical-align:top}\nth{background:#eee}\ntd.r{text-align:right}\nimg{max-width:100%;image-rendering:pixelated}\n"
+       << "</title>\n<style>\nbody{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0 "
+          "1em;line-height:1.4}\n"
+          "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}\nth,td{border:1px solid "
+          "#bbb;padding:2px 6px;"
+          "vertical-align:top}\nth{background:#eee}\ntd.r{text-align:right}\nimg{max-width:100%;image-"
+          "rendering:pixelated}\n"
           "td img{width:128px}\ncode{background:#f4f4f4;padding:0 2px}\n</style>\n</head>\n<body>\n";
   std::istringstream in(markdown);
   std::vector<std::string> lines;
@@ -153,7 +165,8 @@ std::string markdownToHtml(const std::string& markdown, const std::string& baseD
       size_t j = i + 1;
       if (j < lines.size() && lines[j].rfind("| -", 0) == 0) {
         const std::vector<std::string> sep = cells(lines[j]);
-        for (size_t k = 0; k < sep.size() && k < right.size(); ++k) right[k] = !sep[k].empty() && sep[k].back() == ':';
+        for (size_t k = 0; k < sep.size() && k < right.size(); ++k)
+          right[k] = !sep[k].empty() && sep[k].back() == ':';
         ++j;
       }
       html << "<table>\n<tr>";
@@ -163,7 +176,8 @@ std::string markdownToHtml(const std::string& markdown, const std::string& baseD
         html << "<tr>";
         const std::vector<std::string> row = cells(lines[j]);
         for (size_t k = 0; k < row.size(); ++k)
-          html << (k < right.size() && right[k] ? "<td class=\"r\">" : "<td>") << inlineHtml(row[k], baseDir) << "</td>";
+          html << (k < right.size() && right[k] ? "<td class=\"r\">" : "<td>") << inlineHtml(row[k], baseDir)
+               << "</td>";
         html << "</tr>\n";
       }
       html << "</table>\n";

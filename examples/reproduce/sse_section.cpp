@@ -29,7 +29,8 @@ Sse3 sse3(const ImageF& reference, const ImageF& image) {
 ImageF luminance(const ImageF& rgb) {
   ImageF y(rgb.width, rgb.height, {"Y"});
   for (size_t i = 0; i < y.channels[0].size(); ++i)
-    y.channels[0][i] = 0.2126f * rgb.channels[0][i] + 0.7152f * rgb.channels[1][i] + 0.0722f * rgb.channels[2][i];
+    y.channels[0][i] =
+        0.2126f * rgb.channels[0][i] + 0.7152f * rgb.channels[1][i] + 0.0722f * rgb.channels[2][i];
   return y;
 }
 
@@ -40,15 +41,22 @@ Section sseSection(StudyContext& c) {
   Findings& f = c.findings;
   std::ostringstream sseCsv, images, sseTable, beamCsv, beamTable, variants;
   sseCsv << "scene,pair,channel,sse,pixels\n";
-  sseTable << "| scene | pair | SSE tau (R) | SSE L (G) | SSE ln L (B) (pixels) |\n| --- | --- | ---: | ---: | --- |\n";
-  images << "| scene | FOLAR | ray-march (step 0.01) | tau or luminance | L | ln L |\n| --- | --- | --- | --- | --- | --- |\n";
-  variants << "| scene | FOLAR (thesis variant) | FOLAR plus | converged march | SSE L (G): thesis / plus | SSE ln L (B): "
-              "thesis / plus | L, thesis vs converged | L, plus vs converged |\n| --- | --- | --- | --- | ---: | ---: | --- | --- |\n";
-  beamCsv << "scene,method,total_L,half_light_distance,glow_share,printed_share,share_L_off_chord,mean_tau,elongated,axis_deg,"
+  sseTable << "| scene | pair | SSE tau (R) | SSE L (G) | SSE ln L (B) (pixels) |\n| --- | --- | ---: | ---: "
+              "| --- |\n";
+  images << "| scene | FOLAR | ray-march (step 0.01) | tau or luminance | L | ln L |\n| --- | --- | --- | "
+            "--- | --- | --- |\n";
+  variants << "| scene | FOLAR (thesis variant) | FOLAR plus | converged march | SSE L (G): thesis / plus | "
+              "SSE ln L (B): "
+              "thesis / plus | L, thesis vs converged | L, plus vs converged |\n| --- | --- | --- | --- | "
+              "---: | ---: | --- | --- |\n";
+  beamCsv << "scene,method,total_L,half_light_distance,glow_share,printed_share,share_L_off_chord,mean_tau,"
+             "elongated,axis_deg,"
              "length_px\n";
-  beamTable << "| scene | glow area FOLAR / converged | L >= 1 area FOLAR / converged | half-light distance FOLAR / "
+  beamTable << "| scene | glow area FOLAR / converged | L >= 1 area FOLAR / converged | half-light distance "
+               "FOLAR / "
                "converged | share of L off the chord FOLAR / converged | mean tau "
-               "FOLAR / converged | beam axis FOLAR / converged (deg) | beam length FOLAR / converged (px) | profile "
+               "FOLAR / converged | beam axis FOLAR / converged (deg) | beam length FOLAR / converged (px) | "
+               "profile "
                "correlation |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::map<std::string, std::vector<unsigned char>> previewFolar, previewMarch;
   for (const auto& [name, scene] : c.scenes) {
@@ -62,7 +70,8 @@ Section sseSection(StudyContext& c) {
     previewMarch[name] = previewRgb(march, !raw);
     writePng(base + "-folar.png", c.size, c.size, 3, previewFolar[name]);
     writePng(base + "-raymarch.png", c.size, c.size, 3, previewMarch[name]);
-    images << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name << "-raymarch.png) | ";
+    images << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name
+           << "-raymarch.png) | ";
     if (raw) {
       const char* ch[3] = {"tau", "L", "lnL"};
       for (int k = 0; k < 3; ++k) {
@@ -70,7 +79,8 @@ Section sseSection(StudyContext& c) {
         images << "![](images/" << name << "-heat-" << ch[k] << ".png) | ";
       }
     } else {
-      writePng(base + "-heat-Y.png", c.size, c.size, 3, channelHeatmap(luminance(march), luminance(folar), 0));
+      writePng(base + "-heat-Y.png", c.size, c.size, 3,
+               channelHeatmap(luminance(march), luminance(folar), 0));
       images << "![](images/" << name << "-heat-Y.png) | | ";
     }
     images << "\n";
@@ -96,8 +106,9 @@ Section sseSection(StudyContext& c) {
       auto pair = [](double thesis, double plusValue) {
         return num(thesis) + " / " + num(plusValue) + " (plus " + comparedWord(thesis, plusValue) + ")";
       };
-      variants << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name << "-folar-plus.png) | ![](images/"
-               << name << "-converged.png) | " << pair(t[1], p[1]) << " | " << pair(t[2], p[2]) << " | ![](images/" << name
+      variants << "| " << name << " | ![](images/" << name << "-folar.png) | ![](images/" << name
+               << "-folar-plus.png) | ![](images/" << name << "-converged.png) | " << pair(t[1], p[1])
+               << " | " << pair(t[2], p[2]) << " | ![](images/" << name
                << "-heat-L-converged.png) | ![](images/" << name << "-heat-L-plus-converged.png) |\n";
     }
     const std::pair<const char*, std::pair<const ImageF*, const ImageF*>> pairs[] = {
@@ -120,18 +131,24 @@ Section sseSection(StudyContext& c) {
     const PixelGeometry g = pixelGeometry(scene);
     const BeamMetrics bf = beamMetrics(folar, g), bc = beamMetrics(converged, g);
     f.beamFolar[name] = bf, f.beamConverged[name] = bc;
-    for (const auto& [label, b] : {std::pair<const char*, const BeamMetrics*>{"FOLAR", &bf}, {"converged", &bc}})
-      beamCsv << name << "," << label << "," << fmt(b->totalL, "%.6g") << "," << fmt(b->halfLightDistance, "%.5f") << ","
-              << fmt(b->glowShare, "%.4f") << "," << fmt(b->printedShare, "%.4f") << ","
-              << fmt(b->shareOutside, "%.4f") << "," << fmt(b->meanTau, "%.5f") << "," << (b->elongated ? 1 : 0) << ","
-              << fmt(b->axisDeg, "%.1f") << "," << fmt(b->lengthPx, "%.1f") << "\n";
-    auto axis = [](const BeamMetrics& b) { return b.elongated ? fmt(b.axisDeg, "%.1f") : std::string("(not a line)"); };
-    beamTable << "| " << name << " | " << fmt(bf.glowShare, "%.3f") << " / " << fmt(bc.glowShare, "%.3f") << " | "
-              << fmt(bf.printedShare, "%.3f") << " / " << fmt(bc.printedShare, "%.3f") << " | " << fmt(bf.halfLightDistance, "%.4f") << " / " << fmt(bc.halfLightDistance, "%.4f")
-              << " | " << fmt(bf.shareOutside, "%.3f") << " / " << fmt(bc.shareOutside, "%.3f") << " | "
-              << fmt(bf.meanTau, "%.4f") << " / " << fmt(bc.meanTau, "%.4f") << " | " << axis(bf) << " / " << axis(bc)
-              << " | " << fmt(bf.lengthPx, "%.0f") << " / " << fmt(bc.lengthPx, "%.0f") << " | "
-              << (bf.profile.empty() ? std::string("-") : fmt(correlation(bf.profile, bc.profile), "%.3f")) << " |\n";
+    for (const auto& [label, b] :
+         {std::pair<const char*, const BeamMetrics*>{"FOLAR", &bf}, {"converged", &bc}})
+      beamCsv << name << "," << label << "," << fmt(b->totalL, "%.6g") << ","
+              << fmt(b->halfLightDistance, "%.5f") << "," << fmt(b->glowShare, "%.4f") << ","
+              << fmt(b->printedShare, "%.4f") << "," << fmt(b->shareOutside, "%.4f") << ","
+              << fmt(b->meanTau, "%.5f") << "," << (b->elongated ? 1 : 0) << "," << fmt(b->axisDeg, "%.1f")
+              << "," << fmt(b->lengthPx, "%.1f") << "\n";
+    auto axis = [](const BeamMetrics& b) {
+      return b.elongated ? fmt(b.axisDeg, "%.1f") : std::string("(not a line)");
+    };
+    beamTable << "| " << name << " | " << fmt(bf.glowShare, "%.3f") << " / " << fmt(bc.glowShare, "%.3f")
+              << " | " << fmt(bf.printedShare, "%.3f") << " / " << fmt(bc.printedShare, "%.3f") << " | "
+              << fmt(bf.halfLightDistance, "%.4f") << " / " << fmt(bc.halfLightDistance, "%.4f") << " | "
+              << fmt(bf.shareOutside, "%.3f") << " / " << fmt(bc.shareOutside, "%.3f") << " | "
+              << fmt(bf.meanTau, "%.4f") << " / " << fmt(bc.meanTau, "%.4f") << " | " << axis(bf) << " / "
+              << axis(bc) << " | " << fmt(bf.lengthPx, "%.0f") << " / " << fmt(bc.lengthPx, "%.0f") << " | "
+              << (bf.profile.empty() ? std::string("-") : fmt(correlation(bf.profile, bc.profile), "%.3f"))
+              << " |\n";
   }
   // The thesis's user study (4.2.3) used groups 4 and 5: the display difference of its image pairs.
   auto diff = [&](const std::string& a, bool aFolar, const std::string& b, bool bFolar) -> double {
@@ -151,7 +168,8 @@ Section sseSection(StudyContext& c) {
   };
   std::vector<double> set11, set21, set31, set32;
   for (int k = 1; k <= 3; ++k) {
-    const std::string g4 = "group4-view" + std::to_string(k), g5 = "group5-view" + std::to_string(k) + "-sigma";
+    const std::string g4 = "group4-view" + std::to_string(k),
+                      g5 = "group5-view" + std::to_string(k) + "-sigma";
     set11.push_back(diff(g4, true, g4, false));
     set21.push_back(diff(g5 + "4", true, g5 + "4", false));
     set31.push_back(diff(g5 + "3", true, g5 + "5", false));
@@ -163,38 +181,57 @@ Section sseSection(StudyContext& c) {
   f.displayDiff["3-1"] = average(set31), f.displayDiff["3-2"] = average(set32);
   proxy << "| 1-1 | group 4, FOLAR vs ray-march (raw) | " << fmt(f.displayDiff["1-1"], "%.2f") << " |\n"
         << "| 1-2, 2-2 | the same image twice | 0 |\n"
-        << "| 2-1 | group 5 at sigma 4, FOLAR vs ray-march (realistic) | " << fmt(f.displayDiff["2-1"], "%.2f") << " |\n"
-        << "| 3-1 | group 5, FOLAR at sigma 3 vs ray-march at 5 and the reverse | " << fmt(f.displayDiff["3-1"], "%.2f")
-        << " |\n"
-        << "| 3-2 | group 5, one method at sigma 3 vs the same at 5 | " << fmt(f.displayDiff["3-2"], "%.2f") << " |\n";
+        << "| 2-1 | group 5 at sigma 4, FOLAR vs ray-march (realistic) | "
+        << fmt(f.displayDiff["2-1"], "%.2f") << " |\n"
+        << "| 3-1 | group 5, FOLAR at sigma 3 vs ray-march at 5 and the reverse | "
+        << fmt(f.displayDiff["3-1"], "%.2f") << " |\n"
+        << "| 3-2 | group 5, one method at sigma 3 vs the same at 5 | " << fmt(f.displayDiff["3-2"], "%.2f")
+        << " |\n";
   std::ostringstream md;
-  md << "## Normalised SSE (docs/method.md section 6)\n\n0 = identical up to a positive affine map, 2 = uncorrelated, "
-     << "4 = inverted. ln L is compared where both images have L > 0 (pixel count in brackets). FOLAR is the thesis "
-     << "variant; FOLAR plus the plus variant (docs/method.md section 8, `\"folar\": {\"variant\": \"plus\"}`), scored "
+  md << "## Normalised SSE (docs/method.md section 6)\n\n0 = identical up to a positive affine map, 2 = "
+        "uncorrelated, "
+     << "4 = inverted. ln L is compared where both images have L > 0 (pixel count in brackets). FOLAR is the "
+        "thesis "
+     << "variant; FOLAR plus the plus variant (docs/method.md section 8, `\"folar\": {\"variant\": "
+        "\"plus\"}`), scored "
      << "against the same marches. Numbers: `sse.csv`.\n\n"
-     << sseTable.str()
-     << "\n### The two FOLAR variants beside the converged march\n\nGroups 1-3 at " << c.size << "^2: the thesis variant, "
-     << "the plus variant and the converged march (step " << o.convergedStep << ") of the SSE table above (previews as in "
-     << "section \"Images\": each scaled to its own maximum); SSE against the converged march, with how plus compares; "
+     << sseTable.str() << "\n### The two FOLAR variants beside the converged march\n\nGroups 1-3 at "
+     << c.size << "^2: the thesis variant, "
+     << "the plus variant and the converged march (step " << o.convergedStep
+     << ") of the SSE table above (previews as in "
+     << "section \"Images\": each scaled to its own maximum); SSE against the converged march, with how plus "
+        "compares; "
      << "heat maps of L against the converged march (as in section \"Images\").\n\n"
      << variants.str()
-     << "\n### The beam\n\nOver the same pixel rays (`beam.csv`): the glow area (the share of the particle's pixels "
-     << "with L at least " << fmt(kGlowLevel, "%g") << " of the image's 99th percentile of L, a measure of the flare's "
-     << "range that ignores L's scale); the area with L >= 1 (what the thesis's printed raw images show saturated: they clamp "
+     << "\n### The beam\n\nOver the same pixel rays (`beam.csv`): the glow area (the share of the particle's "
+        "pixels "
+     << "with L at least " << fmt(kGlowLevel, "%g")
+     << " of the image's 99th percentile of L, a measure of the flare's "
+     << "range that ignores L's scale); the area with L >= 1 (what the thesis's printed raw images show "
+        "saturated: they clamp "
      << "to [0, 1]); the half-light distance (half of the image's L "
-     << "lies on pixels whose chord through the particle passes within it of the laser, world units, R = 1); the share "
-     << "of L on pixels whose point nearest the laser lies off the particle's chord; the mean tau; the axis and length of "
-     << "the brightest 2% of pixels (a line if its principal axes are 3:1 or more); the correlation of L along the "
-     << "laser (pixels within " << fmt(kBeamCore, "%g") << " of it, " << kProfileBins << " bins of laser z).\n\n"
+     << "lies on pixels whose chord through the particle passes within it of the laser, world units, R = 1); "
+        "the share "
+     << "of L on pixels whose point nearest the laser lies off the particle's chord; the mean tau; the axis "
+        "and length of "
+     << "the brightest 2% of pixels (a line if its principal axes are 3:1 or more); the correlation of L "
+        "along the "
+     << "laser (pixels within " << fmt(kBeamCore, "%g") << " of it, " << kProfileBins
+     << " bins of laser z).\n\n"
      << beamTable.str()
      << "\n### The user study's image pairs\n\nThe thesis's participants rated pairs of group 4 and 5 images "
-     << "(its 4.2.3). No participants here: the mean absolute difference of the 8-bit previews shown in this report, "
+     << "(its 4.2.3). No participants here: the mean absolute difference of the 8-bit previews shown in this "
+        "report, "
      << "averaged over the set's pairs.\n\n"
      << proxy.str()
-     << "\n## Images\n\nPreviews: raw R = tau / max, G = L / max, B = ln L over its range; realistic RGB with gamma "
-     << "1/2.2. Heat maps, one per channel (realistic scenes: luminance): the per-pixel normalised difference "
-     << "|I'_march - I'_FOLAR| whose squares sum to the SSE, each scaled to its own maximum on a log scale over three "
-     << "decades (black, red, yellow, white); white also where one image is infinite (ln L of L = 0) and the other not.\n\n"
+     << "\n## Images\n\nPreviews: raw R = tau / max, G = L / max, B = ln L over its range; realistic RGB "
+        "with gamma "
+     << "1/2.2. Heat maps, one per channel (realistic scenes: luminance): the per-pixel normalised "
+        "difference "
+     << "|I'_march - I'_FOLAR| whose squares sum to the SSE, each scaled to its own maximum on a log scale "
+        "over three "
+     << "decades (black, red, yellow, white); white also where one image is infinite (ln L of L = 0) and the "
+        "other not.\n\n"
      << images.str();
   return {md.str(), {{"sse.csv", sseCsv.str()}, {"beam.csv", beamCsv.str()}}, {}};
 }

@@ -25,7 +25,8 @@ std::vector<std::pair<std::string, Scene>> loadThesisScenes(const std::string& d
   std::vector<std::pair<std::string, Scene>> scenes;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().stem().string();
-    if (e.path().extension() == ".json" && name.rfind("group", 0) == 0) scenes.emplace_back(name, loadScene(e.path().string()));
+    if (e.path().extension() == ".json" && name.rfind("group", 0) == 0)
+      scenes.emplace_back(name, loadScene(e.path().string()));
   }
   std::sort(scenes.begin(), scenes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (scenes.empty()) throw std::runtime_error(dir + ": no group*.json scenes");
@@ -34,7 +35,8 @@ std::vector<std::pair<std::string, Scene>> loadThesisScenes(const std::string& d
 }
 
 // The tables for every density the scenes and the benchmark scenes use.
-TableRequest requestFor(const StudyOptions& o, const std::vector<std::pair<std::string, Scene>>& scenes, const Scene& benchA) {
+TableRequest requestFor(const StudyOptions& o, const std::vector<std::pair<std::string, Scene>>& scenes,
+                        const Scene& benchA) {
   std::set<double> sigmas{benchA.sigma};
   for (const auto& entry : scenes) sigmas.insert(entry.second.sigma);
   TableRequest request;
@@ -56,11 +58,13 @@ namespace {
 const StudyOptions& checkPlotting(const StudyOptions& o) {
   if (o.plotScript.empty()) return o;
   if (!fs::is_regular_file(o.plotScript))
-    throw InputError("--plot-script " + o.plotScript + ": no such file (the report's charts need it; give "
+    throw InputError("--plot-script " + o.plotScript +
+                     ": no such file (the report's charts need it; give "
                      "--plot-script \"\" to write the report without charts)");
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
-    throw InputError("python3 cannot import matplotlib, which draws the report's charts: install Debian's "
-                     "python3-matplotlib, or give --plot-script \"\" to write the report without charts");
+    throw InputError(
+        "python3 cannot import matplotlib, which draws the report's charts: install Debian's "
+        "python3-matplotlib, or give --plot-script \"\" to write the report without charts");
   return o;
 }
 
@@ -86,7 +90,8 @@ StudyContext::StudyContext(const StudyOptions& o, std::ostream& l)
 }
 
 ImageF StudyContext::render(const Scene& scene, const Samplers& s, Method method, double step) const {
-  std::vector<ImageF> images = renderViews(scene, {monoView(scene)}, method, s.at(scene.sigma), step, options.threads);
+  std::vector<ImageF> images =
+      renderViews(scene, {monoView(scene)}, method, s.at(scene.sigma), step, options.threads);
   return std::move(images.front());
 }
 
@@ -100,7 +105,9 @@ const Scene* StudyContext::scene(const std::string& name) const {
   return nullptr;
 }
 
-std::string StudyContext::path(const std::string& file) const { return (fs::path(options.out) / file).string(); }
+std::string StudyContext::path(const std::string& file) const {
+  return (fs::path(options.out) / file).string();
+}
 std::string StudyContext::imagePath(const std::string& file) const {
   return (fs::path(options.out) / "images" / file).string();
 }
@@ -133,7 +140,8 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
       if (o.plotScript.empty()) continue;  // charts switched off (--plot-script "")
       std::vector<std::string> inputs;
       for (const std::string& csv : chart.csv) inputs.push_back(c.path(csv));
-      const std::string note = study::drawChart(o.plotScript, chart.kind, inputs, c.path(chart.png), chart.args);
+      const std::string note =
+          study::drawChart(o.plotScript, chart.kind, inputs, c.path(chart.png), chart.args);
       if (!note.empty()) chartFailures += "\n  " + note;
     }
     std::istringstream lines(s->markdown);
@@ -141,7 +149,8 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
       if (line.rfind("## ", 0) == 0) contents << "- " << line.substr(3) << "\n";
   }
   // A chart that cannot be drawn is an error, not a gap in the report (the CSV files stay).
-  if (!chartFailures.empty()) throw std::runtime_error("folar reproduce: the report's charts failed:" + chartFailures);
+  if (!chartFailures.empty())
+    throw std::runtime_error("folar reproduce: the report's charts failed:" + chartFailures);
   // Without charts, the report leaves their images out rather than pointing at missing files.
   std::string text = body.str();
   if (o.plotScript.empty())
@@ -156,15 +165,22 @@ void runStudy(const StudyOptions& o, std::ostream& log) {
     }
   std::ostringstream report;
   report << "# FOLAR against the ray-march: the thesis's study\n\n"
-         << "Made by `folar reproduce` in " << study::fmt(c.elapsed(), "%.0f") << " s with " << o.threads << " thread(s) ("
-         << isaName(activeIsa()) << " kernels). Renders " << c.size << " x " << c.size << " of the thesis's groups 1-5 "
-         << "(docs/method.md section 6); tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm << "^2, ILSM "
-         << o.tables.ilsm << "^3 unless a section says otherwise; converged reference: ray-march step " << o.convergedStep
-         << ". Numbers are also in the CSV files beside this report; images (OpenEXR and PNG previews) in `images/`. "
-         << "The same report with its images embedded: `report.html`.\n\nContents:\n\n" << contents.str() << "\n" << text;
+         << "Made by `folar reproduce` in " << study::fmt(c.elapsed(), "%.0f") << " s with " << o.threads
+         << " thread(s) (" << isaName(activeIsa()) << " kernels). Renders " << c.size << " x " << c.size
+         << " of the thesis's groups 1-5 "
+         << "(docs/method.md section 6); tables: raymap " << o.tables.raymap << "^2, LSM " << o.tables.lsm
+         << "^2, ILSM " << o.tables.ilsm
+         << "^3 unless a section says otherwise; converged reference: ray-march step " << o.convergedStep
+         << ". Numbers are also in the CSV files beside this report; images (OpenEXR and PNG previews) in "
+            "`images/`. "
+         << "The same report with its images embedded: `report.html`.\n\nContents:\n\n"
+         << contents.str() << "\n"
+         << text;
   study::writeText(c.path("report.md"), report.str());
-  study::writeText(c.path("report.html"), study::markdownToHtml(report.str(), o.out, "FOLAR against the ray-march"));
-  log << "wrote " << c.path("report.md") << " and report.html in " << study::fmt(c.elapsed(), "%.1f") << " s\n";
+  study::writeText(c.path("report.html"),
+                   study::markdownToHtml(report.str(), o.out, "FOLAR against the ray-march"));
+  log << "wrote " << c.path("report.md") << " and report.html in " << study::fmt(c.elapsed(), "%.1f")
+      << " s\n";
 }
 
 }  // namespace folar

@@ -14,19 +14,19 @@
 namespace folar {
 
 struct StudyOptions {
-  std::string out;                // report folder
-  std::string scenesDir;          // examples/scenes
-  std::string tablesDir;          // lookup-table cache
-  int size = 128;                 // image width and height of the scene renders
-  double convergedStep = 0.001;   // the converged reference's step
-  double budgetSeconds = 90;      // for the timing sweeps
-  bool full = false;              // thesis sizes: 512^2 renders, sweeps up to 3000^2
-  TableResolutions tables;        // lookup-table resolutions
+  std::string out;               // report folder
+  std::string scenesDir;         // examples/scenes
+  std::string tablesDir;         // lookup-table cache
+  int size = 128;                // image width and height of the scene renders
+  double convergedStep = 0.001;  // the converged reference's step
+  double budgetSeconds = 90;     // for the timing sweeps
+  bool full = false;             // thesis sizes: 512^2 renders, sweeps up to 3000^2
+  TableResolutions tables;       // lookup-table resolutions
   int threads = 1;
-  std::string plotScript;         // chart script (python3 + matplotlib); empty: no charts
-  int timingFrames = 5;           // frames per timing (median, min, max)
-  int mapDirections = 320;        // failure map: view directions on a Fibonacci sphere
-  int mapSize = 32;               // failure map: image width and height
+  std::string plotScript;                    // chart script (python3 + matplotlib); empty: no charts
+  int timingFrames = 5;                      // frames per timing (median, min, max)
+  int mapDirections = 320;                   // failure map: view directions on a Fibonacci sphere
+  int mapSize = 32;                          // failure map: image width and height
   double rollStepDeg = 15, rollMaxDeg = 90;  // head roll
   double ipd = 0.064;                        // stereo eyes
 };

@@ -38,7 +38,8 @@ bool normalisedPair(const std::vector<float>& a, const std::vector<float>& b, st
 
 void heatColor(double t, unsigned char* rgb) {
   t = std::clamp(t, 0.0, 1.0);
-  const double r = std::min(1.0, 3 * t), g = std::clamp(3 * t - 1, 0.0, 1.0), b = std::clamp(3 * t - 2, 0.0, 1.0);
+  const double r = std::min(1.0, 3 * t), g = std::clamp(3 * t - 1, 0.0, 1.0),
+               b = std::clamp(3 * t - 2, 0.0, 1.0);
   rgb[0] = static_cast<unsigned char>(std::lround(255 * r));
   rgb[1] = static_cast<unsigned char>(std::lround(255 * g));
   rgb[2] = static_cast<unsigned char>(std::lround(255 * b));
@@ -124,7 +125,8 @@ BeamMetrics beamMetrics(const ImageF& raw, const PixelGeometry& g) {
     const double level = kGlowLevel * percentile(lit, 0.99);
     int64_t glow = 0, printed = 0;
     for (size_t i = 0; i < n; ++i)
-      if (std::isfinite(g.distance[i]) && std::isfinite(L[i])) glow += L[i] >= level && L[i] > 0, printed += L[i] >= 1;
+      if (std::isfinite(g.distance[i]) && std::isfinite(L[i]))
+        glow += L[i] >= level && L[i] > 0, printed += L[i] >= 1;
     m.glowShare = tauCount ? double(glow) / tauCount : NAN;
     m.printedShare = tauCount ? double(printed) / tauCount : NAN;
   }
@@ -141,7 +143,9 @@ BeamMetrics beamMetrics(const ImageF& raw, const PixelGeometry& g) {
   std::vector<std::pair<float, size_t>> lit;
   for (size_t i = 0; i < n; ++i)
     if (L[i] > 0 && std::isfinite(L[i])) lit.emplace_back(L[i], i);
-  std::sort(lit.begin(), lit.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  std::sort(lit.begin(), lit.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  });
   const size_t top = std::max<size_t>(3, lit.size() / 50);
   if (lit.size() >= 3) {
     double mx = 0, my = 0;
@@ -153,26 +157,30 @@ BeamMetrics beamMetrics(const ImageF& raw, const PixelGeometry& g) {
       const double x = lit[j].second % g.width - mx, y = lit[j].second / g.width - my;
       sxx += x * x, syy += y * y, sxy += x * y;
     }
-    const double tr = sxx + syy, det = sxx * syy - sxy * sxy, disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+    const double tr = sxx + syy, det = sxx * syy - sxy * sxy,
+                 disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
     const double l1 = tr / 2 + disc, l2 = tr / 2 - disc;
     m.elongated = l1 > 0 && l1 >= 9 * std::max(l2, 0.0);
     const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
     m.axisDeg = std::fmod(angle * 180 / std::numbers::pi + 180, 180.0);
     std::vector<double> along;
     for (size_t j = 0; j < k; ++j)
-      along.push_back((lit[j].second % g.width - mx) * std::cos(angle) + (lit[j].second / g.width - my) * std::sin(angle));
+      along.push_back((lit[j].second % g.width - mx) * std::cos(angle) +
+                      (lit[j].second / g.width - my) * std::sin(angle));
     m.lengthPx = percentile(along, 0.95) - percentile(along, 0.05);
   }
   // L along the laser: pixels whose chord passes within kBeamCore, binned by laser z over the
   // range the geometry gives (the same bins for every method).
   double zLo = kInf, zHi = -kInf;
   for (size_t i = 0; i < n; ++i)
-    if (g.distance[i] < kBeamCore && g.laserZ[i] >= 0) zLo = std::min(zLo, double(g.laserZ[i])), zHi = std::max(zHi, double(g.laserZ[i]));
+    if (g.distance[i] < kBeamCore && g.laserZ[i] >= 0)
+      zLo = std::min(zLo, double(g.laserZ[i])), zHi = std::max(zHi, double(g.laserZ[i]));
   if (zHi > zLo) {
     m.profile.assign(kProfileBins, 0);
     for (size_t i = 0; i < n; ++i)
       if (g.distance[i] < kBeamCore && g.laserZ[i] >= 0 && std::isfinite(L[i])) {
-        const int bin = std::min(kProfileBins - 1, static_cast<int>((g.laserZ[i] - zLo) / (zHi - zLo) * kProfileBins));
+        const int bin =
+            std::min(kProfileBins - 1, static_cast<int>((g.laserZ[i] - zLo) / (zHi - zLo) * kProfileBins));
         m.profile[bin] += L[i];
       }
   }
@@ -185,7 +193,8 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   for (size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
   ma /= a.size(), mb /= b.size();
   double sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < a.size(); ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+  for (size_t i = 0; i < a.size(); ++i)
+    sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
   return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
 }
 

@@ -17,28 +17,29 @@ namespace folar::study {
 // spheres' chords) against the laser's line.
 struct PixelGeometry {
   int width = 0, height = 0;
-  std::vector<float> distance;       // least distance from the chord to the laser line (+inf: no particle)
-  std::vector<float> laserZ;         // laser-space z of the laser's point nearest the chord there
-  std::vector<uint8_t> inside;       // 1 where the ray's point nearest the laser line lies on a chord
-  std::vector<float> attenuationExp; // sigma * lambda_max of eq. 39 (thesis attenuation): sigma times the
-                                     // distance from that nearest point to the chord's eye-side end
-                                     // (the default attenuation's exponent is that times sine)
-  std::vector<float> sine;           // |sin| of the angle between the ray and the laser
+  std::vector<float> distance;        // least distance from the chord to the laser line (+inf: no particle)
+  std::vector<float> laserZ;          // laser-space z of the laser's point nearest the chord there
+  std::vector<uint8_t> inside;        // 1 where the ray's point nearest the laser line lies on a chord
+  std::vector<float> attenuationExp;  // sigma * lambda_max of eq. 39 (thesis attenuation): sigma times the
+                                      // distance from that nearest point to the chord's eye-side end
+                                      // (the default attenuation's exponent is that times sine)
+  std::vector<float> sine;            // |sin| of the angle between the ray and the laser
 };
 PixelGeometry pixelGeometry(const Scene& scene);
 
 // The beam in one raw image (G = L) over a geometry.
 struct BeamMetrics {
   double totalL = 0;
-  double halfLightDistance = 0;  // half of the image's L lies on pixels whose chord passes within this of the laser
-  double shareOutside = 0;       // share of L on pixels whose nearest point to the laser is off every chord
-  double glowShare = 0;          // share of the chord pixels with L >= kGlowLevel of the lit pixels' 99th percentile
-  double printedShare = 0;       // share of the chord pixels with L >= 1 (the thesis's prints clamp at 1)
-  double meanTau = 0;            // mean of R over pixels with a chord
-  bool elongated = false;        // the brightest 2% of pixels form a line (principal axes 3:1 or more)
-  double axisDeg = 0;            // that line's direction in the image, degrees in [0, 180)
-  double lengthPx = 0;           // its extent along the axis (5th to 95th percentile), pixels
-  std::vector<double> profile;   // L summed over pixels within kBeamCore of the laser, per bin of laser z
+  double halfLightDistance =
+      0;  // half of the image's L lies on pixels whose chord passes within this of the laser
+  double shareOutside = 0;  // share of L on pixels whose nearest point to the laser is off every chord
+  double glowShare = 0;  // share of the chord pixels with L >= kGlowLevel of the lit pixels' 99th percentile
+  double printedShare = 0;      // share of the chord pixels with L >= 1 (the thesis's prints clamp at 1)
+  double meanTau = 0;           // mean of R over pixels with a chord
+  bool elongated = false;       // the brightest 2% of pixels form a line (principal axes 3:1 or more)
+  double axisDeg = 0;           // that line's direction in the image, degrees in [0, 180)
+  double lengthPx = 0;          // its extent along the axis (5th to 95th percentile), pixels
+  std::vector<double> profile;  // L summed over pixels within kBeamCore of the laser, per bin of laser z
 };
 inline constexpr double kBeamCore = 0.05;  // world units (R = 1)
 inline constexpr double kGlowLevel = 0.01;

@@ -52,12 +52,12 @@ using Sse3 = std::array<double, 3>;
 
 // One method's summary over a failure map.
 struct MapSummary {
-  int cases = 0, failing = 0;           // cases, and those with SSE(L) >= kFailSse
+  int cases = 0, failing = 0;  // cases, and those with SSE(L) >= kFailSse
   double medianTau = NAN, medianL = NAN;
-  double p90L = NAN, maxL = NAN;        // 90th percentile (study_analysis.h's percentile) and largest SSE(L)
+  double p90L = NAN, maxL = NAN;         // 90th percentile (study_analysis.h's percentile) and largest SSE(L)
   double medianLnL = NAN, p90LnL = NAN;  // the same for SSE(ln L), over the cases where it is defined
-  double maxAngleFailing = NAN;         // largest view-laser angle among failing view directions
-  double minAngleOk = NAN;              // smallest view-laser angle among the others
+  double maxAngleFailing = NAN;          // largest view-laser angle among failing view directions
+  double minAngleOk = NAN;               // smallest view-laser angle among the others
 };
 inline constexpr double kFailSse = 1.0;  // SSE(L) >= 1: correlation 0.5 or less
 
@@ -86,16 +86,17 @@ struct Findings {
   Timing stereoMono, stereoEyes;
   int stereoSize = 0;
   double marchSamplesPerPixelA = NAN;
-  // Failure maps (method label -> summary; kFolarLabel and kPlusLabel the two variants), overlapping particles.
+  // Failure maps (method label -> summary; kFolarLabel and kPlusLabel the two variants), overlapping
+  // particles.
   std::map<std::string, MapSummary> viewMap, laserMap;
-  double viewSphereFailFraction = NAN;  // thesis attenuation: share of view directions failing
-  std::map<std::string, Sse3> overlap;  // "one particle" / "two overlapping": FOLAR vs converged
-  Sse3 referenceStep{NAN, NAN, NAN};     // converged vs half its step at the map size, Group 1
+  double viewSphereFailFraction = NAN;     // thesis attenuation: share of view directions failing
+  std::map<std::string, Sse3> overlap;     // "one particle" / "two overlapping": FOLAR vs converged
+  Sse3 referenceStep{NAN, NAN, NAN};       // converged vs half its step at the map size, Group 1
   Sse3 referenceStepLarge{NAN, NAN, NAN};  // the same at the report's render size
   double referenceHalfStep = NAN;
   std::map<std::string, double> nearParallelMedianL;  // laser placements within 10 degrees of the view
-  double group3ThesisL = NAN, group3DefaultL = NAN;    // Group 3 at the report's size, SSE(L) vs converged
-  double mapCoreFraction = NAN;                        // mean share of beam-core pixels in the view map
+  double group3ThesisL = NAN, group3DefaultL = NAN;   // Group 3 at the report's size, SSE(L) vs converged
+  double mapCoreFraction = NAN;                       // mean share of beam-core pixels in the view map
   // Head motion.
   double folarRollTauMin = NAN, folarRollTauMax = NAN, classicRollTauFirst = NAN, classicRollTauLast = NAN;
   double folarDiffTau = NAN, classicDiffTau = NAN;
@@ -110,10 +111,10 @@ struct StudyContext {
   const StudyOptions& options;
   std::ostream& log;
   std::chrono::steady_clock::time_point start;
-  int size;                                             // render size of the thesis scenes
+  int size;                                           // render size of the thesis scenes
   std::vector<std::pair<std::string, Scene>> scenes;  // groups 1-5 by name, at `size`
-  Scene benchA, benchB;                                 // the benchmark scenes, as loaded
-  TableRequest request;                                 // the tables of every density used
+  Scene benchA, benchB;                               // the benchmark scenes, as loaded
+  TableRequest request;                               // the tables of every density used
   TableSet tables;
   RaymapSampler raymap;
   Samplers samplers;
@@ -125,20 +126,20 @@ struct StudyContext {
   ImageF render(const Scene& scene, Method method, double step = 0.01) const;
   ImageF render(const Scene& scene, const Samplers& s, Method method, double step = 0.01) const;
   const Scene* scene(const std::string& name) const;  // nullptr if the folder lacks it
-  std::string path(const std::string& file) const;     // inside the report folder
+  std::string path(const std::string& file) const;    // inside the report folder
   std::string imagePath(const std::string& file) const;
   double elapsed() const;
 };
 
 // The report's sections, in order of measurement (study.cpp puts the claims table first).
-Section sseSection(StudyContext& c);             // SSE against step 0.01 and converged; images; beam
-Section timingSection(StudyContext& c);          // frame-time sweeps of scenes A and B, stereo
-Section speedAccuracySection(StudyContext& c);   // FOLAR variants and ray-march steps against time
-Section failureMapSection(StudyContext& c);      // both methods over view, laser angle and offset
-Section plusTargetsSection(StudyContext& c);     // the plus variant against its design targets
-Section headMotionSection(StudyContext& c);      // head roll and stereo eyes, against the converged march
-Section tableSizeSection(StudyContext& c);       // tables sized to the scene: error against resolution
-Section claimsSection(StudyContext& c);          // the thesis's claims against the findings
-Section limitationsSection(StudyContext& c);     // what limits these measurements, measured
+Section sseSection(StudyContext& c);            // SSE against step 0.01 and converged; images; beam
+Section timingSection(StudyContext& c);         // frame-time sweeps of scenes A and B, stereo
+Section speedAccuracySection(StudyContext& c);  // FOLAR variants and ray-march steps against time
+Section failureMapSection(StudyContext& c);     // both methods over view, laser angle and offset
+Section plusTargetsSection(StudyContext& c);    // the plus variant against its design targets
+Section headMotionSection(StudyContext& c);     // head roll and stereo eyes, against the converged march
+Section tableSizeSection(StudyContext& c);      // tables sized to the scene: error against resolution
+Section claimsSection(StudyContext& c);         // the thesis's claims against the findings
+Section limitationsSection(StudyContext& c);    // what limits these measurements, measured
 
 }  // namespace folar::study

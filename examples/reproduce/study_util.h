@@ -35,14 +35,16 @@ inline void writeText(const std::string& path, const std::string& text) {
 
 // Runs `python3 plotScript kind csv... png args...`; returns an empty note on success, else what
 // went wrong.
-inline std::string drawChart(const std::string& plotScript, const std::string& kind, const std::vector<std::string>& csvPaths,
-                             const std::string& pngPath, const std::vector<std::string>& args) {
+inline std::string drawChart(const std::string& plotScript, const std::string& kind,
+                             const std::vector<std::string>& csvPaths, const std::string& pngPath,
+                             const std::vector<std::string>& args) {
   std::string cmd = "/usr/bin/python3 '" + plotScript + "' " + kind;
   for (const std::string& c : csvPaths) cmd += " '" + c + "'";
   cmd += " '" + pngPath + "'";
   for (const std::string& a : args) cmd += " '" + a + "'";
   cmd += " 2>&1";
-  if (std::system(cmd.c_str()) != 0) return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
+  if (std::system(cmd.c_str()) != 0)
+    return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
   return {};
 }
 

@@ -134,7 +134,9 @@ std::string list(const std::vector<int>& v) {
   return out;
 }
 
-std::string num(double v, const char* format) { return std::isfinite(v) ? fmt(v, format) : std::string("undefined"); }
+std::string num(double v, const char* format) {
+  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
+}
 
 }  // namespace
 
@@ -163,20 +165,24 @@ Section tableSizeSection(StudyContext& c) {
   // The rule's pick, never above the reference (a tiny test run's reference is smaller than it).
   auto pickOf = [&](const Scene& s) {
     TableResolutions t = resolvedTables(s);
-    t.raymap = std::min(t.raymap, thesis.raymap), t.lsm = std::min(t.lsm, thesis.lsm), t.ilsm = std::min(t.ilsm, thesis.ilsm);
+    t.raymap = std::min(t.raymap, thesis.raymap), t.lsm = std::min(t.lsm, thesis.lsm),
+    t.ilsm = std::min(t.ilsm, thesis.ilsm);
     return t;
   };
   std::vector<std::pair<std::string, Scene>> groups;
   for (const char* n : {"group1-sigma1", "group2-sigma1", "group3-sigma1"})
     if (const Scene* s = c.scene(n)) groups.emplace_back(n, *s);
-  if (groups.empty()) return {"## Tables sized to the scene\n\nNot run: groups 1-3 at sigma 1 are missing.\n", {}, {}};
+  if (groups.empty())
+    return {"## Tables sized to the scene\n\nNot run: groups 1-3 at sigma 1 are missing.\n", {}, {}};
   TableCache cache(c);
   int passes = 0, cases = 0, atReference = 0;
   std::ostringstream failures;
   auto check = [&](bool ok, const std::string& what) {
     ++cases;
-    if (ok) ++passes;
-    else failures << (failures.tellp() ? "; " : "") << what;
+    if (ok)
+      ++passes;
+    else
+      failures << (failures.tellp() ? "; " : "") << what;
   };
   // 1. Ray-mapped textures: resolution x render size x noise, light models at the thesis's 256.
   struct Fog {
@@ -186,10 +192,18 @@ Section tableSizeSection(StudyContext& c) {
   const std::vector<int> fullGrid = below({16, 24, 32, 48, 64, 96, 128, 192, 256, 384}, thesis.raymap);
   const std::vector<int> noiseGrid = below({32, 48, 64, 96, 128, 192, 256}, thesis.raymap);
   const std::vector<int> noiseSizes = upTo({32, 128}, maxSize);
-  std::vector<Fog> fogs = {{1, 1, upTo(o.full ? std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024, 2048} : std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024}, 2 * maxSize), fullGrid},
+  std::vector<Fog> fogs = {{1, 1,
+                            upTo(o.full ? std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024, 2048}
+                                        : std::vector<int>{8, 16, 32, 64, 128, 256, 512, 1024},
+                                 2 * maxSize),
+                            fullGrid},
                            {0, 1, noiseSizes, noiseGrid},
                            {1, 2, noiseSizes, noiseGrid},
-                           {1, 4, noiseSizes, [&] { std::vector<int> g = noiseGrid; if (384 < thesis.raymap) g.push_back(384); return g; }()}};
+                           {1, 4, noiseSizes, [&] {
+                              std::vector<int> g = noiseGrid;
+                              if (384 < thesis.raymap) g.push_back(384);
+                              return g;
+                            }()}};
   if (o.full) fogs.push_back({0.5, 1, noiseSizes, noiseGrid});
   std::ostringstream raymapCsv;
   raymapCsv << "alpha,s0,size,scene,resolution,sse_tau,sse_L,rel_tau,rel_L,rule_resolution\n";
@@ -202,20 +216,23 @@ Section tableSizeSection(StudyContext& c) {
         s.tables.automatic = true;
         const int pick = pickOf(s).raymap;
         if (pick >= thesis.raymap) check(true, ""), ++atReference;  // the reference itself: no difference
-        const ImageF ref = renderWith(c, s, cache.get(s.fog, thesis.raymap, thesis.lsm, s.sigma), Method::Folar);
+        const ImageF ref =
+            renderWith(c, s, cache.get(s.fog, thesis.raymap, thesis.lsm, s.sigma), Method::Folar);
         for (int n : fog.grid) {
-          const Errors e = errors(ref, renderWith(c, s, cache.get(s.fog, n, thesis.lsm, s.sigma), Method::Folar));
-          raymapCsv << fmt(fog.alpha, "%g") << "," << fmt(fog.s0, "%g") << "," << size << "," << name << "," << n << ","
-                    << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g") << "," << num(e.relTau, "%.3g") << ","
-                    << num(e.relL, "%.3g") << "," << pick << "\n";
+          const Errors e =
+              errors(ref, renderWith(c, s, cache.get(s.fog, n, thesis.lsm, s.sigma), Method::Folar));
+          raymapCsv << fmt(fog.alpha, "%g") << "," << fmt(fog.s0, "%g") << "," << size << "," << name << ","
+                    << n << "," << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g") << ","
+                    << num(e.relTau, "%.3g") << "," << num(e.relL, "%.3g") << "," << pick << "\n";
           if (n == pick)
-            check(e.within(), name + " " + std::to_string(size) + "^2 alpha " + fmt(fog.alpha, "%g") + " s0 " +
-                                  fmt(fog.s0, "%g") + ": raymap " + std::to_string(n) + " gives max rel tau " +
-                                  num(e.relTau, "%.3g"));
+            check(e.within(), name + " " + std::to_string(size) + "^2 alpha " + fmt(fog.alpha, "%g") +
+                                  " s0 " + fmt(fog.s0, "%g") + ": raymap " + std::to_string(n) +
+                                  " gives max rel tau " + num(e.relTau, "%.3g"));
         }
       }
     cache.clear();
-    c.log << "table sizes: raymap, noise alpha " << fog.alpha << " s0 " << fog.s0 << " (" << fmt(c.elapsed(), "%.1f") << " s)\n";
+    c.log << "table sizes: raymap, noise alpha " << fog.alpha << " s0 " << fog.s0 << " ("
+          << fmt(c.elapsed(), "%.1f") << " s)\n";
   }
   // 2. Light models: resolution x density x render size (FOLAR; the ray-march at 64^2), ray-mapped
   // textures at the thesis's 512.
@@ -242,13 +259,14 @@ Section tableSizeSection(StudyContext& c) {
           const ImageF ref = renderWith(c, s, cache.get(s.fog, thesis.raymap, thesis.lsm, sigma), m);
           for (int n : lightGrid) {
             const Errors e = errors(ref, renderWith(c, s, cache.get(s.fog, thesis.raymap, n, sigma), m));
-            lightCsv << (m == Method::Folar ? "FOLAR" : "ray-march") << "," << fmt(sigma, "%g") << "," << size << "," << name
-                     << "," << n << "," << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g") << "," << num(e.relTau, "%.3g")
-                     << "," << num(e.relL, "%.3g") << "," << pick << "\n";
+            lightCsv << (m == Method::Folar ? "FOLAR" : "ray-march") << "," << fmt(sigma, "%g") << "," << size
+                     << "," << name << "," << n << "," << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g")
+                     << "," << num(e.relTau, "%.3g") << "," << num(e.relL, "%.3g") << "," << pick << "\n";
             if (n == pick)
               check(e.within(), std::string(m == Method::Folar ? "FOLAR " : "ray-march ") + name + " " +
-                                    std::to_string(size) + "^2 sigma " + fmt(sigma, "%g") + ": light models " +
-                                    std::to_string(n) + " give max rel L " + num(e.relL, "%.3g"));
+                                    std::to_string(size) + "^2 sigma " + fmt(sigma, "%g") +
+                                    ": light models " + std::to_string(n) + " give max rel L " +
+                                    num(e.relL, "%.3g"));
           }
         }
       }
@@ -272,15 +290,18 @@ Section tableSizeSection(StudyContext& c) {
   auto built = [&](const FogParams& fog, int raymap, int light, double sigma) {
     const auto rk = std::make_tuple(fog.alpha, fog.s0, raymap);
     if (!raymapBuilt.count(rk)) raymapBuilt[rk] = buildTimed(fog, raymap, 4, 1.0, o.threads, true);
-    if (!lightBuilt.count({sigma, light})) lightBuilt[{sigma, light}] = buildTimed(fog, 4, light, sigma, o.threads, false);
+    if (!lightBuilt.count({sigma, light}))
+      lightBuilt[{sigma, light}] = buildTimed(fog, 4, light, sigma, o.threads, false);
     Built b = lightBuilt[{sigma, light}];
     b.raymapSeconds = raymapBuilt[rk].raymapSeconds, b.raymapBytes = raymapBuilt[rk].raymapBytes;
     return b;
   };
   std::ostringstream sceneCsv, sceneTable;
-  sceneCsv << "scene,size,footprint_px,raymap,light,sse_tau,sse_L,rel_tau,rel_L,within_bound,build_s_auto,build_s_thesis,"
+  sceneCsv << "scene,size,footprint_px,raymap,light,sse_tau,sse_L,rel_tau,rel_L,within_bound,build_s_auto,"
+              "build_s_thesis,"
               "memory_mb_auto,memory_mb_thesis\n";
-  sceneTable << "| scene | size | largest particle (px) | tables (raymap / LSM and ILSM) | SSE tau | SSE L | max rel tau | "
+  sceneTable << "| scene | size | largest particle (px) | tables (raymap / LSM and ILSM) | SSE tau | SSE L | "
+                "max rel tau | "
                 "max rel L | within the bound | build s: auto / thesis | memory MB: auto / thesis |\n"
              << "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: | ---: |\n";
   double worstTau = 0, worstL = 0, sumAutoS = 0, sumFullS = 0, sumAutoB = 0, sumFullB = 0;
@@ -292,26 +313,33 @@ Section tableSizeSection(StudyContext& c) {
     Scene shown = s;
     shown.width = std::min(s.width, maxSize), shown.height = std::min(s.height, maxSize);
     if (!s.stereo) {
-      const ImageF ref = renderWith(c, shown, cache.get(s.fog, thesis.raymap, thesis.lsm, s.sigma), Method::Folar);
+      const ImageF ref =
+          renderWith(c, shown, cache.get(s.fog, thesis.raymap, thesis.lsm, s.sigma), Method::Folar);
       e = errors(ref, renderWith(c, shown, cache.get(s.fog, t.raymap, t.lsm, s.sigma), Method::Folar));
       worstTau = std::max(worstTau, e.relTau), worstL = std::max(worstL, e.relL);
       scenesWithin += e.within();
       ++scenesRendered;
     }
     cache.clear();
-    const Built a = built(s.fog, t.raymap, t.lsm, s.sigma), full = built(s.fog, thesis.raymap, thesis.lsm, s.sigma);
+    const Built a = built(s.fog, t.raymap, t.lsm, s.sigma),
+                full = built(s.fog, thesis.raymap, thesis.lsm, s.sigma);
     const double as = a.raymapSeconds + a.lightSeconds, fs_ = full.raymapSeconds + full.lightSeconds;
     const double ab = (a.raymapBytes + a.lightBytes) / 1e6, fb = (full.raymapBytes + full.lightBytes) / 1e6;
     sumAutoS += as, sumFullS += fs_, sumAutoB += ab, sumFullB += fb;
     const std::string within = s.stereo ? "(stereo: not rendered)" : e.within() ? "yes" : "**no**";
-    sceneCsv << name << "," << shown.width << "," << fmt(needs.footprintPx, "%.0f") << "," << t.raymap << "," << t.lsm << ","
-             << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g") << "," << num(e.relTau, "%.3g") << ","
-             << num(e.relL, "%.3g") << "," << (s.stereo ? "" : e.within() ? "1" : "0") << "," << fmt(as, "%.3f") << ","
-             << fmt(fs_, "%.3f") << "," << fmt(ab, "%.3f") << "," << fmt(fb, "%.3f") << "\n";
-    sceneTable << "| " << name << " | " << shown.width << " | " << fmt(needs.footprintPx, "%.0f") << " | " << t.raymap << " / "
-               << t.lsm << " | " << num(e.sseTau, "%.2g") << " | " << num(e.sseL, "%.2g") << " | " << num(e.relTau, "%.3f")
-               << " | " << num(e.relL, "%.3f") << " | " << within << " | " << fmt(as, "%.2f") << " / " << fmt(fs_, "%.2f")
-               << " | " << fmt(ab, "%.2f") << " / " << fmt(fb, "%.1f") << " |\n";
+    sceneCsv << name << "," << shown.width << "," << fmt(needs.footprintPx, "%.0f") << "," << t.raymap << ","
+             << t.lsm << "," << num(e.sseTau, "%.3g") << "," << num(e.sseL, "%.3g") << ","
+             << num(e.relTau, "%.3g") << "," << num(e.relL, "%.3g") << ","
+             << (s.stereo     ? ""
+                 : e.within() ? "1"
+                              : "0")
+             << "," << fmt(as, "%.3f") << "," << fmt(fs_, "%.3f") << "," << fmt(ab, "%.3f") << ","
+             << fmt(fb, "%.3f") << "\n";
+    sceneTable << "| " << name << " | " << shown.width << " | " << fmt(needs.footprintPx, "%.0f") << " | "
+               << t.raymap << " / " << t.lsm << " | " << num(e.sseTau, "%.2g") << " | " << num(e.sseL, "%.2g")
+               << " | " << num(e.relTau, "%.3f") << " | " << num(e.relL, "%.3f") << " | " << within << " | "
+               << fmt(as, "%.2f") << " / " << fmt(fs_, "%.2f") << " | " << fmt(ab, "%.2f") << " / "
+               << fmt(fb, "%.1f") << " |\n";
   }
   c.log << "table sizes: shipped scenes (" << fmt(c.elapsed(), "%.1f") << " s)\n";
   if (!shipped.empty()) {
@@ -320,35 +348,55 @@ Section tableSizeSection(StudyContext& c) {
   }
   f.autoWorstRelTau = worstTau, f.autoWorstRelL = worstL;
   const Built fullOne = built(groups.front().second.fog, thesis.raymap, thesis.lsm, 1.0);
-  const TableResolutions g1 = pickOf([&] { Scene s = groups.front().second; s.tables.automatic = true; return s; }());
+  const TableResolutions g1 = pickOf([&] {
+    Scene s = groups.front().second;
+    s.tables.automatic = true;
+    return s;
+  }());
   const Built autoOne = built(groups.front().second.fog, g1.raymap, g1.lsm, 1.0);
   f.buildFullSeconds = fullOne.raymapSeconds + fullOne.lightSeconds;
   f.buildAutoSeconds = autoOne.raymapSeconds + autoOne.lightSeconds;
   f.memoryFullBytes = fullOne.raymapBytes + fullOne.lightBytes;
   f.memoryAutoBytes = autoOne.raymapBytes + autoOne.lightBytes;
   std::ostringstream md;
-  md << "## Tables sized to the scene\n\nA scene file without a `tables` section (or with `\"tables\": \"auto\"`) gets "
-     << "the resolutions of precompute/table_sizing.h: ray-mapped textures min(64 (1 + alpha s0), 8 P) rounded up on the "
-     << "grid 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512 (P: the largest particle's diameter on screen in pixels), "
-     << "light models (LSM and ILSM) 128 for sigma <= 5, 192 for sigma <= 50, else 256. The bound: against the same "
-     << "render with the thesis's tables (512^2, 256^2, 256^3), SSE(tau) and SSE(L) below " << fmt(kBoundSse, "%g")
-     << " and the largest per-pixel difference of tau and of L below " << fmt(100 * kBoundRel, "%g")
-     << "% of that image's largest value.\n\nMeasured here: each table varied alone (the others at the thesis's "
-     << "resolution), FOLAR on groups 1-3; the ray-mapped textures at render sizes " << list(fogs.front().sizes)
-     << " with the thesis's noise and at " << list(noiseSizes) << " with other noise amplitudes and frequencies; the light "
-     << "models at densities 0.2-100 for FOLAR (" << list(lightSizes) << ") and the ray-march (" << marchSize << "). **The rule's pick is within the bound in " << passes << " of " << cases
-     << " measured cases**" << (atReference ? " (" + std::to_string(atReference) + " of them pick the reference tables themselves)" : std::string())
+  md << "## Tables sized to the scene\n\nA scene file without a `tables` section (or with `\"tables\": "
+        "\"auto\"`) gets "
+     << "the resolutions of precompute/table_sizing.h: ray-mapped textures min(64 (1 + alpha s0), 8 P) "
+        "rounded up on the "
+     << "grid 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512 (P: the largest particle's diameter on screen "
+        "in pixels), "
+     << "light models (LSM and ILSM) 128 for sigma <= 5, 192 for sigma <= 50, else 256. The bound: against "
+        "the same "
+     << "render with the thesis's tables (512^2, 256^2, 256^3), SSE(tau) and SSE(L) below "
+     << fmt(kBoundSse, "%g") << " and the largest per-pixel difference of tau and of L below "
+     << fmt(100 * kBoundRel, "%g")
+     << "% of that image's largest value.\n\nMeasured here: each table varied alone (the others at the "
+        "thesis's "
+     << "resolution), FOLAR on groups 1-3; the ray-mapped textures at render sizes "
+     << list(fogs.front().sizes) << " with the thesis's noise and at " << list(noiseSizes)
+     << " with other noise amplitudes and frequencies; the light "
+     << "models at densities 0.2-100 for FOLAR (" << list(lightSizes) << ") and the ray-march (" << marchSize
+     << "). **The rule's pick is within the bound in " << passes << " of " << cases << " measured cases**"
+     << (atReference ? " (" + std::to_string(atReference) + " of them pick the reference tables themselves)"
+                     : std::string())
      << (failures.tellp() ? " (outside: " + failures.str() + ")" : "") << ". Numbers: "
-     << "`table_raymap.csv`, `table_light.csv`, `table_scenes.csv`.\n\n![error against table resolution](tables.png)\n\n"
-     << "The shipped scenes at their own size, FOLAR with the rule's tables against the thesis's (" << scenesWithin
-     << " of the " << scenesRendered << " rendered within the bound; the stereo scenes are not rendered here). Build time: each table "
-     << "built once in memory with " << o.threads << " thread(s), a scene's being its ray-mapped textures plus its "
-     << "density's light models; memory: the tables as held (the light models only at the two density samples the scene "
-     << "reads).\n\n" << sceneTable.str() << "\nOver these " << shipped.size() << " scenes: build "
-     << fmt(sumAutoS, "%.1f") << " s against " << fmt(sumFullS, "%.1f") << " s, memory " << fmt(sumAutoB, "%.1f")
-     << " MB against " << fmt(sumFullB, "%.1f") << " MB (each scene counted with its own ray-mapped textures).\n";
+     << "`table_raymap.csv`, `table_light.csv`, `table_scenes.csv`.\n\n![error against table "
+        "resolution](tables.png)\n\n"
+     << "The shipped scenes at their own size, FOLAR with the rule's tables against the thesis's ("
+     << scenesWithin << " of the " << scenesRendered
+     << " rendered within the bound; the stereo scenes are not rendered here). Build time: each table "
+     << "built once in memory with " << o.threads
+     << " thread(s), a scene's being its ray-mapped textures plus its "
+     << "density's light models; memory: the tables as held (the light models only at the two density "
+        "samples the scene "
+     << "reads).\n\n"
+     << sceneTable.str() << "\nOver these " << shipped.size() << " scenes: build " << fmt(sumAutoS, "%.1f")
+     << " s against " << fmt(sumFullS, "%.1f") << " s, memory " << fmt(sumAutoB, "%.1f") << " MB against "
+     << fmt(sumFullB, "%.1f") << " MB (each scene counted with its own ray-mapped textures).\n";
   Section sec{md.str(),
-              {{"table_raymap.csv", raymapCsv.str()}, {"table_light.csv", lightCsv.str()}, {"table_scenes.csv", sceneCsv.str()}},
+              {{"table_raymap.csv", raymapCsv.str()},
+               {"table_light.csv", lightCsv.str()},
+               {"table_scenes.csv", sceneCsv.str()}},
               {}};
   sec.charts.push_back({"tables", {"table_raymap.csv", "table_light.csv"}, "tables.png", {}});
   return sec;

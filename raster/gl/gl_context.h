@@ -19,6 +19,7 @@ struct GlUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// clang-format off (one X per GL entry point, laid out by hand)
 #define FOLAR_GL_FUNCTIONS(X)                                                                                     \
   X(PFNGLGETSTRINGPROC, glGetString) X(PFNGLGETSTRINGIPROC, glGetStringi) X(PFNGLGETINTEGERVPROC, glGetIntegerv) \
   X(PFNGLGETERRORPROC, glGetError) X(PFNGLCREATESHADERPROC, glCreateShader)                                       \
@@ -49,6 +50,7 @@ struct GlUnavailable : std::runtime_error {
   X(PFNGLREADPIXELSPROC, glReadPixels) X(PFNGLFINISHPROC, glFinish) X(PFNGLPIXELSTOREIPROC, glPixelStorei)        \
   X(PFNGLDISPATCHCOMPUTEPROC, glDispatchCompute) X(PFNGLMEMORYBARRIERPROC, glMemoryBarrier)                       \
   X(PFNGLGETBUFFERSUBDATAPROC, glGetBufferSubData)
+// clang-format on
 
 struct Api {
 #define FOLAR_GL_DECLARE(type, name) type name = nullptr;

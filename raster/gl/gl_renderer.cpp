@@ -56,11 +56,13 @@ struct DensityRows {
   int slotLo, slotHi, slots;
   float weight;
 };
-template <class Table> DensityRows densityRows(const Table& table, double sigma, int slots) {
+template <class Table>
+DensityRows densityRows(const Table& table, double sigma, int slots) {
   const int n = table.resolution();
   const double t = lut::coordOfSigma(sigma);
   const lut::Bracket b = lut::bracket(n, t);
-  return {table.slotOf(b.lo), table.slotOf(b.hi), slots, static_cast<float>(std::clamp(t, 0.0, 1.0) * (n - 1) - b.lo)};
+  return {table.slotOf(b.lo), table.slotOf(b.hi), slots,
+          static_cast<float>(std::clamp(t, 0.0, 1.0) * (n - 1) - b.lo)};
 }
 
 GLuint compile(GLenum kind, const std::string& source, const char* name) {
@@ -145,7 +147,8 @@ struct Renderer::Impl {
     gl.glActiveTexture(GL_TEXTURE0);
     gl.glBindTexture(GL_TEXTURE_2D_ARRAY, texRaymap);
     parameters(GL_TEXTURE_2D_ARRAY);
-    gl.glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RG32F, raymapN, raymapN, kGroupCount, 0, GL_RG, GL_FLOAT, rg.data());
+    gl.glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RG32F, raymapN, raymapN, kGroupCount, 0, GL_RG, GL_FLOAT,
+                    rg.data());
     // LSM: width N (x), one row per density sample held.
     gl.glGenTextures(1, &texLsm);
     gl.glActiveTexture(GL_TEXTURE1);
@@ -157,7 +160,8 @@ struct Renderer::Impl {
     gl.glActiveTexture(GL_TEXTURE2);
     gl.glBindTexture(GL_TEXTURE_3D, texIlsm);
     parameters(GL_TEXTURE_3D);
-    gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R32F, ilsmN, ilsmN, ilsmRows.slots, 0, GL_RED, GL_FLOAT, ilsm.lnL.data());
+    gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R32F, ilsmN, ilsmN, ilsmRows.slots, 0, GL_RED, GL_FLOAT,
+                    ilsm.lnL.data());
     checkGl("uploading the tables");
   }
 
@@ -227,8 +231,8 @@ struct Renderer::Impl {
       gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo[i]);
       gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target[i], 0);
       if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("the GL_RGBA32F framebuffer of " + std::to_string(w) + "x" + std::to_string(h) +
-                                 " is not complete");
+        throw std::runtime_error("the GL_RGBA32F framebuffer of " + std::to_string(w) + "x" +
+                                 std::to_string(h) + " is not complete");
     }
     fbWidth = w;
     fbHeight = h;
@@ -284,7 +288,8 @@ struct Renderer::Impl {
     if (raster == Raster::Exact) {
       gl.glUniform3d(loc(p, "uEyeD"), cam.position.x, cam.position.y, cam.position.z);
       if (scene.background) {
-        gl.glUniform3d(loc(p, "uBgPoint"), scene.background->point.x, scene.background->point.y, scene.background->point.z);
+        gl.glUniform3d(loc(p, "uBgPoint"), scene.background->point.x, scene.background->point.y,
+                       scene.background->point.z);
         gl.glUniform3d(loc(p, "uBgNormal"), scene.background->normal.x, scene.background->normal.y,
                        scene.background->normal.z);
       }
@@ -307,7 +312,8 @@ struct Renderer::Impl {
         tris.push_back(g);
       }
       gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, triangleBuffer);
-      gl.glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(std::max<size_t>(1, tris.size()) * sizeof(GpuTriangle)),
+      gl.glBufferData(GL_SHADER_STORAGE_BUFFER,
+                      GLsizeiptr(std::max<size_t>(1, tris.size()) * sizeof(GpuTriangle)),
                       tris.empty() ? nullptr : tris.data(), GL_STREAM_DRAW);
       gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, triangleBuffer);
       vertices = GLsizei(6 * tris.size());
@@ -336,8 +342,9 @@ struct Renderer::Impl {
       for (const PreparedParticle& particle : geometry.particles)
         for (int c : corner) {
           const Vec3f& o = particle.center;
-          data.insert(data.end(), {sign[c][0], sign[c][1], o.x, o.y, o.z, particle.radius, particle.right.x,
-                                   particle.right.y, particle.right.z, particle.up.x, particle.up.y, particle.up.z});
+          data.insert(data.end(),
+                      {sign[c][0], sign[c][1], o.x, o.y, o.z, particle.radius, particle.right.x,
+                       particle.right.y, particle.right.z, particle.up.x, particle.up.y, particle.up.z});
         }
       gl.glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer);
       gl.glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(std::max<size_t>(1, data.size()) * sizeof(float)),
@@ -411,22 +418,27 @@ Renderer::Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTab
   const std::string common = std::string(kShader_folar_common_glsl);
   const std::string triangles = exact ? std::string(kShader_setup_triangle_glsl) : std::string();
   const std::string h = m.header(exact);
-  m.progFolar = link({compile(GL_VERTEX_SHADER, h + triangles + common + (exact ? kShader_folar_exact_vert : kShader_folar_gl_vert),
-                              exact ? "folar_exact.vert" : "folar_gl.vert"),
-                      compile(GL_FRAGMENT_SHADER, h + triangles + common + kShader_folar_frag, "folar.frag")},
-                     "the FOLAR program");
-  m.progBackground = link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
-                           compile(GL_FRAGMENT_SHADER, m.header(false) + kShader_background_frag, "background.frag")},
-                          "the background program");
-  m.progResolve = link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
-                        compile(GL_FRAGMENT_SHADER, m.header(false) + common + kShader_resolve_frag, "resolve.frag")},
-                       "the resolve program");
+  m.progFolar =
+      link({compile(GL_VERTEX_SHADER,
+                    h + triangles + common + (exact ? kShader_folar_exact_vert : kShader_folar_gl_vert),
+                    exact ? "folar_exact.vert" : "folar_gl.vert"),
+            compile(GL_FRAGMENT_SHADER, h + triangles + common + kShader_folar_frag, "folar.frag")},
+           "the FOLAR program");
+  m.progBackground =
+      link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
+            compile(GL_FRAGMENT_SHADER, m.header(false) + kShader_background_frag, "background.frag")},
+           "the background program");
+  m.progResolve =
+      link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
+            compile(GL_FRAGMENT_SHADER, m.header(false) + common + kShader_resolve_frag, "resolve.frag")},
+           "the resolve program");
   const std::string stage = m.header(false) + common + kShader_stage_check_glsl;
   m.progStage = link({compile(GL_COMPUTE_SHADER, stage + kShader_stage_check_comp, "stage_check.comp")},
                      "the stage-check program");
-  m.progStageFragment = link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
-                              compile(GL_FRAGMENT_SHADER, stage + kShader_stage_check_frag, "stage_check.frag")},
-                             "the fragment stage-check program");
+  m.progStageFragment =
+      link({compile(GL_VERTEX_SHADER, m.header(false) + kShader_fullscreen_vert, "fullscreen.vert"),
+            compile(GL_FRAGMENT_SHADER, stage + kShader_stage_check_frag, "stage_check.frag")},
+           "the fragment stage-check program");
   const Api& gl = api();
   gl.glGenVertexArrays(1, &m.vao);
   gl.glGenBuffers(1, &m.triangleBuffer);
@@ -439,14 +451,16 @@ Renderer::~Renderer() {
   const Api& gl = api();
   if (!gl.glDeleteProgram) return;  // the context is already gone
   Impl& m = *impl_;
-  for (GLuint p : {m.progFolar, m.progBackground, m.progResolve, m.progStage, m.progStageFragment}) gl.glDeleteProgram(p);
+  for (GLuint p : {m.progFolar, m.progBackground, m.progResolve, m.progStage, m.progStageFragment})
+    gl.glDeleteProgram(p);
   GLuint textures[] = {m.texRaymap, m.texLsm, m.texIlsm};
   gl.glDeleteTextures(3, textures);
   if (m.fbo[0]) {
     gl.glDeleteFramebuffers(2, m.fbo);
     gl.glDeleteTextures(2, m.target);
   }
-  GLuint buffers[] = {m.triangleBuffer, m.vertexBuffer, m.stageBuffers[0], m.stageBuffers[1], m.stageBuffers[2]};
+  GLuint buffers[] = {m.triangleBuffer, m.vertexBuffer, m.stageBuffers[0], m.stageBuffers[1],
+                      m.stageBuffers[2]};
   gl.glDeleteBuffers(5, buffers);
   gl.glDeleteVertexArrays(1, &m.vao);
 }
@@ -457,10 +471,11 @@ Raster Renderer::raster() const { return impl_->raster; }
 std::vector<ImageF> Renderer::renderViews(const Scene& scene, const std::vector<View>& views) {
   if (scene.sigma != impl_->sigma)
     throw InputError(scene.path + ": the scene's fog density " + std::to_string(scene.sigma) +
-                                " is not the one the renderer's tables were set up for");
+                     " is not the one the renderer's tables were set up for");
   if (scene.folar.variant != FolarVariant::Thesis)
-    throw InputError(scene.path + ": folar.variant \"plus\" has no GLSL port (docs/porting.md); the port renders the "
-                                  "thesis variant only");
+    throw InputError(scene.path +
+                     ": folar.variant \"plus\" has no GLSL port (docs/porting.md); the port renders the "
+                     "thesis variant only");
   impl_->bindTables();
   std::vector<ImageF> images;
   for (const View& v : views) {

@@ -36,19 +36,19 @@ const char* rasterName(Raster r);
 // The stage checks of shaders/stage_check.glsl: one function of the port evaluated on each input
 // (a, b), in a compute or a fragment shader, for the tests' comparisons with the C++ functions.
 enum class Stage : int {
-  Exp = 0,         // out.x = expLane(a.x)
-  Log = 1,         // out.x = logLane(a.x)
-  Atan2 = 2,       // out.x = atan2Lane(a.x, a.y)
-  Snoise = 3,      // out.x = snoise(a.xyz)
-  Density = 4,     // out.x = density(a.xyz) with the frame's fog
-  Facets = 5,      // out = facetWeights(-d, facetSlots(traceFacet(d))), d = a.xyz; b = the slots (as floats)
-  SampleFacets = 6,// out.xy = sampleFacets(rayOffset(eye = a.xyz, fragment = b.xyz, centre 0), radius b.w)
-  Fragment = 7,    // out.xy = folarFragment(eye a.xyz, fragment b.xyz, centre 0, radius a.w, background b.w)
-  Realistic = 8,   // out = realisticColor(a.x, a.y)
-  Lsm = 9,         // out.x = lsmRadiance(a.x)
-  Ilsm = 10,       // out.x = ilsmIntegratedAt(coordOfX(a.x), a.y)
+  Exp = 0,      // out.x = expLane(a.x)
+  Log = 1,      // out.x = logLane(a.x)
+  Atan2 = 2,    // out.x = atan2Lane(a.x, a.y)
+  Snoise = 3,   // out.x = snoise(a.xyz)
+  Density = 4,  // out.x = density(a.xyz) with the frame's fog
+  Facets = 5,   // out = facetWeights(-d, facetSlots(traceFacet(d))), d = a.xyz; b = the slots (as floats)
+  SampleFacets = 6,  // out.xy = sampleFacets(rayOffset(eye = a.xyz, fragment = b.xyz, centre 0), radius b.w)
+  Fragment = 7,   // out.xy = folarFragment(eye a.xyz, fragment b.xyz, centre 0, radius a.w, background b.w)
+  Realistic = 8,  // out = realisticColor(a.x, a.y)
+  Lsm = 9,        // out.x = lsmRadiance(a.x)
+  Ilsm = 10,      // out.x = ilsmIntegratedAt(coordOfX(a.x), a.y)
   IlsmIncrease = 11,  // out.x = ilsmIntegratedIncrease(coordOfX(a.x), a.y, a.z)
-  Expm1 = 12,      // out.x = expm1Lane(a.x)
+  Expm1 = 12,         // out.x = expm1Lane(a.x)
 };
 struct StageResult {
   std::vector<std::array<float, 4>> out, aux;
@@ -59,8 +59,8 @@ class Renderer {
   // Uploads the tables and compiles the programs for one density sigma (the LSM rows and ILSM
   // slices around it are chosen as LsmSampler and IlsmSampler do). Throws InputError
   // for a density outside the tables or [0.01, 100], std::runtime_error for a GL failure.
-  Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTable& ilsm, double sigma, Filtering filtering,
-           Raster raster);
+  Renderer(const RaymapTable& raymap, const LsmTable& lsm, const IlsmTable& ilsm, double sigma,
+           Filtering filtering, Raster raster);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
