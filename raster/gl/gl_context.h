@@ -19,7 +19,8 @@ struct GlUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// clang-format off (one X per GL entry point, laid out by hand)
+// The list is laid out by hand (clang-format would run the X entries together).
+// clang-format off
 #define FOLAR_GL_FUNCTIONS(X)                                                                                     \
   X(PFNGLGETSTRINGPROC, glGetString) X(PFNGLGETSTRINGIPROC, glGetStringi) X(PFNGLGETINTEGERVPROC, glGetIntegerv) \
   X(PFNGLGETERRORPROC, glGetError) X(PFNGLCREATESHADERPROC, glCreateShader)                                       \
