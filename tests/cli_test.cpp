@@ -309,12 +309,12 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
   std::ifstream in(out / "plus_targets.csv");
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line, "target,thesis,plus,ratio,bound,met");
+  EXPECT_EQ(line, "target,thesis,plus,ratio,bound,met,reference_half_step,resolved");
   int rows = 0, met = 0;
   for (const auto& [measure, numbers] : expected) {
     ASSERT_TRUE(std::getline(in, line)) << measure;
     const std::vector<std::string> f = csvFields(line);
-    ASSERT_EQ(f.size(), 6u) << line;
+    ASSERT_EQ(f.size(), 8u) << line;
     EXPECT_EQ(f[0], measure);
     const double thesis = f[1] == "undefined" ? NAN : std::stod(f[1]),
                  plus = f[2] == "undefined" ? NAN : std::stod(f[2]);
@@ -329,6 +329,14 @@ TEST(Cli, ReproduceEvaluatesThePlusVariantsTargetsFromItsNumbers) {
     }
     const bool shouldMeet = std::isfinite(thesis) && std::isfinite(plus) && plus <= bound * thesis;
     EXPECT_EQ(f[5], shouldMeet ? "1" : "0") << line;
+    // The groups' targets carry the reference's own error and whether it resolves the order.
+    const bool group = measure.rfind("Group", 0) == 0;
+    EXPECT_EQ(f[6] != "undefined", group) << line;
+    if (group && std::isfinite(thesis) && std::isfinite(plus)) {
+      const double e = std::stod(f[6]);
+      const bool resolved = std::fabs(std::sqrt(plus) - std::sqrt(thesis)) > 2 * std::sqrt(e);
+      EXPECT_EQ(f[7], resolved ? "resolved" : "not resolved") << line;
+    }
     ++rows, met += shouldMeet;
   }
   EXPECT_EQ(rows, 8);

@@ -444,19 +444,31 @@ Section failureMapSection(StudyContext& c) {
     f.overlap[label] = v;
     overlap << "| " << label << " | " << num(v[0]) << " | " << num(v[1]) << " | " << num(v[2]) << " |\n";
   }
-  // The reference's own convergence: Group 1 at the map size and at the report's size, the
-  // converged step against half of it.
+  // The reference's own convergence, the converged step against half of it: Group 1 at the map
+  // size, and Groups 1-3 (sigma 1) at the report's size, where the SSE section's marches are reused.
   f.referenceHalfStep = o.convergedStep / 2;
-  for (Sse3* out : {&f.referenceStep, &f.referenceStepLarge}) {
-    Scene s = *base;
-    s.width = s.height = out == &f.referenceStep ? o.mapSize : c.size;
+  auto againstHalfStep = [&](const Scene& s, const ImageF* converged) {
     const ImageF half = c.render(s, Method::Raymarch, f.referenceHalfStep);
-    const ImageF& conv = out == &f.referenceStepLarge && c.convergedOf.count("group1-sigma1")
-                             ? c.convergedOf.at("group1-sigma1")
-                             : c.render(s, Method::Raymarch, o.convergedStep);
+    const ImageF conv = converged ? *converged : c.render(s, Method::Raymarch, o.convergedStep);
     const Comparison cmp = compareImages(half, conv, {"R", "G", "B"}, 1e30);
-    for (int k = 0; k < 3; ++k) (*out)[k] = cmp.channels[k].sse.defined ? cmp.channels[k].sse.value : NAN;
+    Sse3 v;
+    for (int k = 0; k < 3; ++k) v[k] = cmp.channels[k].sse.defined ? cmp.channels[k].sse.value : NAN;
+    return v;
+  };
+  {
+    Scene s = *base;
+    s.width = s.height = o.mapSize;
+    f.referenceStep = againstHalfStep(s, nullptr);
   }
+  for (const char* name : {"group1-sigma1", "group2-sigma1", "group3-sigma1"}) {
+    const Scene* g = c.scene(name);
+    if (!g) continue;
+    const bool reuse = c.convergedOf.count(name) && g->width == c.size && g->height == c.size;
+    Scene s = *g;
+    s.width = s.height = c.size;
+    f.referenceStepOf[name] = againstHalfStep(s, reuse ? &c.convergedOf.at(name) : nullptr);
+  }
+  if (f.referenceStepOf.count("group1-sigma1")) f.referenceStepLarge = f.referenceStepOf.at("group1-sigma1");
   std::ostringstream md;
   md << "## Where each method fails\n\nEvery method against the converged march (step " << o.convergedStep
      << ") of the "

@@ -39,12 +39,20 @@ std::vector<Target> plusTargets(const PlusMeasurements& m) {
   for (int g = 0; g < 3; ++g) {
     const double bound = g == 1 ? 1.0 : 0.5;  // Group 2: no worse; Groups 1 and 3: halved
     const std::string group = "Group " + std::to_string(g + 1);
-    t.push_back({group + " SSE(L)", m.thesisL[g], m.plusL[g], bound});
-    t.push_back({group + " SSE(ln L)", m.thesisLnL[g], m.plusLnL[g], bound});
+    t.push_back({group + " SSE(L)", m.thesisL[g], m.plusL[g], bound, m.referenceL[g]});
+    t.push_back({group + " SSE(ln L)", m.thesisLnL[g], m.plusLnL[g], bound, m.referenceLnL[g]});
   }
   t.push_back({"failure map median SSE(L)", m.thesisMapMedianL, m.plusMapMedianL, 0.5});
   t.push_back({"failure map 90th-percentile SSE(L)", m.thesisMapP90L, m.plusMapP90L, 0.5});
   return t;
+}
+
+std::string resolution(const Target& t) {
+  if (!std::isfinite(t.thesis) || !std::isfinite(t.plus) || !std::isfinite(t.referenceError)) return "";
+  if (t.thesis < 0 || t.plus < 0 || t.referenceError < 0) return "";
+  return std::fabs(std::sqrt(t.plus) - std::sqrt(t.thesis)) > 2 * std::sqrt(t.referenceError)
+             ? "resolved"
+             : "not resolved";
 }
 
 bool allTargetsMet(const std::vector<Target>& targets) {
@@ -67,6 +75,12 @@ std::string plusVerdict(const std::vector<Target>& targets) {
               number(t.thesis) +
               (std::isfinite(r) ? ", " + fmt(r, "%.3g") + " times" : std::string(", ratio undefined")) +
               "; criterion: " + criterionWords(t.bound) + ")";
+    if (!resolution(t).empty())
+      missed += std::string(resolution(t) == "resolved" ? ", resolved" : ", not resolved") +
+                " by the reference: |sqrt(plus) - sqrt(thesis)| " +
+                number(std::fabs(std::sqrt(t.plus) - std::sqrt(t.thesis))) +
+                " against twice the root of the converged march's own " + number(t.referenceError) +
+                " (against half its step)";
   }
   const bool all = allTargetsMet(targets);
   std::string out = std::string("**Verdict: the plus variant's targets are ") + (all ? "met" : "not met") +

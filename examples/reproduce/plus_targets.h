@@ -1,4 +1,4 @@
-// Issue 16's targets for FOLAR's plus variant (docs/method.md section 8) against its thesis
+// The design targets of FOLAR's plus variant (docs/method.md section 8) against its thesis
 // variant, evaluated from a run's numbers: SSE(L) and SSE(ln L) against the converged march at
 // most half the thesis variant's on Groups 1 and 3, no higher on Group 2, and the failure map's
 // median and 90th-percentile SSE(L) over the view directions at most half. Pure functions of the
@@ -17,7 +17,19 @@ struct Target {
   std::string measure;  // what is compared, e.g. "Group 1 SSE(L)"
   double thesis = NAN, plus = NAN;
   double bound = 1;  // met when plus <= bound * thesis
+  // The converged march's own SSE of the same measure against a march at half its step (the
+  // groups' targets; NaN where not measured): a difference between the variants below it is not
+  // resolved by the reference.
+  double referenceError = NAN;
 };
+
+// Whether the reference resolves which variant is closer. The normalised SSE is the squared
+// distance between unit vectors, so by the triangle inequality a variant's distance to an exact
+// reference differs from its distance to this one by at most sqrt(referenceError): the order is
+// "resolved" when |sqrt(plus) - sqrt(thesis)| > 2 sqrt(referenceError), else "not resolved"; ""
+// when a number is not finite. (referenceError itself is measured against half the step, not an
+// exact march.)
+std::string resolution(const Target& t);
 
 // Met when both numbers are finite and plus <= bound * thesis; an undefined measure is not met.
 bool targetMet(const Target& t);
@@ -38,6 +50,7 @@ struct PlusMeasurements {
   double thesisL[3] = {NAN, NAN, NAN}, plusL[3] = {NAN, NAN, NAN};
   double thesisLnL[3] = {NAN, NAN, NAN}, plusLnL[3] = {NAN, NAN, NAN};
   double thesisMapMedianL = NAN, plusMapMedianL = NAN, thesisMapP90L = NAN, plusMapP90L = NAN;
+  double referenceL[3] = {NAN, NAN, NAN}, referenceLnL[3] = {NAN, NAN, NAN};  // see Target::referenceError
 };
 
 // The plus variant's eight targets, in order: Group 1 SSE(L), SSE(ln L); Group 2 SSE(L), SSE(ln L)
@@ -49,7 +62,8 @@ std::vector<Target> plusTargets(const PlusMeasurements& m);
 bool allTargetsMet(const std::vector<Target>& targets);
 
 // The verdict line: met or not met, its criterion (every target) and the measured counts and
-// ratios; a missed target is named with its numbers.
+// ratios; a missed target is named with its numbers and, where the reference's own error is known,
+// whether the reference resolves the difference.
 std::string plusVerdict(const std::vector<Target>& targets);
 
 }  // namespace folar::study

@@ -30,6 +30,8 @@ Section plusTargetsSection(StudyContext& c) {
     }
     m.thesisL[g] = f.sseConverged.at(name)[1], m.thesisLnL[g] = f.sseConverged.at(name)[2];
     m.plusL[g] = f.sseConvergedPlus.at(name)[1], m.plusLnL[g] = f.sseConvergedPlus.at(name)[2];
+    if (f.referenceStepOf.count(name))
+      m.referenceL[g] = f.referenceStepOf.at(name)[1], m.referenceLnL[g] = f.referenceStepOf.at(name)[2];
   }
   if (f.viewMap.count(kFolarLabel) && f.viewMap.count(kPlusLabel)) {
     const MapSummary &t = f.viewMap.at(kFolarLabel), &p = f.viewMap.at(kPlusLabel);
@@ -38,18 +40,22 @@ Section plusTargetsSection(StudyContext& c) {
   }
   const std::vector<Target> targets = plusTargets(m);
   std::ostringstream table, csv;
-  table << "| # | target | thesis variant | plus variant | plus / thesis | plus is | criterion | met? |\n"
-           "| ---: | --- | ---: | ---: | ---: | --- | --- | --- |\n";
-  csv << "target,thesis,plus,ratio,bound,met\n";
+  table << "| # | target | thesis variant | plus variant | plus / thesis | plus is | criterion | met? | "
+           "reference's own | "
+           "order resolved? |\n"
+           "| ---: | --- | ---: | ---: | ---: | --- | --- | --- | ---: | --- |\n";
+  csv << "target,thesis,plus,ratio,bound,met,reference_half_step,resolved\n";
   int k = 0;
   for (const Target& t : targets) {
     const double r = targetRatio(t);
     table << "| " << ++k << " | " << t.measure << " | " << num(t.thesis, "%.4g") << " | "
           << num(t.plus, "%.4g") << " | " << num(r, "%.3g") << " | " << comparedWord(t.thesis, t.plus)
-          << " | " << criterionWords(t.bound) << " | " << (targetMet(t) ? "**met**" : "**not met**")
+          << " | " << criterionWords(t.bound) << " | " << (targetMet(t) ? "**met**" : "**not met**") << " | "
+          << num(t.referenceError, "%.2g") << " | " << (resolution(t).empty() ? "n/a" : resolution(t))
           << " |\n";
     csv << t.measure << "," << num(t.thesis, "%.6g") << "," << num(t.plus, "%.6g") << "," << num(r, "%.6g")
-        << "," << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "\n";
+        << "," << fmt(t.bound, "%g") << "," << (targetMet(t) ? 1 : 0) << "," << num(t.referenceError, "%.6g")
+        << "," << (resolution(t).empty() ? "n/a" : resolution(t)) << "\n";
   }
   std::ostringstream md;
   md << "## The plus variant against its targets\n\nFOLAR's plus variant (docs/method.md section 8, "
@@ -63,7 +69,13 @@ Section plusTargetsSection(StudyContext& c) {
      << (f.viewMap.count(kPlusLabel) ? f.viewMap.at(kPlusLabel).cases : 0)
      << " view directions at most half (section \"Where each method fails\"). Every number below is this "
         "run's; "
-     << "`plus_targets.csv`.\n\n"
+     << "`plus_targets.csv`. \"Reference's own\": the converged march's SSE of the same measure against a "
+        "march at half its step (section \"Limitations\"); SSE is a squared distance between normalised "
+        "images, "
+        "so each variant's distance to an exact march can differ from its distance to this one by up to the "
+        "root of that, and which variant is closer is resolved only where |sqrt(plus) - sqrt(thesis)| "
+        "exceeds "
+        "twice that root.\n\n"
      << (missing.empty() ? std::string()
                          : "Not measured in this run (missing from the scenes folder): " + missing + ".\n\n")
      << table.str() << "\n"

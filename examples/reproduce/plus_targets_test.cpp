@@ -107,6 +107,34 @@ TEST(PlusTargets, NumbersThatMissOneTarget) {
   EXPECT_NE(v.find("missed: failure map 90th-percentile SSE(L)"), std::string::npos) << v;
 }
 
+// A missed target says whether the reference resolves the order: |sqrt(plus) - sqrt(thesis)|
+// against twice the root of the reference's own error.
+TEST(PlusTargets, AMissedTargetSaysWhetherTheReferenceResolvesTheOrder) {
+  PlusMeasurements m = passing();
+  m.plusL[1] = 0.0072, m.thesisL[1] = 0.0048;  // Group 2 SSE(L) higher with plus
+  m.referenceL[1] = 0.0145;                    // 2 sqrt(e) = 0.24 > |0.0849 - 0.0693|
+  std::vector<Target> t = plusTargets(m);
+  EXPECT_FALSE(targetMet(t[2]));
+  EXPECT_EQ(t[2].referenceError, 0.0145);
+  EXPECT_EQ(resolution(t[2]), "not resolved");
+  std::string v = plusVerdict(t);
+  EXPECT_NE(
+      v.find("Group 2 SSE(L) (plus 0.0072, thesis 0.0048, 1.5 times; criterion: no higher than the thesis "
+             "variant's), not resolved by the reference: |sqrt(plus) - sqrt(thesis)| 0.01557"),
+      std::string::npos)
+      << v;
+  m.referenceL[1] = 1e-6;  // 2 sqrt(e) = 0.002 < 0.0156
+  t = plusTargets(m);
+  EXPECT_EQ(resolution(t[2]), "resolved");
+  EXPECT_NE(plusVerdict(t).find("), resolved by the reference"), std::string::npos) << plusVerdict(t);
+  // No reference error: no claim either way; the map's targets never carry one.
+  m.referenceL[1] = NAN;
+  t = plusTargets(m);
+  EXPECT_EQ(resolution(t[2]), "");
+  EXPECT_EQ(plusVerdict(t).find("by the reference"), std::string::npos);
+  EXPECT_TRUE(std::isnan(t[6].referenceError));
+}
+
 TEST(PlusTargets, AnUndefinedMeasureIsNotMet) {
   PlusMeasurements m = passing();
   m.plusLnL[0] = NAN;  // e.g. no pixel with L > 0 in both images

@@ -93,6 +93,8 @@ struct Findings {
   std::map<std::string, Sse3> overlap;     // "one particle" / "two overlapping": FOLAR vs converged
   Sse3 referenceStep{NAN, NAN, NAN};       // converged vs half its step at the map size, Group 1
   Sse3 referenceStepLarge{NAN, NAN, NAN};  // the same at the report's render size
+  std::map<std::string, Sse3>
+      referenceStepOf;  // groups 1-3 at sigma 1, the report's size (group1: referenceStepLarge)
   double referenceHalfStep = NAN;
   std::map<std::string, double> nearParallelMedianL;  // laser placements within 10 degrees of the view
   double group3ThesisL = NAN, group3DefaultL = NAN;   // Group 3 at the report's size, SSE(L) vs converged
