@@ -255,6 +255,45 @@ BENCHMARK_CAPTURE(BM_FolarOverParticle, SceneB, "bench-b.json")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// FOLAR's plus variant against its thesis variant, whole frames alternating in every iteration
+// (which goes first alternates too), so this VM's drift affects both alike.
+void BM_PlusFrameOverThesis(benchmark::State& state, const char* scenePath) {
+  const World& w = world();
+  Scene thesis = loadScene(std::string(FOLAR_SCENES_DIR) + "/" + scenePath);
+  thesis.width = thesis.height = static_cast<int>(state.range(0));
+  Scene plus = thesis;
+  plus.folar.variant = FolarVariant::Plus;
+  const int threads = static_cast<int>(state.range(1));
+  double thesisSeconds = 0, plusSeconds = 0;
+  auto time = [&](const Scene& scene) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(renderFolar(scene, w.frame(), threads));
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  int64_t i = 0;
+  for (auto _ : state) {
+    if (i++ % 2) {
+      thesisSeconds += time(thesis);
+      plusSeconds += time(plus);
+    } else {
+      plusSeconds += time(plus);
+      thesisSeconds += time(thesis);
+    }
+  }
+  state.counters["thesis_ms"] = 1e3 * thesisSeconds / state.iterations();
+  state.counters["plus_ms"] = 1e3 * plusSeconds / state.iterations();
+  state.counters["plus_over_thesis"] = plusSeconds / thesisSeconds;
+}
+BENCHMARK_CAPTURE(BM_PlusFrameOverThesis, SceneA, "bench-a.json")
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_PlusFrameOverThesis, SceneB, "bench-b.json")
+    ->Args({512, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // Stereo: the two eyes (ipd 0.064, the camera's frustum and resolution per eye) rendered as one
 // job (the tiles or rows of both eyes shared among the workers) against the same two eyes as two
 // separate frames. Args: per-eye size, threads, method (0 FOLAR, 1 ray-march).
