@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "errors.h"
 #include "input_limits.h"
@@ -45,27 +46,31 @@ LsmRow computeLsmRow(const LsmParams& p, double v, int threads) {
   row.iterates.assign(p.iterations + 1, std::vector<double>(n));
   for (int s = 0; s < n; ++s) row.iterates[0][s] = lsmDirect(xs[s], sigma, l, m);
 
-  // Kernel K(x_s, i, |j|, |k|): the cell's contribution weight, fixed across iterations.
+  // Kernel K(x_s, i, |j|, |k|): the cell's contribution weight, fixed across iterations. Stored
+  // cell-major (the n samples of one cell side by side) so that the iterations below can run
+  // several samples' sums in the same loop.
   const int ni = 2 * nc + 1, nj = nc + 1, nk = m + 1;
-  const size_t perSample = size_t(ni) * nj * nk;
-  std::vector<double> kernel(perSample * n);
+  const size_t cells = size_t(ni) * nj * nk;
+  std::vector<double> kernel(cells * n);
   const int chunk = 8;
   if (p.iterations > 0) {
     parallelFor(n, chunk, threads, [&](int64_t b, int64_t e) {
-      for (int64_t s = b; s < e; ++s) {
-        double* K = &kernel[size_t(s) * perSample];
+      for (int64_t s = b; s < e; ++s)
         for (int i = -nc; i <= nc; ++i)
           for (int j = 0; j <= nc; ++j)
             for (int k = 0; k <= m; ++k) {
               const double dx = l * i - xs[s], dy = l * j, dz = l * k;
               const double X2 = std::max(std::sqrt(dx * dx + dy * dy + dz * dz), 0.5 * l);
-              K[(size_t(i + nc) * nj + j) * nk + k] = l * l * l * std::exp(-sigma * X2) / (kFourPi * X2 * X2);
+              kernel[((size_t(i + nc) * nj + j) * nk + k) * n + s] =
+                  l * l * l * std::exp(-sigma * X2) / (kFourPi * X2 * X2);
             }
-      }
     });
   }
 
-  // Iterations: L_{e+1}(x) = sum_{i,j,k} rho * L_e(X1(i, j)) * K(x, i, j, k).
+  // Iterations: L_{e+1}(x) = sum_{i,j,k} rho * L_e(X1(i, j)) * K(x, i, j, k). Each sample's sum is
+  // one chain of additions in (i, j, k) order; kGroup samples' chains run side by side, each in
+  // that same order (the same bits), so that the adder's latency is hidden.
+  constexpr int kGroup = 8;
   std::vector<double> source(size_t(ni) * nj);
   for (int e = 0; e < p.iterations; ++e) {
     const std::vector<double>& prev = row.iterates[e];
@@ -75,18 +80,23 @@ LsmRow computeLsmRow(const LsmParams& p, double v, int threads) {
         source[size_t(i + nc) * nj + j] = p.rho * lut::interpolate(prev.data(), n, lut::coordOfX(X1));
       }
     std::vector<double>& next = row.iterates[e + 1];
-    parallelFor(n, chunk, threads, [&](int64_t b, int64_t end) {
-      for (int64_t s = b; s < end; ++s) {
-        const double* K = &kernel[size_t(s) * perSample];
-        double sum = 0.0;
-        for (int i = -nc; i <= nc; ++i)
-          for (int j = -nc; j <= nc; ++j) {
-            const size_t ij = size_t(i + nc) * nj + std::abs(j);
-            const double a = source[ij];
-            for (int k = -m; k <= m; ++k) sum += a * K[ij * nk + std::abs(k)];
+    auto sums = [&]<int G>(std::integral_constant<int, G>, int64_t s) {
+      double sum[G] = {};
+      for (int i = -nc; i <= nc; ++i)
+        for (int j = -nc; j <= nc; ++j) {
+          const size_t ij = size_t(i + nc) * nj + std::abs(j);
+          const double a = source[ij];
+          for (int k = -m; k <= m; ++k) {
+            const double* K = &kernel[(ij * nk + std::abs(k)) * n + s];
+            for (int g = 0; g < G; ++g) sum[g] += a * K[g];
           }
-        next[s] = sum;
-      }
+        }
+      for (int g = 0; g < G; ++g) next[s + g] = sum[g];
+    };
+    parallelFor(n, chunk, threads, [&](int64_t b, int64_t end) {
+      int64_t s = b;
+      for (; s + kGroup <= end; s += kGroup) sums(std::integral_constant<int, kGroup>{}, s);
+      for (; s < end; ++s) sums(std::integral_constant<int, 1>{}, s);
     });
   }
 

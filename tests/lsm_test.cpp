@@ -43,6 +43,7 @@ std::vector<std::vector<double>> naiveIterates(const LsmParams& p, double v, boo
   return L;
 }
 
+// Resolution 12 on 2 threads: one group of 8 samples summed side by side and 4 summed alone.
 TEST(Lsm, CachedSymmetricKernelChangesNoBit) {
   LsmParams p = smallParams(12);
   p.iterations = 3;
