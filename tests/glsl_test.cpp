@@ -779,6 +779,35 @@ TEST(GlslCli, NoEglDisplayFailsSayingWhatIsMissing) {
   fs::remove_all(dir);
 }
 
+// What the port does not have is refused before anything is drawn, naming why: the plus variant
+// and an eye inside a particle (the CPU renderer's enclosing form, docs/method.md section 7.10).
+TEST(GlslRender, ThePlusVariantAndAnEyeInsideAParticleAreRefusedNamingWhy) {
+  REQUIRE_GL();
+  gl::Renderer& r = renderer(Filtering::Exact, Raster::Exact);
+  Scene s = goldenScene("group2-sigma1-64");
+  s.path = "inside.json";
+  s.folar.variant = FolarVariant::Plus;
+  try {
+    r.render(s);
+    FAIL() << "the plus variant was rendered";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("folar.variant \"plus\" has no GLSL port"), std::string::npos)
+        << e.what();
+  }
+  s.folar.variant = FolarVariant::Thesis;
+  s.particles.push_back(Particle{s.camera.position + Vec3f{0.1f, 0, 0}, 0.5f});  // radius 0.25 > 0.1
+  try {
+    r.render(s);
+    FAIL() << "an eye inside a particle was rendered";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("inside.json: /particles/1"), std::string::npos) << m;
+    EXPECT_NE(m.find("contains the eye"), std::string::npos) << m;
+  }
+  s.particles.back().size = 0.19f;  // radius 0.095: the eye is outside, the frame renders
+  EXPECT_NO_THROW(r.render(s));
+}
+
 TEST(GlslCli, BadModesAndScenesAreRefusedNamingWhatIsAllowed) {
   const fs::path dir = test::freshDir("glsl_bad");
   const std::string exe = std::string(FOLAR_GL_EXE) + " render " + FOLAR_GOLDEN_DIR +

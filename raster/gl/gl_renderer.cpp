@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -29,6 +30,12 @@ const char* filteringName(Filtering f) { return f == Filtering::Exact ? "exact" 
 const char* rasterName(Raster r) { return r == Raster::Exact ? "exact" : "gl"; }
 
 namespace {
+
+std::string fmtVec(const Vec3f& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", double(v.x), double(v.y), double(v.z));
+  return text;
+}
 
 using shaders::kShader_background_frag;
 using shaders::kShader_folar_common_glsl;
@@ -476,6 +483,18 @@ std::vector<ImageF> Renderer::renderViews(const Scene& scene, const std::vector<
     throw InputError(scene.path +
                      ": folar.variant \"plus\" has no GLSL port (docs/porting.md); the port renders the "
                      "thesis variant only");
+  // The port has no enclosing form (docs/method.md section 7.10): an eye inside a particle would
+  // see part of a billboard through its centre, not the CPU renderer's image.
+  for (const View& v : views)
+    for (size_t k = 0; k < scene.particles.size(); ++k)
+      if (enclosesEye(scene.particles[k], v.projection.camera.position)) {
+        const Particle& p = scene.particles[k];
+        throw InputError(scene.path + ": /particles/" + std::to_string(k) + " (centre " + fmtVec(p.center) +
+                         ", size " + std::to_string(p.size) + ") contains the eye at " +
+                         fmtVec(v.projection.camera.position) +
+                         "; the GLSL port has no form for an eye inside the fog (docs/porting.md): place the "
+                         "eye outside every particle (distance to the centre at least size / 2)");
+      }
   impl_->bindTables();
   std::vector<ImageF> images;
   for (const View& v : views) {
