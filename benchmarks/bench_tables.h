@@ -4,6 +4,7 @@
 #pragma once
 
 #include <sstream>
+#include <utility>
 
 #include "folar_shader.h"
 #include "lut_sampling.h"
@@ -26,28 +27,30 @@ inline TableSet thesisTables() {
   return cachedTables(request);
 }
 
+// A table set and its samplers at one fog density. Not copyable (the samplers read the set).
+struct Samplers {
+  TableSet tables;
+  RaymapSampler raymap{tables.raymap};
+  LsmSampler lsm;
+  IlsmSampler ilsm;
+
+  Samplers(TableSet set, double sigma)
+      : tables(std::move(set)), lsm(tables.lsm, sigma), ilsm(tables.ilsm, sigma) {}
+  Samplers(const Samplers&) = delete;
+  Samplers& operator=(const Samplers&) = delete;
+  FrameTables frame() const { return {&raymap, &lsm, &ilsm}; }
+};
+
 // The thesis tables with their samplers at sigma = 1, and the thesis variant's FOLAR scene on them
 // with the thesis's laser (origin (-0.31, -0.252, 0), along +z): what the stage and fragment
-// benchmarks share. Not copyable (the scene points at the samplers).
-struct ThesisFolar {
-  TableSet tables = thesisTables();
-  RaymapSampler raymap{tables.raymap};
-  LsmSampler lsm{tables.lsm, 1.0};
-  IlsmSampler ilsm{tables.ilsm, 1.0};
-  FolarScene scene = makeScene();
+// benchmarks share.
+struct ThesisFolar : Samplers {
+  FolarScene scene;
 
-  ThesisFolar() = default;
-  ThesisFolar(const ThesisFolar&) = delete;
-  ThesisFolar& operator=(const ThesisFolar&) = delete;
-  FrameTables frame() const { return {&raymap, &lsm, &ilsm}; }
-
- private:
-  FolarScene makeScene() const {
-    FolarScene s;
-    s.sigma = 1.0f;
-    s.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
-    s.raymap = &raymap, s.lsm = &lsm, s.ilsm = &ilsm;
-    return s;
+  ThesisFolar() : Samplers(thesisTables(), 1.0) {
+    scene.sigma = 1.0f;
+    scene.laser = makeLaserFrame({-0.310, -0.252, 0}, {0, 0, 1});
+    scene.raymap = &raymap, scene.lsm = &lsm, scene.ilsm = &ilsm;
   }
 };
 

@@ -120,20 +120,10 @@ double percentile(std::vector<double> v, double p) {
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
-struct Tables {
-  TableSet set;
-  RaymapSampler raymap;
-  LsmSampler lsm;
-  IlsmSampler ilsm;
-  explicit Tables(const Scene& scene, int threads)
-      : set(load(scene, threads)),
-        raymap(set.raymap),
-        lsm(set.lsm, scene.sigma),
-        ilsm(set.ilsm, scene.sigma) {}
-  static TableSet load(const Scene& scene, int threads) {
-    return bench::cachedTables(tableRequestFor(scene, threads));
-  }
-  FrameTables frame() const { return {&raymap, &lsm, &ilsm}; }
+// The scene's tables, sized as `folar render` sizes them, with samplers at its density.
+struct Tables : bench::Samplers {
+  Tables(const Scene& scene, int threads)
+      : Samplers(bench::cachedTables(tableRequestFor(scene, threads)), scene.sigma) {}
 };
 
 // The converged march of a scene, from the cache folder if it holds it.

@@ -15,13 +15,6 @@ Vec3f toFloat(const Vec3d& v) {
   return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
 }
 
-std::string describe(const Vec3d& v) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-  return s.str();
-}
-
 bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Validate a direction-like vector and return it normalised.
@@ -33,6 +26,13 @@ Vec3d unitOrThrow(const Vec3d& v, const char* what) {
 }
 
 }  // namespace
+
+std::string describe(const Vec3d& v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return s.str();
+}
 
 CameraBasis makeCameraBasis(const Vec3d& position, const Vec3d& direction, const Vec3d& upHint) {
   if (!finite(position)) throw InputError("camera position " + describe(position) + " is not finite");

@@ -3,9 +3,14 @@
 // Both are set up once per frame in double and stored as float for the per-fragment path.
 #pragma once
 
+#include <string>
+
 #include "vec3.h"
 
 namespace folar {
+
+// "(x, y, z)" with 9 significant digits, for messages.
+std::string describe(const Vec3d& v);
 
 // Camera basis: forward = normalize(direction); up = the up hint Gram-Schmidt orthogonalised
 // against forward (as Unity's LookRotation does); right = forward x up (world is right-handed,

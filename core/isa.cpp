@@ -143,4 +143,12 @@ Isa activeIsa() {
   return static_cast<Isa>(gActive.load());
 }
 
+Isa resolveSupportedIsa(Isa isa) {
+  if (isa == Isa::Auto) isa = bestIsa();
+  if (!isaSupported(isa))
+    throw std::runtime_error(std::string("instruction set ") + isaName(isa) + ": this CPU lacks " +
+                             isaMissingFeatures(isa));
+  return isa;
+}
+
 }  // namespace folar

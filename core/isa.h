@@ -44,4 +44,25 @@ void setIsa(Isa isa);
 // std::runtime_error when it names an unknown or unsupported set.
 Isa activeIsa();
 
+// The set a kernel table is taken for: Auto = bestIsa(); throws std::runtime_error naming the set
+// and the missing CPU features when the CPU lacks it.
+Isa resolveSupportedIsa(Isa isa);
+
+// One of a kernel family's four tables (scalar, SSE4, AVX2, AVX-512) for a set, resolved and
+// checked by resolveSupportedIsa (core/kernels.cpp, raster/shade.cpp).
+template <class Table>
+const Table& kernelTableFor(Isa isa, const Table& scalar, const Table& sse4, const Table& avx2,
+                            const Table& avx512) {
+  switch (resolveSupportedIsa(isa)) {
+    case Isa::Sse4:
+      return sse4;
+    case Isa::Avx2:
+      return avx2;
+    case Isa::Avx512:
+      return avx512;
+    default:
+      return scalar;
+  }
+}
+
 }  // namespace folar

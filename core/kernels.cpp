@@ -1,7 +1,5 @@
 #include "kernels.h"
 
-#include <stdexcept>
-
 #include "simd/core_kernels_impl.h"
 
 namespace folar {
@@ -23,20 +21,8 @@ constinit const CoreKernels kScalarCoreKernels = makeCoreKernels<float>(Isa::Sca
 }  // namespace
 
 const CoreKernels& coreKernels(Isa isa) {
-  if (isa == Isa::Auto) isa = bestIsa();
-  if (!isaSupported(isa))
-    throw std::runtime_error(std::string("instruction set ") + isaName(isa) + ": this CPU lacks " +
-                             isaMissingFeatures(isa));
-  switch (isa) {
-    case Isa::Sse4:
-      return N_SSE4::kCoreKernels;
-    case Isa::Avx2:
-      return N_AVX2::kCoreKernels;
-    case Isa::Avx512:
-      return N_AVX3::kCoreKernels;
-    default:
-      return kScalarCoreKernels;
-  }
+  return kernelTableFor(isa, kScalarCoreKernels, N_SSE4::kCoreKernels, N_AVX2::kCoreKernels,
+                        N_AVX3::kCoreKernels);
 }
 
 const CoreKernels& coreKernels() { return coreKernels(activeIsa()); }

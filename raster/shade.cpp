@@ -1,6 +1,5 @@
 #include "shade.h"
 
-#include <stdexcept>
 #include <string>
 
 #include "shade_impl.h"
@@ -23,20 +22,8 @@ constinit const ShadeKernels kScalarShadeKernels = makeShadeKernels<float>(Isa::
 }  // namespace
 
 const ShadeKernels& shadeKernels(Isa isa) {
-  if (isa == Isa::Auto) isa = bestIsa();
-  if (!isaSupported(isa))
-    throw std::runtime_error(std::string("instruction set ") + isaName(isa) + ": this CPU lacks " +
-                             isaMissingFeatures(isa));
-  switch (isa) {
-    case Isa::Sse4:
-      return N_SSE4::kShadeKernels;
-    case Isa::Avx2:
-      return N_AVX2::kShadeKernels;
-    case Isa::Avx512:
-      return N_AVX3::kShadeKernels;
-    default:
-      return kScalarShadeKernels;
-  }
+  return kernelTableFor(isa, kScalarShadeKernels, N_SSE4::kShadeKernels, N_AVX2::kShadeKernels,
+                        N_AVX3::kShadeKernels);
 }
 
 const ShadeKernels& shadeKernels() { return shadeKernels(activeIsa()); }

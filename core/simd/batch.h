@@ -57,32 +57,30 @@ Vec3T<F> loadBatch3(const float* x, const float* y, const float* z, int i, int n
   return {loadBatch<F>(x, i, n), loadBatch<F>(y, i, n), loadBatch<F>(z, i, n)};
 }
 
-template <class F>
-void storeBatch(const F& v, float* p, int i, int n) {
+// Stores the lanes of v (a lane type of F's width, or T itself for scalar F) at p[i..], only
+// those below n.
+template <class F, class V, class T>
+void storeLanes(const V& v, T* p, int i, int n) {
   if constexpr (std::is_same_v<F, float>) {
     (void)n;
     p[i] = v;
   } else {
     constexpr int W = kBatchWidth<F>;
     if (i + W <= n) return v.store(p + i);
-    alignas(64) float t[W];
+    alignas(64) T t[W];
     v.store(t);
     for (int k = 0; i + k < n; ++k) p[i + k] = t[k];
   }
 }
 
 template <class F>
+void storeBatch(const F& v, float* p, int i, int n) {
+  storeLanes<F>(v, p, i, n);
+}
+
+template <class F>
 void storeBatchInt(const IntOf<F>& v, int32_t* p, int i, int n) {
-  if constexpr (std::is_same_v<F, float>) {
-    (void)n;
-    p[i] = v;
-  } else {
-    constexpr int W = kBatchWidth<F>;
-    if (i + W <= n) return v.store(p + i);
-    alignas(64) int32_t t[W];
-    v.store(t);
-    for (int k = 0; i + k < n; ++k) p[i + k] = t[k];
-  }
+  storeLanes<F>(v, p, i, n);
 }
 
 // fn(i) for i = 0, W, 2W, ... < n

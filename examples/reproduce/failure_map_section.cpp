@@ -75,10 +75,6 @@ struct Case {
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
-std::string num(double v, const char* format = "%.4f") {
-  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
-}
-
 Score score(const ImageF& reference, const ImageF& image, const std::vector<uint8_t>& core,
             const std::vector<uint8_t>& off) {
   const Comparison cmp = compareImages(reference, image, {"R", "G", "B"}, 1e30);
@@ -449,7 +445,8 @@ Section failureMapSection(StudyContext& c) {
   f.referenceHalfStep = o.convergedStep / 2;
   auto againstHalfStep = [&](const Scene& s, const ImageF* converged) {
     const ImageF half = c.render(s, Method::Raymarch, f.referenceHalfStep);
-    const ImageF conv = converged ? *converged : c.render(s, Method::Raymarch, o.convergedStep);
+    ImageF rendered;
+    const ImageF& conv = converged ? *converged : (rendered = c.render(s, Method::Raymarch, o.convergedStep));
     const Comparison cmp = compareImages(half, conv, {"R", "G", "B"}, 1e30);
     Sse3 v;
     for (int k = 0; k < 3; ++k) v[k] = cmp.channels[k].sse.defined ? cmp.channels[k].sse.value : NAN;

@@ -7,12 +7,6 @@
 
 namespace folar::study {
 
-namespace {
-
-std::string number(double v) { return std::isfinite(v) ? fmt(v, "%.4g") : std::string("undefined"); }
-
-}  // namespace
-
 bool targetMet(const Target& t) {
   return std::isfinite(t.thesis) && std::isfinite(t.plus) && t.plus <= t.bound * t.thesis;
 }
@@ -71,15 +65,15 @@ std::string plusVerdict(const std::vector<Target>& targets) {
       ++met;
       continue;
     }
-    missed += (missed.empty() ? "" : "; ") + t.measure + " (plus " + number(t.plus) + ", thesis " +
-              number(t.thesis) +
+    missed += (missed.empty() ? "" : "; ") + t.measure + " (plus " + num(t.plus, "%.4g") + ", thesis " +
+              num(t.thesis, "%.4g") +
               (std::isfinite(r) ? ", " + fmt(r, "%.3g") + " times" : std::string(", ratio undefined")) +
               "; criterion: " + criterionWords(t.bound) + ")";
     if (!resolution(t).empty())
       missed += std::string(resolution(t) == "resolved" ? ", resolved" : ", not resolved") +
                 " by the reference: |sqrt(plus) - sqrt(thesis)| " +
-                number(std::fabs(std::sqrt(t.plus) - std::sqrt(t.thesis))) +
-                " against twice the root of the converged march's own " + number(t.referenceError) +
+                num(std::fabs(std::sqrt(t.plus) - std::sqrt(t.thesis)), "%.4g") +
+                " against twice the root of the converged march's own " + num(t.referenceError, "%.4g") +
                 " (against half its step)";
   }
   const bool all = allTargetsMet(targets);

@@ -10,14 +10,6 @@
 
 namespace folar::study {
 
-namespace {
-
-std::string num(double v, const char* format = "%.4f") {
-  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
-}
-
-}  // namespace
-
 Section plusTargetsSection(StudyContext& c) {
   const Findings& f = c.findings;
   PlusMeasurements m;

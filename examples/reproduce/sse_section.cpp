@@ -16,8 +16,6 @@ namespace folar::study {
 
 namespace {
 
-std::string num(double v) { return std::isfinite(v) ? fmt(v) : std::string("undefined"); }
-
 Sse3 sse3(const ImageF& reference, const ImageF& image) {
   const Comparison cmp = compareImages(reference, image, {"R", "G", "B"}, 1e30);
   Sse3 s;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -22,6 +23,11 @@ inline std::string fmt(double v, const char* format = "%.4f") {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
+}
+
+// fmt, or "undefined" for a number that is not finite (NaN: not measured or not defined).
+inline std::string num(double v, const char* format = "%.4f") {
+  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
 }
 
 // Writes a text file atomically.

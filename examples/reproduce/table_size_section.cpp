@@ -134,10 +134,6 @@ std::string list(const std::vector<int>& v) {
   return out;
 }
 
-std::string num(double v, const char* format) {
-  return std::isfinite(v) ? fmt(v, format) : std::string("undefined");
-}
-
 }  // namespace
 
 Section tableSizeSection(StudyContext& c) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 #include "errors.h"
 #include "folar_gl_shaders.h"
+#include "frames.h"
 #include "gl_context.h"
 #include "icosahedron.h"
 #include "lut_axes.h"
@@ -30,12 +30,6 @@ const char* filteringName(Filtering f) { return f == Filtering::Exact ? "exact" 
 const char* rasterName(Raster r) { return r == Raster::Exact ? "exact" : "gl"; }
 
 namespace {
-
-std::string fmtVec(const Vec3f& v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%g, %g, %g)", double(v.x), double(v.y), double(v.z));
-  return text;
-}
 
 using shaders::kShader_background_frag;
 using shaders::kShader_folar_common_glsl;
@@ -489,9 +483,9 @@ std::vector<ImageF> Renderer::renderViews(const Scene& scene, const std::vector<
     for (size_t k = 0; k < scene.particles.size(); ++k)
       if (enclosesEye(scene.particles[k], v.projection.camera.position)) {
         const Particle& p = scene.particles[k];
-        throw InputError(scene.path + ": /particles/" + std::to_string(k) + " (centre " + fmtVec(p.center) +
-                         ", size " + std::to_string(p.size) + ") contains the eye at " +
-                         fmtVec(v.projection.camera.position) +
+        throw InputError(scene.path + ": /particles/" + std::to_string(k) + " (centre " +
+                         describe(Vec3d(p.center)) + ", size " + std::to_string(p.size) +
+                         ") contains the eye at " + describe(Vec3d(v.projection.camera.position)) +
                          "; the GLSL port has no form for an eye inside the fog (docs/porting.md): place the "
                          "eye outside every particle (distance to the centre at least size / 2)");
       }
