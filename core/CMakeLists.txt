@@ -1,7 +1,8 @@
 # folar_core: what every module shares (lane types, Cg helpers, elementary functions, noise,
 # density, icosahedron, frames, scene files, views, coloring, lookup tables and their samplers,
-# parallel-for, image I/O and comparison).
+# parallel-for, image I/O and comparison, output files, message text, child processes).
 add_library(folar_core
+  child_process.cpp
   density_image.cpp
   frames.cpp
   image_compare.cpp
@@ -15,6 +16,7 @@ add_library(folar_core
   noise.cpp
   output_files.cpp
   parallel.cpp
+  printable.cpp
   progress.cpp
   scene.cpp
   view.cpp)

@@ -1,7 +1,6 @@
-// Image output: OpenEXR (FLOAT, lossless) and 8-bit PNG, always written atomically.
-//
-// A file is written to a temporary name in the same folder and renamed over the target only
-// once it is complete, so a failure never leaves a half-written file (the target is untouched).
+// Image output: OpenEXR (FLOAT, lossless) and 8-bit PNG, always written atomically
+// (output_files.h: a file is written to a temporary name in the same folder and renamed over the
+// target only once it is complete, so a failure never leaves a half-written file).
 #pragma once
 
 #include <array>
@@ -72,21 +71,36 @@ inline constexpr uintmax_t kExrFloorBytes = uintmax_t(48) << 20, kExrMaxExpansio
 ImageF readExr(const std::string& path, Attributes* attributes = nullptr,
                const std::function<void(const ExrHeader&)>& checkHeader = {});
 
-// Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top.
+// Text chunks of a PNG file (tEXt: keyword, Latin-1 text), in order.
+using PngText = std::vector<std::pair<std::string, std::string>>;
+
+// Writes an 8-bit PNG with 1 (gray), 3 (RGB) or 4 (RGBA) channels, row 0 at the top, and the text
+// chunks given (before the image data, so a reader finds them without decoding the pixels).
 void writePng(const std::string& path, int width, int height, int channels,
-              const std::vector<unsigned char>& pixels);
+              const std::vector<unsigned char>& pixels, const PngText& text = {});
 
-// Runs write(tempPath) and renames tempPath to path; removes tempPath if write throws.
-void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
-
-// The hidden temporary a write of path goes to first: .NAME.tmp.PID in the same folder (so the
-// rename is atomic). Removes the temporaries of NAME left by processes that no longer run.
-std::string temporaryPath(const std::string& path);
-
-// The writers without the rename: into file directly (messages name path).
+// The writers without the rename: into file directly (messages name path, and a failed write
+// the system's reason, such as "No space left on device").
 void writeExrFile(const std::string& file, const ImageF& image, const Attributes& attributes,
                   const std::string& path);
 void writePngFile(const std::string& file, int width, int height, int channels,
-                  const std::vector<unsigned char>& pixels, const std::string& path);
+                  const std::vector<unsigned char>& pixels, const std::string& path,
+                  const PngText& text = {});
+
+// An OpenEXR file's header (bounded as readExr reads it), without its pixels.
+ExrHeader readExrHeader(const std::string& path);
+// A PNG file's text chunks (tEXt, zTXt, iTXt), without decoding its pixels. Throws
+// std::runtime_error naming the file when it is not a readable PNG.
+PngText readPngText(const std::string& path);
+
+// The render id: the header attribute (OpenEXR) or text chunk (PNG) that every file of one render
+// carries with the same value, so that files renamed into place one by one can be checked to be
+// one render's (docs/reliability.md).
+inline constexpr const char* kRenderIdKey = "folar.renderId";
+// The render id of an OpenEXR or PNG file ("" when it has none); throws naming an unreadable file.
+std::string renderIdOf(const std::string& path);
+// Throws InputError unless every file carries the same render id, naming the two that differ (or
+// one that has none).
+void requireOneRender(const std::vector<std::string>& paths);
 
 }  // namespace folar

@@ -3,6 +3,7 @@
 // renderers check these (and only these), so a limit changes in one line and messages agree.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -28,6 +29,8 @@ inline constexpr Range<int> kLsmResolution{4, 2048};
 inline constexpr Range<int> kIlsmResolution{4, 512};
 // The fog density constant: the density axis of the light scattering tables, D(0) .. D(1).
 inline constexpr Range<double> kSigma{lut::kSigmaMin, lut::kSigmaMax};
+// A scene file's size in bytes (100000 particles written one a line take about 7 MB).
+inline constexpr size_t kSceneFileBytes = size_t(64) << 20;
 // Particles in a scene and their billboard size (world units).
 inline constexpr Range<int> kParticleCount{1, 100000};
 inline constexpr Range<double> kParticleSize{1e-4, 1e4};

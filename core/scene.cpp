@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "input_limits.h"
+#include "printable.h"
 
 namespace folar {
 
@@ -24,23 +25,6 @@ std::string formatNumber(double v) {
 }
 
 constexpr double kCoordLimit = limits::kCoordinate;
-
-// A key or string from the file as it may appear in a message: printable ASCII kept, anything
-// else (control characters, terminal escapes, bytes above 126) written as \xNN.
-std::string printable(const std::string& text) {
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned char c : text) {
-    if (c >= 32 && c < 127) {
-      out += static_cast<char>(c);
-    } else {
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
 
 // Walks a JSON document, checking types, ranges and keys, with the JSON path in every message.
 class Reader {
@@ -120,7 +104,7 @@ class Reader {
     const std::string v = j.get<std::string>();
     for (const auto& a : allowed)
       if (v == a) return v;
-    fail(where, "\"" + v + "\" is not one of " + list);
+    fail(where, "\"" + printable(v) + "\" is not one of " + list);
   }
 
   const json& required(const json& j, const std::string& key, const std::string& where) const {
@@ -379,18 +363,27 @@ Scene parseScene(const std::string& text, const std::string& path) {
   return s;
 }
 
-Scene loadScene(const std::string& path) {
+std::string readSceneText(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(status)) throw SceneError(path + ": is a directory, not a scene file");
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw SceneError(path +
                      ": is not a regular file (a scene file is read whole, not from a pipe or device)");
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open the scene file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path);
+  // At most one byte past the limit is read, so a file growing while it is read is refused too.
+  std::string text;
+  char chunk[65536];
+  while (text.size() <= limits::kSceneFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+  if (text.size() > limits::kSceneFileBytes)
+    throw SceneError(path + ": the scene file is larger than " +
+                     std::to_string(limits::kSceneFileBytes >> 20) + " MiB (allowed: up to " +
+                     std::to_string(limits::kSceneFileBytes) + " bytes)");
+  return text;
 }
+
+Scene loadScene(const std::string& path) { return parseScene(readSceneText(path), path); }
 
 }  // namespace folar

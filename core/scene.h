@@ -115,6 +115,9 @@ struct Scene {
 
 // Reads and validates a scene file; throws SceneError ("FILE: /json/path: problem; allowed ...").
 Scene loadScene(const std::string& path);
+// A scene file's bytes, read once (a render parses and records this text, not a second reading of
+// a file that may have changed): a regular file of at most limits::kSceneFileBytes.
+std::string readSceneText(const std::string& path);
 // The same for JSON text (path is used in messages only).
 Scene parseScene(const std::string& text, const std::string& path);
 

@@ -7,9 +7,13 @@
 
 #include "commands.h"
 #include "isa.h"
+#include "printable.h"
 #include "version.h"
 
 int main(int argc, char** argv) {
+  // Line-buffered standard output: a log redirected to a file holds every finished line even when
+  // the run is interrupted (Ctrl-C) or killed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"folar: reference implementation of FOLAR (foggy-laser rendering on billboard particles)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", [] {
@@ -61,7 +65,9 @@ int main(int argc, char** argv) {
     if (*reproduceCmd) return reproduce.run();
     if (*goldenCmd) return golden.run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "folar: error: %s\n", e.what());
+    // Messages quote files, headers and flags: escaped and cut (core/printable.h) before printing.
+    std::fprintf(stderr, "folar: error: %s\n",
+                 folar::printable(e.what(), folar::kMessageBytes, true).c_str());
     return 1;
   }
   return 0;

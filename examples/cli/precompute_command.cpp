@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "image_io.h"
 #include "parallel.h"
+#include "printable.h"
 
 namespace folar::cli {
 
@@ -58,6 +59,7 @@ int PrecomputeCommand::run() const {
   request.sigmas = sigmas;
   request.threads = resolveThreads(threads);
   request.quiet = common.verbosity == 0;
+  request.folderFlag = "--out";
   const std::string isa = common.applyIsa();
   std::ostream& log = common.info();
   const auto start = std::chrono::steady_clock::now();
@@ -85,7 +87,9 @@ int LutInfoCommand::run() const {
   const ImageF img = readExr(path, &attrs);
   std::ostream& log = common.info();
   log << path << ": " << img.width << "x" << img.height << ", " << img.channels.size() << " channels\n";
-  for (const auto& [k, v] : attrs) log << "  " << k << " = " << attributeText(v) << "\n";
+  // Names and values are the file's bytes: escaped, so that a header cannot drive the terminal.
+  for (const auto& [k, v] : attrs)
+    log << "  " << printable(k) << " = " << printable(attributeText(v), kMessageBytes) << "\n";
   printChannelSummary(log, img);
   return 0;
 }

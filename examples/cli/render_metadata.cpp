@@ -1,5 +1,11 @@
 #include "render_metadata.h"
 
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
 #include "version.h"
 
 namespace folar::cli {
@@ -42,9 +48,14 @@ Attributes renderAttributes(const RenderInfo& info, bool reproducible) {
                   {"folar.coloring", realistic ? "realistic" : "raw"},
                   {"folar.channels", realistic ? "realistic RGBA (premultiplied)" : "R=tau G=L B=ln L A=1"},
                   {"folar.layout", info.layout},
-                  {"folar.scene", info.scenePath},
-                  {"folar.sceneJson", info.sceneText},
-                  {"folar.tables", tables}};
+                  {"folar.scene", info.scenePath}};
+  if (info.sceneText.size() <= kHeaderSceneBytes)
+    a.emplace_back("folar.sceneJson", info.sceneText);
+  else
+    a.emplace_back("folar.sceneJsonOmitted", "the scene text has " + std::to_string(info.sceneText.size()) +
+                                                 " bytes, more than the " +
+                                                 std::to_string(kHeaderSceneBytes) + " a header holds");
+  a.emplace_back("folar.tables", tables);
   if (!info.views.empty()) {
     const double nearPlane = info.nearPlane;
     a.emplace_back("worldToCamera", worldToCamera(info.views[0]));
@@ -55,11 +66,62 @@ Attributes renderAttributes(const RenderInfo& info, bool reproducible) {
     }
   }
   if (!reproducible) {
+    a.emplace_back("folar.sceneSha256", sha256Hex(info.sceneText));
+    a.emplace_back(kRenderIdKey, info.renderId);
     a.emplace_back("folar.version", std::string(kFolarVersion) + " (" + kFolarCommit + ")");
     a.emplace_back("folar.isa", info.isa);
     a.emplace_back("folar.renderMs", info.renderMs);
   }
   return a;
+}
+
+namespace {
+
+// SHA-256 over pieces fed in turn.
+class Sha256 {
+ public:
+  Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
+    if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
+      throw std::runtime_error("SHA-256 is not available");
+  }
+  void add(const void* data, size_t bytes) { EVP_DigestUpdate(context_.get(), data, bytes); }
+  void add(const std::string& text) { add(text.data(), text.size() + 1); }  // with its terminator
+  std::string hex(size_t bytes = 32) {
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int length = 0;
+    EVP_DigestFinal_ex(context_.get(), digest, &length);
+    static const char* digits = "0123456789abcdef";
+    std::string out;
+    for (size_t i = 0; i < std::min<size_t>(bytes, length); ++i)
+      out += digits[digest[i] >> 4], out += digits[digest[i] & 15];
+    return out;
+  }
+
+ private:
+  std::unique_ptr<EVP_MD_CTX, void (*)(EVP_MD_CTX*)> context_;
+};
+
+}  // namespace
+
+std::string sha256Hex(const std::string& bytes) {
+  Sha256 h;
+  h.add(bytes.data(), bytes.size());
+  return h.hex();
+}
+
+std::string renderId(const RenderInfo& info, const ImageF& image) {
+  Sha256 h;
+  h.add(std::string("folar render id 1"));
+  h.add(info.sceneText);
+  h.add(info.method);
+  h.add(std::string(info.coloring == ColoringMode::Realistic ? "realistic" : "raw"));
+  h.add(std::to_string(info.views.size()) + " views " + std::to_string(image.width) + "x" +
+        std::to_string(image.height));
+  for (size_t c = 0; c < image.channels.size(); ++c) {
+    h.add(image.channelNames[c]);
+    h.add(image.channels[c].data(), image.channels[c].size() * sizeof(float));
+  }
+  return h.hex(16);
 }
 
 }  // namespace folar::cli

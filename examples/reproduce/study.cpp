@@ -1,7 +1,6 @@
 #include "study.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 #include <set>
@@ -61,7 +60,7 @@ const StudyOptions& checkPlotting(const StudyOptions& o) {
     throw InputError("--plot-script " + o.plotScript +
                      ": no such file (the report's charts need it; give "
                      "--plot-script \"\" to write the report without charts)");
-  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
+  if (runChild({"/usr/bin/python3", "-c", "import matplotlib"}, /*quiet=*/true) != 0)
     throw InputError(
         "python3 cannot import matplotlib, which draws the report's charts: install Debian's "
         "python3-matplotlib, or give --plot-script \"\" to write the report without charts");

@@ -5,13 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "child_process.h"
 #include "image_io.h"
+#include "output_files.h"
 
 namespace folar::study {
 
@@ -39,19 +40,21 @@ inline void writeText(const std::string& path, const std::string& text) {
   });
 }
 
-// Runs `python3 plotScript kind csv... png args...`; returns an empty note on success, else what
-// went wrong.
+// Runs `python3 plotScript kind csv... png args...` (a child process: Ctrl-C stops it and folar,
+// core/child_process.h); returns an empty note on success, else what went wrong.
 inline std::string drawChart(const std::string& plotScript, const std::string& kind,
                              const std::vector<std::string>& csvPaths, const std::string& pngPath,
                              const std::vector<std::string>& args) {
-  std::string cmd = "/usr/bin/python3 '" + plotScript + "' " + kind;
-  for (const std::string& c : csvPaths) cmd += " '" + c + "'";
-  cmd += " '" + pngPath + "'";
-  for (const std::string& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1";
-  if (std::system(cmd.c_str()) != 0)
-    return "The chart was not drawn (`" + cmd + "` failed; it needs Debian's python3-matplotlib).";
-  return {};
+  std::vector<std::string> argv = {"/usr/bin/python3", plotScript, kind};
+  argv.insert(argv.end(), csvPaths.begin(), csvPaths.end());
+  argv.push_back(pngPath);
+  argv.insert(argv.end(), args.begin(), args.end());
+  const int code = runChild(argv);
+  if (code == 0) return {};
+  std::string command;
+  for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
+  return "The chart was not drawn (`" + command + "` exited with " + std::to_string(code) +
+         "; its messages are above).";
 }
 
 }  // namespace folar::study
