@@ -61,9 +61,10 @@ fs::path followLinks(const std::string& who, const fs::path& path) {
 // The same file: by identity where both exist (hard links, symbolic links, ./x and x), else by
 // the normalised absolute name.
 bool sameFile(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+  return fs::weakly_canonical(fs::absolute(a, ec), ec) == fs::weakly_canonical(fs::absolute(b, ec), ec);
 }
 
 fs::path folderOf(const fs::path& target) {
@@ -74,6 +75,15 @@ fs::path folderOf(const fs::path& target) {
 size_t nameMax(const fs::path& folder) {
   const long n = ::pathconf(folder.c_str(), _PC_NAME_MAX);
   return n > 0 ? std::min<size_t>(size_t(n), 255) : 255;
+}
+
+// Refuses a file name longer than its folder allows (or than 255 bytes, before the folder exists).
+void checkNameLength(const std::string& who, const fs::path& path) {
+  const std::string name = path.filename().string();
+  const size_t limit = nameMax(folderOf(path));
+  if (name.size() > limit)
+    throw InputError(who + ": the file name is " + std::to_string(name.size()) + " bytes, more than the " +
+                     std::to_string(limit) + " a name may have");
 }
 
 // The part of a temporary's name before the PID: ".NAME.tmp.", or when that and a PID (up to 10
@@ -214,7 +224,9 @@ OutputFiles::~OutputFiles() {
 void OutputFiles::claim(const std::string& flag, const std::string& path) {
   const std::string who = flag + " " + (path.empty() ? std::string("\"\"") : path);
   if (path.empty()) throw InputError(flag + ": the output path is empty");
+  checkNameLength(who, path);
   const fs::path target = followLinks(who, path);
+  checkNameLength(who, target);
   std::error_code ec;
   if (fs::is_directory(target, ec)) throw InputError(who + ": is a directory; give a file name");
   for (const std::string& in : inputs_)
@@ -228,10 +240,6 @@ void OutputFiles::claim(const std::string& flag, const std::string& path) {
   if (ec || !fs::is_directory(parent))
     throw InputError(who + ": cannot create the folder " + parent.string() +
                      (ec ? ": " + ec.message() : std::string(": a file of that name is in the way")));
-  const std::string name = target.filename().string();
-  if (const size_t limit = nameMax(parent); name.size() > limit)
-    throw InputError(who + ": the file name is " + std::to_string(name.size()) + " bytes, more than the " +
-                     std::to_string(limit) + " a name may have in " + parent.string());
   // The temporary, created now: whatever would stop the write (permissions, a read-only file
   // system, a path too long) stops the command before any work.
   Entry e{path, target.string(), temporaryPath(target.string())};
@@ -312,9 +320,21 @@ void OutputFiles::commit() {
   }
 }
 
-EntryLock::EntryLock(const std::string& path, const std::function<void()>& onWait) {
+std::string EntryLock::lockPathOf(const std::string& path) {
   const fs::path target(path);
-  lockPath_ = (target.parent_path() / ("." + target.filename().string() + ".lock")).string();
+  return (target.parent_path() / ("." + target.filename().string() + ".lock")).string();
+}
+
+void EntryLock::removeIfUnheld(const std::string& path) {
+  const std::string lock = lockPathOf(path);
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CLOEXEC);
+  if (fd < 0) return;
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) ::unlink(lock.c_str());
+  ::close(fd);
+}
+
+EntryLock::EntryLock(const std::string& path, const std::function<void()>& onWait) {
+  lockPath_ = lockPathOf(path);
   bool waited = false;
   for (;;) {
     fd_ = ::open(lockPath_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);

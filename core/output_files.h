@@ -85,8 +85,11 @@ class EntryLock {
   EntryLock(const EntryLock&) = delete;
   EntryLock& operator=(const EntryLock&) = delete;
   ~EntryLock();
+  // Removes path's lock file if no process holds it (one left by a holder that was killed).
+  static void removeIfUnheld(const std::string& path);
 
  private:
+  static std::string lockPathOf(const std::string& path);
   std::string lockPath_;
   int fd_ = -1;
 };

@@ -171,6 +171,7 @@ std::optional<Table> tryLoad(const std::string& path, const char* what, std::ost
   try {
     Table t = load(path);
     log << "reusing " << what << " " << path << "\n";
+    EntryLock::removeIfUnheld(path);  // the lock file of a builder killed after its rename
     return t;
   } catch (const std::exception& e) {
     log << "cached " << what << " unusable (" << printable(e.what(), kMessageBytes) << "); rebuilding\n";
@@ -205,6 +206,13 @@ Table buildLocked(const std::string& path, const char* what, std::ostream& log, 
 std::vector<std::string> tableFiles(const std::string& dir, const TableRequest& request) {
   const Layout l = layoutOf(dir, request);
   return {l.raymapPath, l.lsmPath, l.ilsmPath};
+}
+
+std::vector<std::string> renderInputs(const std::string& scene, const std::string& dir,
+                                      const TableRequest& request) {
+  std::vector<std::string> inputs = tableFiles(dir, request);
+  inputs.insert(inputs.begin(), {scene, dir});
+  return inputs;
 }
 
 TableSet ensureTables(const std::string& dir, const TableRequest& request, std::ostream& log,

@@ -54,6 +54,9 @@ std::string defaultCacheSource();
 // The three table files a request reads (dir/<kind>-<key>.exr: ray-mapped textures, LSM, ILSM),
 // whether they exist yet or not: inputs no output may overwrite.
 std::vector<std::string> tableFiles(const std::string& dir, const TableRequest& request);
+// What a render reads, for OutputFiles: the scene file, the table folder and its table files.
+std::vector<std::string> renderInputs(const std::string& scene, const std::string& dir,
+                                      const TableRequest& request);
 
 // A table ensureTables is about to build (missing from the cache, or unusable): what it is, with
 // its size, and its estimated work in the units of a render's --work-limit: the time of one

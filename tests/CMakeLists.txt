@@ -54,6 +54,15 @@ folar_test(eye_inside folar_precompute folar_raster folar_baseline)
 folar_cli_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
+# What a careful user relies on (docs/reliability.md): headers, render ids, inputs, the work
+# limit, names, Ctrl-C, messages, table locks, links, fsync; and the crash-consistency test, which
+# kills a render, a table build and a golden-set write at every file step.
+foreach(name reliability crash)
+  folar_cli_test(${name} folar_precompute PNG::PNG)
+  target_compile_definitions(${name}_test PRIVATE FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>")
+  add_dependencies(${name}_test folar-gl)
+endforeach()
+
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)
 target_link_libraries(noise_golden_gen PRIVATE folar_core)

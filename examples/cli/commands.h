@@ -67,6 +67,7 @@ struct CompareCommand {
   int64_t allowFailures = 0;
   bool json = false;
   std::string diff, heatmap;
+  std::string preview;  // the PNG written with the (last) image: must carry its render id
   CLI::App* add(CLI::App& app);
   int run() const;
 };

@@ -244,6 +244,8 @@ CLI::App* CompareCommand::add(CLI::App& app) {
   cmd->add_flag("--json", json, "Print the result as JSON on stdout instead of text");
   cmd->add_option("--diff", diff, "Write |A - B| per channel as OpenEXR");
   cmd->add_option("--heatmap", heatmap, "Write a PNG heat map of the largest difference");
+  cmd->add_option("--preview", preview,
+                  "The PNG written with the (last) IMAGE: refused (exit 4) unless both carry one render id");
   addCommonOptions(*cmd, common, false);
   return cmd;
 }
@@ -259,6 +261,13 @@ int CompareCommand::run() const {
   tol.failPercent = failPercent, tol.warnPercent = warnPercent, tol.allowFailures = allowFailures;
   nlohmann::json out;
   int code = 0;
+  // The image and its preview were renamed into place one by one: refused unless one render's.
+  try {
+    if (!preview.empty()) requireOneRender({images.back(), preview});
+  } catch (const std::exception& e) {
+    std::cerr << "folar compare: file error: " << e.what() << "\n";
+    return kFileError;
+  }
   if (manifest.empty()) {
     if (images.size() != 2) {
       std::cerr << "folar compare: give REFERENCE IMAGE (two images), or --manifest MANIFEST IMAGE...\n";

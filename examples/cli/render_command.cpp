@@ -102,9 +102,7 @@ int RenderCommand::run() const {
   request.folderFlag = "--tables-dir";
   // Every output, checked before any work against the scene, the table folder and the tables this
   // render reads (built or not yet), and against each other.
-  std::vector<std::string> inputs = tableFiles(tablesDir, request);
-  inputs.insert(inputs.begin(), {scene, tablesDir});
-  OutputFiles outputs(inputs);
+  OutputFiles outputs(renderInputs(scene, tablesDir, request));
   requireExtension("--out", out, ".exr");
   outputs.claim("--out", out);
   if (!png.empty()) {

@@ -31,8 +31,8 @@ int runRender(const RenderOptions& o) {
   const folar::Scene scene = folar::loadScene(o.scene);
   const folar::gl::Filtering filtering = folar::gl::parseFiltering(o.filtering);
   const folar::gl::Raster raster = folar::gl::parseRaster(o.raster);
-  // The output, checked against the scene before any work (as folar render does).
-  folar::OutputFiles outputs({o.scene});
+  // The output, checked before any work against the scene and the tables (as folar render does).
+  folar::OutputFiles outputs(folar::renderInputs(o.scene, o.tablesDir, folar::tableRequestFor(scene, 1)));
   folar::cli::requireExtension("--out", o.out, ".exr");
   outputs.claim("--out", o.out);
   const folar::TableSet tables =
