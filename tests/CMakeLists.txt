@@ -62,6 +62,7 @@ foreach(name reliability crash)
   target_compile_definitions(${name}_test PRIVATE FOLAR_GL_EXE="$<TARGET_FILE:folar-gl>")
   add_dependencies(${name}_test folar-gl)
 endforeach()
+target_link_libraries(crash_test PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)

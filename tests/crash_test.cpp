@@ -4,8 +4,10 @@
 // part), a reader refuses what is mixed, and the next run gives the clean run's bits
 // (docs/reliability.md).
 #include <gtest/gtest.h>
+#include <openssl/evp.h>
 
 #include <cstring>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "cli_harness.h"
@@ -152,48 +154,63 @@ TEST(CrashConsistency, AKilledTableBuildIsRebuiltOrReusedWithTheCleanBits) {
   fs::remove_all(dir);
 }
 
-// A golden set (one scene, its images, manifest, README and tables) rewritten from scene B over
-// the set of scene A, killed at each step: every file is A's or B's whole, and the next `folar
-// golden` gives B's set bit for bit.
-TEST(CrashConsistency, AKilledGoldenSetWriteLeavesWholeFilesAndIsRewrittenWithTheCleanBits) {
-  const fs::path dir = test::freshDir("crash_golden");
-  fs::create_directories(dir / "a");
-  fs::create_directories(dir / "b");
-  writeBytes(dir / "a/s.json", test::groupOneScene(8, 1.0, 12, 12, 12));
-  writeBytes(dir / "b/s.json", test::groupOneScene(8, 2.0, 12, 12, 12));
-  auto golden = [&](const char* scene, const fs::path& out) {
-    return std::vector<std::string>{"golden", "--scenes",   (dir / scene / "s.json").string(),
-                                    "--out",  out.string(), "--threads",
-                                    "2",      "-q"};
-  };
-  ASSERT_EQ(runFolar(golden("a", dir / "cleanA")).exitCode, 0);
-  ASSERT_EQ(runFolar(golden("b", dir / "cleanB")).exitCode, 0);
-  const auto cleanA = test::folderContents(dir / "cleanA"), cleanB = test::folderContents(dir / "cleanB");
-  auto isOneOf = [&](const std::string& name, const std::string& bytes) {
-    for (const auto* set : {&cleanA, &cleanB})
-      for (const auto& [n, b] : *set)
+// A golden set (one scene, its images, manifest, README and tables) written from scene B over
+// the set of scene A, killed at each step k (check sees the set left behind), then written again
+// unkilled. Returns the number of kills.
+struct GoldenRun {
+  fs::path dir, set;
+  std::vector<std::pair<std::string, std::string>> cleanA, cleanB;
+  std::vector<std::string> golden(const char* scene, const fs::path& out) const {
+    return {"golden", "--scenes", (dir / scene / "s.json").string(), "--out", out.string(), "--threads",
+            "2",      "-q"};
+  }
+  bool isOneOf(const std::string& name, const std::string& bytes) const {
+    for (const auto* files : {&cleanA, &cleanB})
+      for (const auto& [n, b] : *files)
         if (n == name && b == bytes) return true;
     return false;
-  };
-  const fs::path set = dir / "set";
+  }
+};
+
+int killGoldenWrites(const std::string& name, const std::function<void(const GoldenRun&, int)>& check) {
+  GoldenRun g;
+  g.dir = test::freshDir(name);
+  g.set = g.dir / "set";
+  fs::create_directories(g.dir / "a");
+  fs::create_directories(g.dir / "b");
+  writeBytes(g.dir / "a/s.json", test::groupOneScene(8, 1.0, 12, 12, 12));
+  writeBytes(g.dir / "b/s.json", test::groupOneScene(8, 2.0, 12, 12, 12));
+  EXPECT_EQ(runFolar(g.golden("a", g.dir / "cleanA")).exitCode, 0);
+  EXPECT_EQ(runFolar(g.golden("b", g.dir / "cleanB")).exitCode, 0);
+  g.cleanA = test::folderContents(g.dir / "cleanA"), g.cleanB = test::folderContents(g.dir / "cleanB");
   int kills = 0;
   for (int k = 1; k < 200; ++k) {
-    fs::remove_all(set);
-    fs::copy(dir / "cleanA", set, fs::copy_options::recursive);
-    const CommandResult r = runFolar(golden("b", set), killAt(k));
+    fs::remove_all(g.set);
+    fs::copy(g.dir / "cleanA", g.set, fs::copy_options::recursive);
+    const CommandResult r = runFolar(g.golden("b", g.set), killAt(k));
     if (!killed(r)) {
       EXPECT_EQ(r.exitCode, 0) << r.output;
       break;
     }
     ++kills;
-    for (const auto& [name, bytes] : test::folderContents(set)) {
+    check(g, k);
+  }
+  fs::remove_all(g.dir);
+  return kills;
+}
+
+// Killed at each step, every file of the set is A's or B's whole, and the next `folar golden`
+// gives B's set bit for bit (A's tables that B does not use stay, as files the set does not own).
+TEST(CrashConsistency, AKilledGoldenSetWriteLeavesWholeFilesAndIsRewrittenWithTheCleanBits) {
+  const int kills = killGoldenWrites("crash_golden", [](const GoldenRun& g, int k) {
+    for (const auto& [name, bytes] : test::folderContents(g.set)) {
       if (fs::path(name).filename().string().rfind('.', 0) == 0) continue;  // a temporary or a lock
-      EXPECT_TRUE(isOneOf(name, bytes)) << "k = " << k << ": " << name << " is neither set's";
+      EXPECT_TRUE(g.isOneOf(name, bytes)) << "k = " << k << ": " << name << " is neither set's";
     }
-    const CommandResult again = runFolar(golden("b", set));
+    const CommandResult again = runFolar(g.golden("b", g.set));
     EXPECT_EQ(again.exitCode, 0) << again.output;
-    const auto now = test::folderContents(set);
-    for (const auto& [name, bytes] : cleanB) {
+    const auto now = test::folderContents(g.set);
+    for (const auto& [name, bytes] : g.cleanB) {
       bool same = false;
       for (const auto& [n, b] : now) same = same || (n == name && b == bytes);
       EXPECT_TRUE(same) << "k = " << k << ": " << name << " is not the clean run's";
@@ -201,11 +218,47 @@ TEST(CrashConsistency, AKilledGoldenSetWriteLeavesWholeFilesAndIsRewrittenWithTh
     for (const auto& [name, bytes] : now) {
       EXPECT_NE(fs::path(name).filename().string().rfind('.', 0), 0u)
           << "k = " << k << ": " << name << " left";
-      EXPECT_TRUE(isOneOf(name, bytes)) << "k = " << k << ": " << name;
+      EXPECT_TRUE(g.isOneOf(name, bytes)) << "k = " << k << ": " << name;
     }
-  }
+  });
   EXPECT_GE(kills, 20);
-  fs::remove_all(dir);
+}
+
+std::string sha256Hex(const std::string& bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr);
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i)
+    out += "0123456789abcdef"[digest[i] >> 4], out += "0123456789abcdef"[digest[i] & 15];
+  return out;
+}
+
+// Killed at each step, `folar compare --manifest` passes a port's image only where the set's
+// manifest describes its files: a clean render of either scene passes against the killed set
+// only if every file the manifest lists has the manifest's SHA-256 (else compare refuses).
+// Disabled until compare verifies the golden files against the manifest and `folar golden` puts
+// the manifest in place last (the golden set's own work, merged separately).
+TEST(CrashConsistency, DISABLED_AKilledGoldenSetWritePassesPortsOnlyAgainstAManifestThatDescribesItsFiles) {
+  const int kills = killGoldenWrites("crash_manifest", [](const GoldenRun& g, int k) {
+    const nlohmann::json manifest = nlohmann::json::parse(readBytes(g.set / "manifest.json"));
+    bool describes = true;
+    for (const auto& f : manifest["files"])
+      describes = describes && sha256Hex(readBytes(g.set / f["path"].get<std::string>())) == f["sha256"];
+    for (const fs::path& clean : {g.dir / "cleanA", g.dir / "cleanB"})
+      for (const auto& f : manifest["files"]) {
+        if (f["kind"] != "image") continue;
+        const std::string image = (clean / f["path"].get<std::string>()).string();
+        const CommandResult r = runFolar(
+            {"compare", "--manifest", (g.set / "manifest.json").string(), "--tier", "exact", image, "-q"});
+        if (r.exitCode == 0) {
+          EXPECT_TRUE(describes) << "k = " << k << ": " << image
+                                 << " passed against a manifest that does not "
+                                 << "describe its files";
+        }
+      }
+  });
+  EXPECT_GE(kills, 20);
 }
 
 }  // namespace

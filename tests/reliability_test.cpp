@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 
 #include <cstring>
 #include <map>
@@ -333,22 +334,40 @@ TEST(Interrupt, CtrlCDuringTheChartsStopsTheScriptAndFolar) {
   fs::remove_all(dir);
 }
 
-// A write that fails for lack of room names the system's reason: here the file size limit
-// (ulimit -f 0, with SIGXFSZ ignored so that the write returns EFBIG), for a PNG written alone.
-TEST(Messages, AFailedPngWriteNamesTheSystemsReason) {
+// A write that fails for lack of room names the system's reason, also when it fails in the
+// middle of the PNG's data (a full disk said "Write Error" there): here a 128^2 PNG of noise
+// (about 50 KB) under a file size limit of 1 KB (RLIMIT_FSIZE, SIGXFSZ ignored so that the write
+// returns EFBIG, as a full disk returns ENOSPC), in a child process; nothing is left behind.
+TEST(Messages, APngWriteFailingMidwayNamesTheSystemsReason) {
   const fs::path dir = test::freshDir("pngfull");
-  writeBytes(dir / "s.json", test::groupOneScene(8, 1.0));
-  const std::string image = (dir / "a.exr").string();
-  ASSERT_EQ(runFolar({"render", (dir / "s.json").string(), "--out", image, "--tables-dir",
-                      (dir / "tables").string(), "-q"})
-                .exitCode,
-            0);
-  const CommandResult r = test::runCommand(
-      "bash -c \"trap '' XFSZ; ulimit -f 0; " +
-      test::folarCommand({"compare", image, image, "--heatmap", (dir / "h.png").string()}) + "\"");
-  EXPECT_EQ(r.exitCode, 4) << r.output;
-  EXPECT_NE(r.output.find("h.png: cannot write PNG: File too large"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(dir / "h.png"));
+  const std::string png = (dir / "noise.png").string();
+  int pipeFds[2];
+  ASSERT_EQ(::pipe(pipeFds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{1024, 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    std::vector<unsigned char> pixels(size_t(3) * 128 * 128);
+    test::Random random(7);
+    for (unsigned char& p : pixels) p = static_cast<unsigned char>(random.bits());
+    std::string message = "written";
+    try {
+      writePng(png, 128, 128, 3, pixels);
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    [[maybe_unused]] const ssize_t n = ::write(pipeFds[1], message.data(), message.size());
+    ::_exit(0);
+  }
+  ::close(pipeFds[1]);
+  std::string message;
+  char buf[512];
+  for (ssize_t n; (n = ::read(pipeFds[0], buf, sizeof buf)) > 0;) message.append(buf, size_t(n));
+  ::close(pipeFds[0]);
+  test::waitFor(pid, 30);
+  EXPECT_EQ(message, png + ": cannot write PNG: File too large");
+  EXPECT_TRUE(test::folderContents(dir).empty()) << test::folderContents(dir).front().first;
   fs::remove_all(dir);
 }
 
