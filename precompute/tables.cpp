@@ -107,23 +107,24 @@ int64_t raymapWork(const RaymapParams& p) {
   const double texels = 6.0 * double(p.resolution) * p.resolution * (3.14159265358979 / 6.25);
   return static_cast<int64_t>(texels * (4.0 / 3.0 / p.step + 0.5));
 }
-// One LSM sample (x, sigma) with the default cells (Nc 30, M 1) and H = 10 iterations measured at
-// 40-260 us on 2 cores (rows in parallel / two rows, each on both threads): 2500, scaled by the
-// cells and iterations.
+// One LSM sample (x, sigma) with the default cells (Nc 30, M 1) and H = 10 iterations: 6000, scaled
+// by the cells and iterations; measured at 250 us on 2 cores for the two rows of one density (each
+// row on both threads: what a render needs), against 40 ns per ray-map density evaluation. Rows
+// built one per thread (a precompute of every density) take 40 us: six times less than counted.
 double lsmSampleWork(const LsmParams& p) {
   const double cells = double(2 * p.cells + 1) * (2 * p.cells + 1) * (2 * p.layers + 1);
-  return 2500.0 * (cells * p.iterations) / (61.0 * 61.0 * 3.0 * 10.0);
+  return 6000.0 * (cells * p.iterations) / (61.0 * 61.0 * 3.0 * 10.0);
 }
 int64_t lsmWork(const LsmParams& p, size_t rows) {
   return static_cast<int64_t>(lsmSampleWork(p) * double(rows) * p.resolution);
 }
-// One ILSM entry (x, lambda) of a density slice with 10 trapezoid sub-steps measured at 1.6 us:
-// 40, scaled by the sub-steps; plus the LSM rows at the ILSM's resolution when they are not the
-// LSM's own.
-int64_t ilsmWork(const IlsmParams& p, size_t slices) {
+// One ILSM entry (x, lambda) of a density slice with 10 trapezoid sub-steps, measured at 130-150
+// ns on 2 cores: 4, scaled by the sub-steps; plus the LSM row of each slice (at the LSM's
+// resolution) unless the LSM is built alongside at the same resolution and lends its rows.
+int64_t ilsmWork(const IlsmParams& p, size_t slices, bool rowsLent) {
   const double entries = double(slices) * p.resolution * p.resolution;
-  const double rows = p.resolution == p.lsm.resolution ? 0.0 : double(slices) * p.resolution;
-  return static_cast<int64_t>(entries * 40.0 * p.subSteps / 10.0 + rows * lsmSampleWork(p.lsm));
+  const double rows = rowsLent ? 0.0 : double(slices) * p.lsm.resolution;
+  return static_cast<int64_t>(entries * 4.0 * p.subSteps / 10.0 + rows * lsmSampleWork(p.lsm));
 }
 
 // The folder's name in messages: the flag, or the variable the default came from.
@@ -243,8 +244,9 @@ TableSet ensureTables(const std::string& dir, const TableRequest& request, std::
     builds.push_back({"LSM " + m + "^2, " + std::to_string(l.lsmSamples.indices.size()) + " density rows",
                       lsmWork(r.lsm, l.lsmSamples.indices.size())});
   if (!ilsm)
-    builds.push_back({"ILSM " + k + "^3, " + std::to_string(l.ilsmSamples.indices.size()) + " density slices",
-                      ilsmWork(r.ilsm, l.ilsmSamples.indices.size())});
+    builds.push_back(
+        {"ILSM " + k + "^3, " + std::to_string(l.ilsmSamples.indices.size()) + " density slices",
+         ilsmWork(r.ilsm, l.ilsmSamples.indices.size(), !lsm && r.ilsm.resolution == r.lsm.resolution)});
   if (!builds.empty()) {
     if (beforeBuilding) beforeBuilding(builds);
     createFolder(dir, request.folderFlag);

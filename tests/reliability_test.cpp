@@ -226,7 +226,7 @@ TEST(WorkLimit, CountsTheTablesARenderMustBuildAndOnlyThose) {
     EXPECT_NE(r.output.find(what), std::string::npos) << what << "\n" << r.output;
   EXPECT_TRUE(test::folderContents(dir / "tables").empty());
   EXPECT_FALSE(fs::exists(dir / "o.exr"));
-  // The small tables' estimate (about 1.2e5) is refused under 5e4 and allowed under 1e7; once
+  // The small tables' estimate (about 2e5) is refused under 5e4 and allowed under 1e7; once
   // cached, a limit of 10 lets the one-pixel frame through.
   const std::vector<std::string> small = {"render",       (dir / "small.json").string(),
                                           "--out",        (dir / "o.exr").string(),
