@@ -133,18 +133,32 @@ void renameInto(const std::string& temporary, const std::string& target, const s
 }
 
 // Exclusive locks on folders, for the time of a set's renames (flock on the folder itself: no
-// file is added). A folder that cannot be opened or locked is not locked.
+// file is added), taken in the order of the folders' identities (device, inode), the same in every
+// process whatever the names used, so that two sets cannot deadlock. A folder that cannot be
+// opened or locked is not locked.
 class FolderLocks {
  public:
-  explicit FolderLocks(std::vector<fs::path> folders) {
-    std::sort(folders.begin(), folders.end());  // one order for every process: no deadlock
-    folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
+  explicit FolderLocks(const std::vector<fs::path>& folders) {
+    std::vector<std::pair<std::pair<dev_t, ino_t>, int>> opened;
     for (const fs::path& f : folders) {
       const int fd = ::open(f.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      struct stat st {};
       if (fd < 0) continue;
-      while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+      if (::fstat(fd, &st) != 0) {
+        ::close(fd);
+        continue;
       }
-      fds_.push_back(fd);
+      opened.push_back({{st.st_dev, st.st_ino}, fd});
+    }
+    std::sort(opened.begin(), opened.end());
+    for (size_t i = 0; i < opened.size(); ++i) {
+      if (i > 0 && opened[i].first == opened[i - 1].first) {  // the same folder again
+        ::close(opened[i].second);
+        continue;
+      }
+      while (::flock(opened[i].second, LOCK_EX) != 0 && errno == EINTR) {
+      }
+      fds_.push_back(opened[i].second);
     }
   }
   FolderLocks(const FolderLocks&) = delete;

@@ -135,8 +135,9 @@ std::string folderName(const std::string& dir, const std::string& flag) {
   return named;
 }
 
-// Refuses a table folder that cannot be one, before anything is read or built.
-void checkFolder(const std::string& dir, const std::string& flag) {
+}  // namespace
+
+void checkTableFolder(const std::string& dir, const std::string& flag) {
   namespace fs = std::filesystem;
   if (dir.empty()) {
     const std::string name = flag.empty() ? std::string("the table folder") : flag;
@@ -156,6 +157,8 @@ void checkFolder(const std::string& dir, const std::string& flag) {
   if (fs::exists(status) && !fs::is_directory(status))
     throw InputError(folderName(dir, flag) + " " + dir + ": is a file, not a folder");
 }
+
+namespace {
 
 void createFolder(const std::string& dir, const std::string& flag) {
   std::error_code ec;
@@ -218,7 +221,7 @@ std::vector<std::string> renderInputs(const std::string& scene, const std::strin
 
 TableSet ensureTables(const std::string& dir, const TableRequest& request, std::ostream& log,
                       const BuildCheck& beforeBuilding) {
-  checkFolder(dir, request.folderFlag);
+  checkTableFolder(dir, request.folderFlag);
   const Layout l = layoutOf(dir, request);
   const TableRequest& r = l.r;
   TableSet set;

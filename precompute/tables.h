@@ -68,6 +68,10 @@ struct TableBuild {
 // Sees the tables to be built before any of them is (it may throw to refuse the work).
 using BuildCheck = std::function<void(const std::vector<TableBuild>&)>;
 
+// Refuses (InputError naming flag, or the variable the default folder came from) a table folder
+// that cannot be one: an empty name, a file, a symbolic link loop. Nothing is created.
+void checkTableFolder(const std::string& dir, const std::string& flag);
+
 // Builds or reuses every table of the request in dir (created when a table is built); reports
 // each step on log. Refuses (InputError naming request.folderFlag, or the variable the default
 // folder came from) an empty dir, a dir that is a file or a symbolic link loop, or one that

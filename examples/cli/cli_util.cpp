@@ -10,6 +10,7 @@
 
 #include "errors.h"
 #include "isa.h"
+#include "printable.h"
 
 namespace folar::cli {
 
@@ -23,12 +24,12 @@ CLI::Validator finiteIn(double lo, double hi) {
         try {
           size_t used = 0;
           v = std::stod(s, &used);
-          if (used != s.size()) return "'" + s + "' is not a number; allowed range " + text;
+          if (used != s.size()) return "'" + printable(s) + "' is not a number; allowed range " + text;
         } catch (...) {
-          return "'" + s + "' is not a number; allowed range " + text;
+          return "'" + printable(s) + "' is not a number; allowed range " + text;
         }
         if (!std::isfinite(v) || v < lo || v > hi)
-          return "value " + s + " is outside the allowed range " + text;
+          return "value " + printable(s) + " is outside the allowed range " + text;
         return {};
       },
       "NUMBER in " + text);

@@ -100,6 +100,7 @@ int RenderCommand::run() const {
   const int workers = resolveThreads(threads);
   TableRequest request = tableRequestFor(s, workers);
   request.folderFlag = "--tables-dir";
+  checkTableFolder(tablesDir, request.folderFlag);
   // Every output, checked before any work against the scene, the table folder and the tables this
   // render reads (built or not yet), and against each other.
   OutputFiles outputs(renderInputs(scene, tablesDir, request));

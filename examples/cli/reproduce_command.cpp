@@ -76,6 +76,7 @@ int ReproduceCommand::run() {
   if (study.plotScript.empty() && plotScriptOption->count() == 0)
     throw InputError("the report's chart script plot_study.py was not found (searched " + searchedData() +
                      "); give --plot-script FILE, or --plot-script \"\" for a report without charts");
+  checkTableFolder(study.tablesDir, "--tables-dir");
   runStudy(study, common.info());
   return 0;
 }
