@@ -370,6 +370,9 @@ std::string readSceneText(const std::string& path) {
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw SceneError(path +
                      ": is not a regular file (a scene file is read whole, not from a pipe or device)");
+  if (ec && status.type() != std::filesystem::file_type::not_found)
+    throw SceneError(path + ": cannot read the scene file: " + ec.message());
+  if (!std::filesystem::exists(status)) throw SceneError(path + ": no such scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open the scene file");
   // At most one byte past the limit is read, so a file growing while it is read is refused too.

@@ -402,6 +402,9 @@ TEST(Messages, BadTableFoldersAreRefusedNamingTheFlagOrVariable) {
        "-u FOLAR_CACHE_DIR -u XDG_CACHE_HOME -u HOME",
        {"FOLAR_CACHE_DIR", "XDG_CACHE_HOME", "HOME", "--tables-dir DIR"}},
       {{"render", scene, "--out", loop + ".exr"}, "", {"--out " + loop + ".exr", "symbolic link loop"}},
+      {{"render", loop, "--out", out},
+       "",
+       {loop + ": cannot read the scene file: Too many levels of symbolic links"}},
   };
   for (const auto& c : cases) {
     const CommandResult r = runFolar(c.args, c.environment);
