@@ -193,6 +193,8 @@ void validateAttributes(const std::string& path, const Attributes& file, const A
   }
 }
 
+}  // namespace
+
 // FNV-1a 64 of every channel's name and float data, channels by name (the order OpenEXR keeps
 // them in, whatever order they were written in): the data checksum a table
 // file carries (folar.checksum), so that a file whose pixels changed after it was written is
@@ -214,6 +216,8 @@ std::string dataChecksum(const ImageF& img) {
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
+
+namespace {
 
 // What every table file carries besides its identity: the data checksum, the generator, units.
 Attributes withProvenance(Attributes a, const ImageF& img, const char* units) {

@@ -111,6 +111,10 @@ LsmTable loadLsm(const std::string& path, const LsmParams& expected,
 IlsmTable loadIlsm(const std::string& path, const IlsmParams& expected,
                    const std::vector<int>& needSigmaIndices);
 
+// The data checksum a table file carries (folar.checksum, docs/lut-format.md): FNV-1a 64 over every
+// channel, channels by name, each name with its terminating zero and then its float data.
+std::string dataChecksum(const ImageF& img);
+
 // Helpers shared by the formats
 std::string formatDouble(double v);  // shortest text that reads back to the same double
 std::string joinInts(const std::vector<int>& v);

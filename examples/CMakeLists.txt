@@ -7,6 +7,7 @@ add_executable(folar
   cli/compare_command.cpp
   cli/density_slice_command.cpp
   cli/golden_command.cpp
+  cli/golden_set.cpp
   cli/precompute_command.cpp
   cli/render_command.cpp
   cli/render_metadata.cpp

@@ -53,6 +53,13 @@ folar_test(eye_inside folar_precompute folar_raster folar_baseline)
 # the command-line tool
 folar_cli_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# A golden set's integrity: compare's checks of the files against the manifest, and rewrites
+# stopped before each rename by a preloaded library (rename_kill_shim.cpp).
+add_library(folar_rename_kill_shim SHARED rename_kill_shim.cpp)
+target_link_libraries(folar_rename_kill_shim PRIVATE ${CMAKE_DL_LIBS})
+folar_cli_test(golden_set nlohmann_json::nlohmann_json)
+target_compile_definitions(golden_set_test PRIVATE FOLAR_RENAME_KILL_SHIM="$<TARGET_FILE:folar_rename_kill_shim>")
+add_dependencies(golden_set_test folar_rename_kill_shim)
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)

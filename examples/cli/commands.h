@@ -61,6 +61,7 @@ struct CompareCommand {
   std::vector<std::string> images;  // reference and image, or (--manifest) the images to check
   std::string channels;             // comma-separated; empty = all of the reference's
   std::string manifest, tier = "port";
+  std::string tablesDir;  // with --manifest: the port's tables, checked by data checksum
   // Threshold items: "NUMBER" for every channel or "CHANNEL=NUMBER" (image_compare.h Tolerance).
   std::vector<std::string> fail, failRelative, warn, warnRelative, hardFail, hardWarn;
   double failPercent = 0, warnPercent = 0;

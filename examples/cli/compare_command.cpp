@@ -11,6 +11,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "errors.h"
+#include "golden_set.h"
 #include "image_compare.h"
 #include "image_preview.h"
 #include "output_files.h"
@@ -204,6 +205,9 @@ CLI::App* CompareCommand::add(CLI::App& app) {
   cmd->add_option("--manifest", manifest,
                   "A golden set's manifest.json: check each IMAGE against its golden file");
   cmd->add_option("--tier", tier, "With --manifest: the manifest's tolerance tier")->capture_default_str();
+  cmd->add_option("--tables-dir", tablesDir,
+                  "With --manifest: the folder of the tables the port rendered with, checked against the "
+                  "manifest's data checksums (a set that ships its tables is checked without it)");
   const CLI::Validator item(checkThresholdItem, "NUMBER or CHANNEL=NUMBER");
   const char* perChannel = " (NUMBER, or CHANNEL=NUMBER for one channel; comma-separated)";
   cmd->add_option("--fail", fail,
@@ -287,33 +291,45 @@ int CompareCommand::run() const {
       std::cerr << "folar compare: --diff and --heatmap compare two images; not with --manifest\n";
       return kMismatch;
     }
-    nlohmann::json m;
+    GoldenManifest m;
     try {
-      std::ifstream in(manifest);
-      if (!in) throw std::runtime_error("cannot open it");
-      m = nlohmann::json::parse(in);
-      if (!m.contains("files") || !m["files"].is_array())
-        throw std::runtime_error("it has no \"files\" list");
-      if (!m.contains("tiers") || !m["tiers"].contains(tier))
-        throw std::runtime_error("it has no tolerance tier \"" + tier + "\"");
+      m = readManifest(manifest);
+      if (!m.json.contains("tiers") || !m.json["tiers"].contains(tier))
+        throw InputError(manifest + ": it has no tolerance tier \"" + tier + "\"");
     } catch (const std::exception& e) {
-      std::cerr << "folar compare: file error: " << manifest << ": " << e.what() << "\n";
+      std::cerr << "folar compare: file error: " << e.what() << "\n";
       return kFileError;
     }
-    const Tolerance manifestTol = toleranceFrom(m["tiers"][tier]);
-    const std::filesystem::path base = std::filesystem::path(manifest).parent_path();
+    const Tolerance manifestTol = toleranceFrom(m.json["tiers"][tier]);
+    SetVerifier verifier(m);
     out = {{"manifest", manifest}, {"tier", tier}, {"images", nlohmann::json::array()}};
     for (const std::string& image : images) {
       const std::string name = std::filesystem::path(image).filename().string();
-      std::string golden;
-      for (const auto& f : m["files"])
-        if (f.value("kind", "") == "image" && std::filesystem::path(f.value("path", "")).filename() == name)
-          golden = (base / f.value("path", "")).string();
-      if (golden.empty()) {
+      const nlohmann::json* entry = m.imageNamed(name);
+      if (!entry) {
         std::cerr << "folar compare: " << image << ": no golden image called " << name << " in " << manifest
                   << "\n";
         out["images"].push_back({{"image", image}, {"error", "not in the manifest"}, {"exit", kMismatch}});
         code = std::max(code, kMismatch);
+        continue;
+      }
+      // Every golden file this image is judged by, checked against the manifest first.
+      std::string golden;
+      try {
+        golden = verifier.verified(entry->value("path", ""));
+        if (entry->contains("tables"))
+          for (const auto& t : (*entry)["tables"]) {
+            const std::string table = t.get<std::string>();
+            if (m.files.count("tables/" + table))
+              verifier.verified("tables/" + table);
+            else if (!tablesDir.empty() && !verifier.verifyTableIn(tablesDir, table))
+              throw InputError(tablesDir + ": it has no " + table +
+                               " (--tables-dir: the tables the port used)");
+          }
+      } catch (const std::exception& e) {
+        std::cerr << "folar compare: file error: " << e.what() << "\n";
+        out["images"].push_back({{"image", image}, {"error", e.what()}, {"exit", kFileError}});
+        code = std::max(code, kFileError);
         continue;
       }
       const Outcome o = compareOne(golden, image, channels, manifestTol, common, json, nullptr, {}, {});

@@ -3,8 +3,6 @@
 // reference; stereo scenes as both eyes side by side), the tables or the command that builds them,
 // manifest.json (per file: sha256, what it is, the scene and tables it came from; the tolerance
 // tiers a port should use) and a README. tests/golden is such a set (--no-tables).
-#include <openssl/evp.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +13,9 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "errors.h"
+#include "golden_set.h"
+#include "image_io.h"
+#include "lut.h"
 #include "lut_sampling.h"
 #include "methods.h"
 #include "output_files.h"
@@ -79,26 +80,6 @@ std::string sceneText(const GoldenSpec& g, int size, int tables) {
   return s;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string sha256Of(const std::string& path) {
-  const std::string bytes = readFile(path);
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error(path + ": SHA-256 failed");
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < length; ++i) out += hex[digest[i] >> 4], out += hex[digest[i] & 15];
-  return out;
-}
-
 // The tolerance tiers a port should use (docs/porting.md measures them on llvmpipe): "exact" for a
 // port that interpolates in the shader in the reference's order (the same bits), "port" for an
 // engine's hardware filtering and rasterization (per channel: tau, L, ln L).
@@ -114,6 +95,35 @@ json tiers() {
               {"G", {{"failrelative", 5e-2}, {"warnrelative", 2e-3}, {"fail", 1e-4}}},
               {"B", {{"fail", 5e-2}, {"warn", 2e-3}}},
               {"A", {{"fail", 0.0}}}}}}}};
+}
+
+// Puts a written set in place so that a reader never sees a manifest that does not describe the
+// files beside it: the old manifest goes first (a reader then finds no manifest and refuses),
+// then every file is renamed into place, then the files the old manifest listed and the new one
+// does not are removed (files the set never listed, such as a HISTORY.md, stay), and the new
+// manifest comes last.
+void replaceSet(const std::string& out, OutputFiles& files, OutputFiles& manifest, const json& newFiles) {
+  const fs::path old = fs::path(out) / "manifest.json";
+  std::vector<std::string> stale;
+  if (fs::exists(old)) {
+    try {
+      const GoldenManifest previous = readManifest(old.string());
+      for (const auto& [path, entry] : previous.files) {
+        bool kept = path == "README.md";
+        for (const json& f : newFiles) kept = kept || f["path"] == path;
+        if (!kept) stale.push_back(path);
+      }
+    } catch (const InputError&) {
+      // Not a manifest this version can read: its files are left alone.
+    }
+    fs::remove(old);
+  }
+  files.commit();
+  for (const std::string& path : stale) {
+    std::error_code ec;
+    if (fs::is_regular_file(fs::path(out) / path, ec)) fs::remove(fs::path(out) / path, ec);
+  }
+  manifest.commit();
 }
 
 }  // namespace
@@ -148,7 +158,7 @@ int GoldenCommand::run() const {
       sceneFiles.emplace_back(g.group + "-" + std::to_string(size), sceneText(g, size, tablesRes));
   } else {
     for (const std::string& path : scenes)
-      sceneFiles.emplace_back(fs::path(path).stem().string(), readFile(path));
+      sceneFiles.emplace_back(fs::path(path).stem().string(), readFileBytes(path));
   }
   // Every output claimed before any work (inputs: the given scene files).
   OutputFiles outputs(scenes);
@@ -168,9 +178,13 @@ int GoldenCommand::run() const {
     Job j{name, claim(name + ".json"), text, parseScene(text, name + ".json")};
     jobs.push_back(std::move(j));
   }
-  const std::string manifestPath = claim("manifest.json"), readmePath = claim("README.md");
+  const std::string readmePath = claim("README.md");
+  // The manifest is claimed apart and put in place last (after every file it describes).
+  OutputFiles manifestOutput(scenes);
+  const std::string manifestPath = (fs::path(out) / "manifest.json").string();
+  manifestOutput.claim("--out", manifestPath);
   json files = json::array();
-  json tableInfo = json::object();
+  json tableInfo = json::object(), tableChecksums = json::object();
   std::string tablesDir = (fs::path(out) / "tables").string();
   if (noTables) tablesDir = defaultCacheDir();
   for (Job& j : jobs) {
@@ -190,6 +204,8 @@ int GoldenCommand::run() const {
                         std::to_string(request.raymap.resolution) + " --lsm-res " +
                         std::to_string(request.lsm.resolution) + " --ilsm-res " +
                         std::to_string(request.ilsm.resolution) + " --sigma " + num(j.scene.sigma)}};
+    for (const std::string& p : {set.raymapPath, set.lsmPath, set.ilsmPath})
+      tableChecksums[fs::path(p).filename().string()] = dataChecksum(readExr(p));
     // The tables are written by ensureTables into the set's tables/ (atomically, as any cache).
     if (!noTables)
       for (const std::string& k : keys)
@@ -276,10 +292,11 @@ int GoldenCommand::run() const {
                          {"isa", isa},
                          {"size", size},
                          {"tables", tableInfo},
+                         {"tableChecksums", tableChecksums},
                          {"tiers", tiers()},
                          {"files", files}};
-  outputs.writeText(manifestPath, manifest.dump(2) + "\n");
-  outputs.commit();
+  manifestOutput.writeText(manifestPath, manifest.dump(2) + "\n");
+  replaceSet(out, outputs, manifestOutput, files);
   log << "wrote " << out << ": " << files.size() << " files and manifest.json\n";
   return 0;
 }
