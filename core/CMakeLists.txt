@@ -15,6 +15,7 @@ add_library(folar_core
   noise.cpp
   output_files.cpp
   parallel.cpp
+  port_tier.cpp
   progress.cpp
   scene.cpp
   view.cpp)

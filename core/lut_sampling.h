@@ -21,6 +21,28 @@ inline F coordOfX(F x) {
   return (logLane(x) - F(static_cast<float>(lut::kXLogMin))) / F(static_cast<float>(lut::kXLogSpan));
 }
 
+namespace detail {
+// The two samples around a continuous index c in [0, n - 1] of an n-sample axis and the weight of
+// the upper one: i0 = floor(c), i1 = min(i0 + 1, n - 1), f = c - i0 (every table lookup's).
+template <class F>
+struct TexelIndex {
+  IntOf<F> i0, i1;
+  F f;
+};
+template <class F>
+TexelIndex<F> texelIndex(F c, int n) {
+  using I = IntOf<F>;
+  const F i0f = floorLane(c);
+  const I i0 = truncToInt(i0f);
+  return {i0, minInt(i0 + I(1), I(n - 1)), c - i0f};
+}
+// Continuous sample index of coordinate t on an n-sample axis, clamped: texelIndex of t (n - 1).
+template <class F>
+TexelIndex<F> axisIndex(F t, int n) {
+  return texelIndex(cg::clamp(t, F(0), F(1)) * F(static_cast<float>(n - 1)), n);  // NaN-free: clamp(NaN) = 1
+}
+}  // namespace detail
+
 // Ray-mapped textures, bilinear with clamp to edge at continuous (a, b) of docs/method.md section 3.1.
 class RaymapSampler {
  public:
@@ -42,19 +64,15 @@ class RaymapSampler {
     const F cy = (F(0.5f) - b / F(2.5f)) * n - F(0.5f);
     // Clamp the coordinates first so the integer conversion is always in range.
     const F maxCoord(static_cast<float>(n_ - 1));
-    const F x = cg::clamp(cx, F(0), maxCoord), y = cg::clamp(cy, F(0), maxCoord);
-    const F x0f = floorLane(x), y0f = floorLane(y);
-    const F fx = x - x0f, fy = y - y0f;
-    const I x0 = truncToInt(x0f), y0 = truncToInt(y0f);
-    const I last(n_ - 1);
-    const I x1 = minInt(x0 + I(1), last), y1 = minInt(y0 + I(1), last);
+    const detail::TexelIndex<F> x = detail::texelIndex(cg::clamp(cx, F(0), maxCoord), n_);
+    const detail::TexelIndex<F> y = detail::texelIndex(cg::clamp(cy, F(0), maxCoord), n_);
     const I base = group * I(n_ * n_);
-    const I i00 = base + y0 * I(n_) + x0, i10 = base + y0 * I(n_) + x1;
-    const I i01 = base + y1 * I(n_) + x0, i11 = base + y1 * I(n_) + x1;
+    const I i00 = base + y.i0 * I(n_) + x.i0, i10 = base + y.i0 * I(n_) + x.i1;
+    const I i01 = base + y.i1 * I(n_) + x.i0, i11 = base + y.i1 * I(n_) + x.i1;
     auto bilinear = [&](const float* t) {
-      const F top = cg::lerp(gatherTable(t, i00), gatherTable(t, i10), fx);
-      const F bottom = cg::lerp(gatherTable(t, i01), gatherTable(t, i11), fx);
-      return cg::lerp(top, bottom, fy);
+      const F top = cg::lerp(gatherTable(t, i00), gatherTable(t, i10), x.f);
+      const F bottom = cg::lerp(gatherTable(t, i01), gatherTable(t, i11), x.f);
+      return cg::lerp(top, bottom, y.f);
     };
     return {bilinear(tau_.data()), bilinear(r_.data())};
   }
@@ -123,26 +141,9 @@ class IlsmSampler {
   float fv_;
 };
 
-namespace detail {
-// Continuous sample index of coordinate t on an n-sample axis, clamped, with its floor and weight.
-template <class F>
-struct AxisIndex {
-  IntOf<F> i0, i1;
-  F f;
-};
-template <class F>
-AxisIndex<F> axisIndex(F t, int n) {
-  using I = IntOf<F>;
-  const F index = cg::clamp(t, F(0), F(1)) * F(static_cast<float>(n - 1));  // NaN-free: clamp(NaN) = 1
-  const F i0f = floorLane(index);
-  const I i0 = truncToInt(i0f);
-  return {i0, minInt(i0 + I(1), I(n - 1)), index - i0f};
-}
-}  // namespace detail
-
 template <class F>
 F LsmSampler::row(const float* samples, F u) const {
-  const detail::AxisIndex<F> a = detail::axisIndex(select(u != u, F(0), u), n_);
+  const detail::TexelIndex<F> a = detail::axisIndex(select(u != u, F(0), u), n_);
   return cg::lerp(gatherTable(samples, a.i0), gatherTable(samples, a.i1), a.f);
 }
 
@@ -153,7 +154,7 @@ IlsmSampler::Reading<F> IlsmSampler::read(F ux, F am) const {
   const F ux0 = select(ux != ux, F(0), ux);  // x = NaN never reaches here; keep the fetch in range
   // lambda < X(0) reads the X(0) sample, w = 0.
   const F uw = select(am < x0, F(0), coordOfX(am));
-  const detail::AxisIndex<F> x = detail::axisIndex(ux0, n_), w = detail::axisIndex(uw, n_);
+  const detail::TexelIndex<F> x = detail::axisIndex(ux0, n_), w = detail::axisIndex(uw, n_);
   const I n(n_);
   Reading<F> r;
   r.w0 = w.i0;

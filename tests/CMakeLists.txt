@@ -58,8 +58,16 @@ target_compile_definitions(cli_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SO
 add_library(folar_rename_kill_shim SHARED rename_kill_shim.cpp)
 target_link_libraries(folar_rename_kill_shim PRIVATE ${CMAKE_DL_LIBS})
 folar_cli_test(golden_set nlohmann_json::nlohmann_json)
-target_compile_definitions(golden_set_test PRIVATE FOLAR_RENAME_KILL_SHIM="$<TARGET_FILE:folar_rename_kill_shim>")
+target_compile_definitions(golden_set_test PRIVATE FOLAR_RENAME_KILL_SHIM="$<TARGET_FILE:folar_rename_kill_shim>"
+                                                FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(golden_set_test folar_rename_kill_shim)
+
+# The port tier: CPU emulations of correct ports and of porting bugs against the golden set.
+folar_test(port_tier folar_precompute folar_raster)
+target_sources(port_tier_test PRIVATE port_emulation.cpp port_contracted.cpp port_bugs.cpp)
+# The contracted emulation (port_contracted.cpp) alone is compiled with fused multiply-adds.
+set_source_files_properties(port_contracted.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
+target_compile_definitions(port_tier_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 # Generator of noise_golden.inc (run by hand; see the file's header).
 add_executable(noise_golden_gen gen_golden.cpp)
@@ -128,3 +136,6 @@ function(folar_gl_test name)
   endif()
 endfunction()
 folar_gl_test(glsl folar_precompute folar_raster folar_gl)
+# The port tier against the GLSL port's four modes, through the porter's commands (folar-gl render,
+# folar compare --manifest --tier port).
+folar_gl_test(port_tier_gl nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "image_io.h"
 #include "test_util.h"
 
 namespace folar {
@@ -59,7 +60,8 @@ TEST(GoldenSet, CompareRefusesAGoldenImageThatIsNotTheOneTheManifestDescribes) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   fs::copy_file(dir / "set/group3-sigma1-16.exr", dir / "set/group2-sigma1-16.exr",
                 fs::copy_options::overwrite_existing);
-  r = test::runCommand(in + folar("compare --manifest set/manifest.json --tier exact port/group2-sigma1-16.exr"));
+  r = test::runCommand(in +
+                       folar("compare --manifest set/manifest.json --tier exact port/group2-sigma1-16.exr"));
   EXPECT_EQ(r.exitCode, 4) << r.output;
   EXPECT_NE(r.output.find("set/group2-sigma1-16.exr: its SHA-256 is"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -75,12 +77,20 @@ TEST(GoldenSet, CompareChecksShippedTablesByHashAndOtherTablesByTheirDataChecksu
   r = test::runCommand(in + folar("render set/group2-sigma1-16.json --out port/group2-sigma1-16.exr "
                                   "--tables-dir set/tables -q"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string check = in + folar("compare --manifest set/manifest.json --tier exact port/group2-sigma1-16.exr");
+  const std::string check =
+      in + folar("compare --manifest set/manifest.json --tier exact port/group2-sigma1-16.exr");
   ASSERT_EQ(test::runCommand(check).exitCode, 0);
-  fs::path lsm;
-  for (const auto& e : fs::directory_iterator(dir / "set/tables"))
-    if (e.path().filename().string().rfind("lsm-", 0) == 0) lsm = e.path();
-  ASSERT_FALSE(lsm.empty());
+  // The tables this image was made with, as the manifest names them.
+  fs::path lsm, ilsm;
+  const nlohmann::json manifest = nlohmann::json::parse(bytesOf(dir / "set/manifest.json"));
+  for (const auto& f : manifest["files"])
+    if (f["path"] == "group2-sigma1-16.exr")
+      for (const auto& t : f["tables"]) {
+        const std::string name = t.get<std::string>();
+        if (name.rfind("lsm-", 0) == 0) lsm = dir / "set/tables" / name;
+        if (name.rfind("ilsm-", 0) == 0) ilsm = dir / "set/tables" / name;
+      }
+  ASSERT_FALSE(lsm.empty() || ilsm.empty());
   const std::string original = bytesOf(lsm);
   std::ofstream(lsm, std::ios::binary | std::ios::app) << '\0';  // one byte more: another file
   r = test::runCommand(check);
@@ -95,11 +105,9 @@ TEST(GoldenSet, CompareChecksShippedTablesByHashAndOtherTablesByTheirDataChecksu
       in + folar("compare --manifest bare/manifest.json --tier exact port/group2-sigma1-16.exr");
   EXPECT_EQ(test::runCommand(bare + " --tables-dir set/tables").exitCode, 0);
   // Another table's data under this table's name: the data checksum tells them apart.
-  fs::path ilsm;
-  for (const auto& e : fs::directory_iterator(dir / "set/tables"))
-    if (e.path().filename().string().rfind("ilsm-", 0) == 0) ilsm = e.path();
   fs::create_directories(dir / "wrong");
-  for (const auto& e : fs::directory_iterator(dir / "set/tables")) fs::copy_file(e.path(), dir / "wrong" / e.path().filename());
+  for (const auto& e : fs::directory_iterator(dir / "set/tables"))
+    fs::copy_file(e.path(), dir / "wrong" / e.path().filename());
   fs::copy_file(ilsm, dir / "wrong" / lsm.filename(), fs::copy_options::overwrite_existing);
   r = test::runCommand(bare + " --tables-dir wrong");
   EXPECT_EQ(r.exitCode, 4) << r.output;
@@ -134,7 +142,8 @@ TEST(GoldenSet, AStoppedRewriteNeverLeavesAManifestThatDoesNotDescribeItsFiles) 
   const std::string v2 = folar("golden --out set --scenes v2/a.json v2/b.json --no-tables --threads 2 -q");
   // A clean run of the new version (which also fills the cache: the stopped runs below rename only
   // the set's own files).
-  ASSERT_EQ(test::runCommand(env + folar("golden --out v2set --scenes v2/a.json v2/b.json --no-tables -q")).exitCode,
+  ASSERT_EQ(test::runCommand(env + folar("golden --out v2set --scenes v2/a.json v2/b.json --no-tables -q"))
+                .exitCode,
             0);
   ASSERT_EQ(test::runCommand(env + v1).exitCode, 0);
   fs::copy(dir / "set", dir / "v1set", fs::copy_options::recursive);
@@ -163,7 +172,9 @@ TEST(GoldenSet, ARewriteRemovesItsStaleFilesAndKeepsFilesTheSetDoesNotOwn) {
   const fs::path dir = test::freshDir("golden_stale");
   writeScenes(dir / "v1", "[0, 0, -1]");
   const std::string in = "cd " + dir.string() + " && ";
-  ASSERT_EQ(test::runCommand(in + folar("golden --out set --scenes v1/a.json v1/b.json --no-tables -q")).exitCode, 0);
+  ASSERT_EQ(
+      test::runCommand(in + folar("golden --out set --scenes v1/a.json v1/b.json --no-tables -q")).exitCode,
+      0);
   std::ofstream(dir / "set/HISTORY.md") << "notes\n";
   ASSERT_TRUE(fs::exists(dir / "set/b-realistic.exr"));
   ASSERT_EQ(test::runCommand(in + folar("golden --out set --scenes v1/a.json --no-tables -q")).exitCode, 0);
@@ -172,6 +183,64 @@ TEST(GoldenSet, ARewriteRemovesItsStaleFilesAndKeepsFilesTheSetDoesNotOwn) {
   EXPECT_TRUE(fs::exists(dir / "set/a.exr"));
   EXPECT_EQ(bytesOf(dir / "set/HISTORY.md"), "notes\n");
   EXPECT_TRUE(manifestDescribesItsFiles(dir / "set"));
+  fs::remove_all(dir);
+}
+
+// A port that fails the port tier is told where, in its own terms: the worst pixels with the
+// golden value, its range, what is allowed and the port's value, and which stage's output differs
+// most (tau: steps 1-4, or L with tau agreeing: steps 5-10; a realistic image failing where the raw
+// one passes: the coloring). Here the port is folar itself, with one stage's output spoiled.
+TEST(GoldenSet, ThePortTierNamesTheWorstPixelsAndTheStageToLookAt) {
+  const fs::path dir = test::freshDir("golden_explain");
+  const fs::path golden(FOLAR_GOLDEN_DIR);
+  const std::string tables = " --tables-dir " + (dir / "tables").string() + " -q";
+  const std::string raw = (dir / "group2-sigma1-64.exr").string(),
+                    realistic = (dir / "group2-sigma1-64-realistic.exr").string();
+  const std::string scene = (golden / "group2-sigma1-64.json").string();
+  ASSERT_EQ(test::runCommand(folar("render " + scene + " --out " + raw + tables)).exitCode, 0);
+  ASSERT_EQ(test::runCommand(folar("render " + scene + " --coloring realistic --out " + realistic + tables)).exitCode, 0);
+  const std::string check =
+      folar("compare --manifest " + (golden / "manifest.json").string() + " --tier port " + raw + " " + realistic);
+  CommandResult r = test::runCommand(check);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("worst pixels"), std::string::npos) << r.output;
+  // L 20% too bright at one lit pixel whose range is narrow, tau right: the laser stages.
+  ImageF img = readExr(raw);
+  const int g = img.channelIndex("G"), b = img.channelIndex("B"), red = img.channelIndex("R");
+  const ImageF ranges = readExr((golden / "group2-sigma1-64.ranges.exr").string());
+  const std::vector<float>&lo = ranges.channel("G.lo"), &hi = ranges.channel("G.hi");
+  size_t at = 0;
+  while (!(lo[at] > 0 && std::isfinite(hi[at]) && hi[at] - lo[at] < 0.01f * lo[at])) ++at;
+  const std::string pixel = "(" + std::to_string(at % 64) + ", " + std::to_string(at / 64) + ")";
+  img.channels[g][at] *= 1.2f, img.channels[b][at] = std::log(img.channels[g][at]);
+  writeExr(raw, img);
+  r = test::runCommand(check);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("worst pixels (golden, its range, what is allowed, the port's):"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(pixel + " G (L): golden "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(20% of the golden)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("where to look: tau agrees, L (G, and B = ln L) differs"), std::string::npos) << r.output;
+  // tau 3% low at a few pixels: steps 1-4 first.
+  for (size_t i = 0; i < 5; ++i) img.channels[red][100 * i + 7] *= 0.97f;
+  writeExr(raw, img);
+  r = test::runCommand(check);
+  EXPECT_NE(r.output.find("where to look: tau (R) differs"), std::string::npos) << r.output;
+  // The raw image right and the realistic one's alpha wrong: the coloring.
+  ASSERT_EQ(test::runCommand(folar("render " + scene + " --out " + raw + tables)).exitCode, 0);
+  img = readExr(realistic);
+  img.channels[img.channelIndex("A")][at] *= 0.5f;
+  writeExr(realistic, img);
+  r = test::runCommand(check);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("where to look: alpha (A) differs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("group2-sigma1-64.json: the raw image passes and the realistic one fails"),
+            std::string::npos)
+      << r.output;
+  // The same in --json: the worst pixels and the stage.
+  r = test::runCommand(check + " --json");
+  EXPECT_NE(r.output.find("\"worstPixels\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"stage\": \"alpha (A) differs"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "image_compare.h"
 #include "image_preview.h"
 #include "output_files.h"
+#include "port_tier.h"
 
 namespace folar::cli {
 
@@ -194,6 +196,107 @@ Tolerance toleranceFrom(const json& tier) {
   return t;
 }
 
+// What a channel of a golden image holds, for the messages.
+const char* channelMeaning(const std::string& channel, bool raw) {
+  if (channel == "R") return raw ? "tau" : "red";
+  if (channel == "G") return raw ? "L" : "green";
+  if (channel == "B") return raw ? "ln L" : "blue";
+  if (channel == "A") return "alpha";
+  return "";
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// One port image against its golden image and per-pixel ranges (the "ranges" kind of tier).
+Outcome judgeOne(const std::string& goldenPath, const std::string& rangesPath, const std::string& imgPath,
+                 const json& tier, bool raw, const CommonOptions& common, bool jsonOut) {
+  Outcome o;
+  o.report = {{"reference", goldenPath}, {"ranges", rangesPath}, {"image", imgPath}};
+  auto fail = [&](int code, const std::string& what) {
+    std::cerr << "folar compare: " << what << "\n";
+    o.code = code;
+    o.report["error"] = what;
+    o.report["exit"] = code;
+    return o;
+  };
+  ImageF golden, ranges, port;
+  try {
+    golden = readExr(goldenPath);
+    ranges = readExr(rangesPath);
+    port = readExr(imgPath);
+  } catch (const std::exception& e) {
+    return fail(kFileError, std::string("file error: ") + e.what());
+  }
+  PortTierMargins margins;
+  margins.rangeMargin = tier.value("rangeMargin", 0.0);
+  margins.relative = tier.value("relative", 0.0);
+  margins.absolute = tier.value("absolute", 0.0);
+  margins.allowedPixels = tier.value("allowedPixels", int64_t(0));
+  TierResult r;
+  try {
+    r = judgePort(golden, unpackRanges(ranges, golden.channelNames), port, margins, raw);
+  } catch (const std::invalid_argument& e) {
+    return fail(kMismatch, e.what());
+  }
+  std::ostream& log = common.info();
+  if (!jsonOut)
+    log << goldenPath << " vs " << imgPath << ": " << golden.width << "x" << golden.height
+        << ", port tier: each pixel within the range of the reference's fragments moved up to "
+        << fmt(tier.value("jitter", 0.0)) << " pixel, give or take " << fmt(margins.rangeMargin)
+        << " of the range + " << fmt(margins.relative) << " of the value + " << fmt(margins.absolute)
+        << " of the channel's peak\n";
+  json channels = json::array();
+  for (const TierChannel& c : r.channels) {
+    if (!jsonOut) {
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-2s %-6s failing %lld (%.3f%%)  worst %.3g of the margin%s  %s\n",
+                    c.name.c_str(), channelMeaning(c.name, raw), static_cast<long long>(c.failing),
+                    100.0 * c.failing / r.pixels, c.worstScore,
+                    c.nonFinite ? (", " + std::to_string(c.nonFinite) + " non-finite").c_str() : "",
+                    c.pass ? "PASS" : "FAILURE");
+      log << line;
+    }
+    channels.push_back({{"name", c.name},
+                        {"failing", c.failing},
+                        {"nonFinite", c.nonFinite},
+                        {"worstScore", std::isfinite(c.worstScore) ? json(c.worstScore) : json("inf")},
+                        {"verdict", c.pass ? "PASS" : "FAILURE"}});
+  }
+  json worst = json::array();
+  if (!jsonOut && !r.worst.empty())
+    log << "  worst pixels (golden, its range, what is allowed, the port's):\n";
+  for (const TierPixel& p : r.worst) {
+    const double rel = p.golden != 0 ? (double(p.port) - p.golden) / std::fabs(double(p.golden)) : 0.0;
+    if (!jsonOut)
+      log << "    (" << p.x << ", " << p.y << ") " << p.channel << " (" << channelMeaning(p.channel, raw)
+          << "): golden " << fmt(p.golden) << ", range [" << fmt(p.lo) << ", " << fmt(p.hi) << "], allowed ["
+          << fmt(p.allowedLo) << ", " << fmt(p.allowedHi) << "], port " << fmt(p.port)
+          << (p.golden != 0 && std::isfinite(rel) ? " (" + fmt(100 * rel) + "% of the golden)" : "") << "\n";
+    worst.push_back({{"x", p.x},
+                     {"y", p.y},
+                     {"channel", p.channel},
+                     {"golden", p.golden},
+                     {"lo", p.lo},
+                     {"hi", p.hi},
+                     {"port", std::isfinite(p.port) ? json(p.port) : json(fmt(p.port))},
+                     {"score", std::isfinite(p.score) ? json(p.score) : json("inf")}});
+  }
+  if (!jsonOut && !r.stage.empty()) log << "  where to look: " << r.stage << "\n";
+  o.report["width"] = golden.width, o.report["height"] = golden.height;
+  o.report["channels"] = channels;
+  o.report["worstPixels"] = worst;
+  if (!r.stage.empty()) o.report["stage"] = r.stage;
+  o.code = r.pass ? 0 : 2;
+  o.report["result"] = r.pass ? "PASS" : "FAILURE";
+  o.report["exit"] = o.code;
+  if (!jsonOut) log << (r.pass ? "PASS" : "FAILURE") << "\n";
+  return o;
+}
+
 }  // namespace
 
 CLI::App* CompareCommand::add(CLI::App& app) {
@@ -300,7 +403,9 @@ int CompareCommand::run() const {
       std::cerr << "folar compare: file error: " << e.what() << "\n";
       return kFileError;
     }
-    const Tolerance manifestTol = toleranceFrom(m.json["tiers"][tier]);
+    const nlohmann::json& tierJson = m.json["tiers"][tier];
+    const Tolerance manifestTol = toleranceFrom(tierJson);
+    std::map<std::string, bool> rawPassed, realisticPassed;
     SetVerifier verifier(m);
     out = {{"manifest", manifest}, {"tier", tier}, {"images", nlohmann::json::array()}};
     for (const std::string& image : images) {
@@ -314,9 +419,15 @@ int CompareCommand::run() const {
         continue;
       }
       // Every golden file this image is judged by, checked against the manifest first.
-      std::string golden;
+      const bool byRanges = tierJson.value("kind", "") == "ranges";
+      std::string golden, ranges;
       try {
         golden = verifier.verified(entry->value("path", ""));
+        if (byRanges) {
+          if (!entry->contains("ranges"))
+            throw InputError(manifest + ": " + entry->value("path", "") + " has no ranges for the tier");
+          ranges = verifier.verified((*entry)["ranges"].get<std::string>());
+        }
         if (entry->contains("tables"))
           for (const auto& t : (*entry)["tables"]) {
             const std::string table = t.get<std::string>();
@@ -332,10 +443,21 @@ int CompareCommand::run() const {
         code = std::max(code, kFileError);
         continue;
       }
-      const Outcome o = compareOne(golden, image, channels, manifestTol, common, json, nullptr, {}, {});
+      const bool raw = entry->value("coloring", "raw") == "raw";
+      const Outcome o = byRanges
+                            ? judgeOne(golden, ranges, image, tierJson, raw, common, json)
+                            : compareOne(golden, image, channels, manifestTol, common, json, nullptr, {}, {});
       out["images"].push_back(o.report);
       code = std::max(code, o.code);
+      if (entry->value("method", "") == "folar")
+        (raw ? rawPassed : realisticPassed)[(*entry)["scene"]] = o.code == 0;
     }
+    // A scene whose raw image passes and whose realistic image fails: the coloring is where to look.
+    for (const auto& [scene, passed] : realisticPassed)
+      if (!passed && rawPassed.count(scene) && rawPassed[scene] && !json)
+        common.info() << scene
+                      << ": the raw image passes and the realistic one fails: look at step 11's "
+                         "coloring (docs/method.md section 4) and the blend order, not at tau and L\n";
     out["exit"] = code;
   }
   if (json) std::cout << out.dump(2) << "\n";

@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace folar::cli {
 
@@ -24,6 +25,26 @@ std::string sha256Of(const std::string& path);
 // names and idiff thresholds as its port tier; 2 adds the schema, the bits version and changelog,
 // per-pixel ranges for the port tier and the tables' data checksums.
 inline constexpr int kManifestSchema = 2;
+
+// The changes of a golden set's bits, oldest first: each version's date, the files it changed or
+// added and why. Shipped with every set (CHANGES.md, and "changes" in the manifest), so a porter
+// whose port fails after an update can tell a golden that moved from a port that broke.
+struct GoldenChange {
+  int version;
+  const char* date;
+  // The built-in scenes whose files it changed or added (names without the size), or {"*"}: a change
+  // of the method's bits, which moves every scene's images of those kinds, the user's own too.
+  std::vector<std::string> scenes;
+  std::vector<std::string> kinds;  // of their files: "scene", "raw", "realistic", "raymarch", "ranges"
+  const char* what;
+};
+const std::vector<GoldenChange>& goldenChanges();
+// The version of the bits a set made now holds (the last change's).
+int goldenBitsVersion();
+// The last version that changed a file of this kind of this scene (0: none did).
+int changedSince(const std::string& scene, const std::string& kind);
+// CHANGES.md: the changes as a porter reads them.
+std::string changesText();
 
 // A set's manifest.json, read and checked: its folder, its JSON, and its file entries by path.
 struct GoldenManifest {
