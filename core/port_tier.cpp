@@ -122,20 +122,26 @@ std::string stageOf(const std::vector<TierChannel>& channels, bool raw) {
   };
   if (raw) {
     if (fails("R"))
-      return "tau (R) differs: docs/method.md section 4 steps 1-4 (the ray and its offset, facet tracing, the "
-             "ray-mapped lookups and their blend, tau = sigma R tau_n, the enclosing form's front share) or where "
+      return "tau (R) differs: docs/method.md section 4 steps 1-4 (the ray and its offset, facet tracing, "
+             "the "
+             "ray-mapped lookups and their blend, tau = sigma R tau_n, the enclosing form's front share) or "
+             "where "
              "the fragments land; L is made from tau, so mend tau first";
     if (fails("G") || fails("B"))
-      return "tau agrees, L (G, and B = ln L) differs: docs/method.md section 4 steps 5-10 (laser space, the lit "
+      return "tau agrees, L (G, and B = ln L) differs: docs/method.md section 4 steps 5-10 (laser space, the "
+             "lit "
              "range and its cut at the eye and the background, the half-line, the distance to the laser, the "
-             "ILSM's increase Q, the attenuation, the density at the lit point; section 8 for the plus variant)";
+             "ILSM's increase Q, the attenuation, the density at the lit point; section 8 for the plus "
+             "variant)";
     return {};
   }
   if (fails("A"))
-    return "alpha (A) differs: step 11's fog and laser alphas (aa from tau, ar from L), their blend back to front "
+    return "alpha (A) differs: step 11's fog and laser alphas (aa from tau, ar from L), their blend back to "
+           "front "
            "over the background plane, or tau and L themselves (check the raw image of the same scene)";
   if (fails("R") || fails("G") || fails("B"))
-    return "the colour (R, G, B) differs where alpha agrees: step 11's colour terms (the fog and laser colours, "
+    return "the colour (R, G, B) differs where alpha agrees: step 11's colour terms (the fog and laser "
+           "colours, "
            "the whitening (a L)^-b) or the background plane's colour";
   return {};
 }
@@ -163,14 +169,21 @@ TierResult judgePort(const ImageF& golden, const PixelRanges& ranges, const Imag
   // The allowed interval of channel name at pixel i.
   // A bound that is infinite (a laser-crossing pixel's upper one) adds nothing to the other's margin.
   auto margin = [&](double lo, double hi, double peak) {
-    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = hi = std::isfinite(lo) ? lo : std::isfinite(hi) ? hi : 0;
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      lo = hi = std::isfinite(lo) ? lo : std::isfinite(hi) ? hi : 0;
     return margins.rangeMargin * (hi - lo) + margins.relative * std::max(std::fabs(lo), std::fabs(hi)) +
            margins.absolute * peak;
   };
   const std::vector<float>& gLo = channelOf(ranges.lo, "G", "range");
   const std::vector<float>& gHi = channelOf(ranges.hi, "G", "range");
   const double gPeak = peakOf(channelOf(golden, "G", "golden image"));
-  for (const std::string& name : golden.channelNames) {
+  // R, G, B, A first (an OpenEXR file's channels come back in alphabetical order), then any other.
+  std::vector<std::string> names;
+  for (const char* n : {"R", "G", "B", "A"})
+    if (golden.channelIndex(n) >= 0) names.push_back(n);
+  for (const std::string& n : golden.channelNames)
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  for (const std::string& name : names) {
     const std::vector<float>& ref = channelOf(golden, name, "golden image");
     const std::vector<float>& lo = channelOf(ranges.lo, name, "range");
     const std::vector<float>& hi = channelOf(ranges.hi, name, "range");

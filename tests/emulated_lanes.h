@@ -46,19 +46,19 @@ struct EmuFloat {
   constexpr explicit EmuFloat(T s) : v(static_cast<float>(s)) {}
 };
 
-#define FOLAR_EMU_BINARY(T, OP)                                \
-  template <class Tag>                                         \
-  inline T<Tag> operator OP(T<Tag> a, T<Tag> b) {              \
-    return T<Tag>(a.v OP b.v);                                 \
-  }                                                            \
-  template <class Tag>                                         \
-  inline T<Tag>& operator OP##=(T<Tag>& a, T<Tag> b) {         \
-    return a = a OP b;                                         \
+#define FOLAR_EMU_BINARY(T, OP)                        \
+  template <class Tag>                                 \
+  inline T<Tag> operator OP(T<Tag> a, T<Tag> b) {      \
+    return T<Tag>(a.v OP b.v);                         \
+  }                                                    \
+  template <class Tag>                                 \
+  inline T<Tag>& operator OP##=(T<Tag>& a, T<Tag> b) { \
+    return a = a OP b;                                 \
   }
-#define FOLAR_EMU_COMPARE(T, OP)                    \
-  template <class Tag>                              \
-  inline bool operator OP(T<Tag> a, T<Tag> b) {     \
-    return a.v OP b.v;                              \
+#define FOLAR_EMU_COMPARE(T, OP)                \
+  template <class Tag>                          \
+  inline bool operator OP(T<Tag> a, T<Tag> b) { \
+    return a.v OP b.v;                          \
   }
 FOLAR_EMU_BINARY(EmuFloat, +)
 FOLAR_EMU_BINARY(EmuFloat, -)
@@ -206,6 +206,10 @@ struct EightBitFilter {
   static constexpr Math kMath = Math::Project;
   static constexpr int kFilterBits = 8;
 };
+struct FourBitFilter {
+  static constexpr Math kMath = Math::Project;
+  static constexpr int kFilterBits = 4;
+};
 
 }  // namespace folar::test
 
@@ -234,5 +238,10 @@ template <>
 inline detail::TexelIndex<test::EmuFloat<test::EightBitFilter>> detail::texelIndex(
     test::EmuFloat<test::EightBitFilter> c, int n) {
   return snappedTexelIndex(c, n, test::EightBitFilter::kFilterBits);
+}
+template <>
+inline detail::TexelIndex<test::EmuFloat<test::FourBitFilter>> detail::texelIndex(
+    test::EmuFloat<test::FourBitFilter> c, int n) {
+  return snappedTexelIndex(c, n, test::FourBitFilter::kFilterBits);
 }
 }  // namespace folar

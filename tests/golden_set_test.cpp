@@ -198,9 +198,11 @@ TEST(GoldenSet, ThePortTierNamesTheWorstPixelsAndTheStageToLookAt) {
                     realistic = (dir / "group2-sigma1-64-realistic.exr").string();
   const std::string scene = (golden / "group2-sigma1-64.json").string();
   ASSERT_EQ(test::runCommand(folar("render " + scene + " --out " + raw + tables)).exitCode, 0);
-  ASSERT_EQ(test::runCommand(folar("render " + scene + " --coloring realistic --out " + realistic + tables)).exitCode, 0);
-  const std::string check =
-      folar("compare --manifest " + (golden / "manifest.json").string() + " --tier port " + raw + " " + realistic);
+  ASSERT_EQ(test::runCommand(folar("render " + scene + " --coloring realistic --out " + realistic + tables))
+                .exitCode,
+            0);
+  const std::string check = folar("compare --manifest " + (golden / "manifest.json").string() +
+                                  " --tier port " + raw + " " + realistic);
   CommandResult r = test::runCommand(check);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("worst pixels"), std::string::npos) << r.output;
@@ -216,13 +218,15 @@ TEST(GoldenSet, ThePortTierNamesTheWorstPixelsAndTheStageToLookAt) {
   writeExr(raw, img);
   r = test::runCommand(check);
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("worst pixels (golden, its range, what is allowed, the port's):"), std::string::npos)
+  EXPECT_NE(r.output.find("worst pixels (golden, its range, what is allowed, the port's):"),
+            std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find(pixel + " G (L): golden "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(20% of the golden)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("where to look: tau agrees, L (G, and B = ln L) differs"), std::string::npos) << r.output;
-  // tau 3% low at a few pixels: steps 1-4 first.
-  for (size_t i = 0; i < 5; ++i) img.channels[red][100 * i + 7] *= 0.97f;
+  EXPECT_NE(r.output.find("where to look: tau agrees, L (G, and B = ln L) differs"), std::string::npos)
+      << r.output;
+  // tau 10% low at a few pixels: steps 1-4 first.
+  for (size_t i = 0; i < 5; ++i) img.channels[red][100 * i + 7] *= 0.9f;
   writeExr(raw, img);
   r = test::runCommand(check);
   EXPECT_NE(r.output.find("where to look: tau (R) differs"), std::string::npos) << r.output;

@@ -31,8 +31,8 @@ enum class Bug {
 };
 
 // Steps 2-4 (sampleFacets) with the facet-stage bugs.
-RaymapSampler::Sample<float> sampleFacetsWith(Bug bug, const RaymapSampler& raymap, const RayOffset<float>& ray,
-                                              float radius) {
+RaymapSampler::Sample<float> sampleFacetsWith(Bug bug, const RaymapSampler& raymap,
+                                              const RayOffset<float>& ray, float radius) {
   const auto slots = facetSlots<float>(traceFacet(ray.d));
   const auto weights = facetWeights(ray.w, slots);
   const float texel = 2.5f / float(raymap.resolution());
@@ -75,8 +75,7 @@ float integratedRadianceWith(Bug bug, const FolarScene& scene, const RayRange<fl
     if (bug == Bug::IncreaseAsDifference)
       return (scene.ilsm->integratedAt(ux, hi) - scene.ilsm->integratedAt(ux, lo)) / s;
     // L(|mu|) without its sign: a range across 0 is taken as one side's, from the nearer end to the farther.
-    if (lo < 0 && hi > 0)
-      return scene.ilsm->integratedIncrease(ux, std::min(-lo, hi), std::max(-lo, hi)) / s;
+    if (lo < 0 && hi > 0) return scene.ilsm->integratedIncrease(ux, std::min(-lo, hi), std::max(-lo, hi)) / s;
   }
   return integratedRadiance(scene, range, laser, x);
 }
@@ -86,7 +85,8 @@ RawFragment<float> thesisWith(Bug bug, const FolarScene& scene, const Vec3f& eye
                               const Vec3f& centre, float radius, float background, bool enclosing) {
   const FolarFacets<float> f = facetsWith(bug, scene, eye, fragment, centre, radius, enclosing);
   const RayOffset<float>& ray = f.ray;
-  const bool exact = enclosing || scene.settings.midpoint == MidpointMode::Exact || bug == Bug::ExactMidpointAlways;
+  const bool exact =
+      enclosing || scene.settings.midpoint == MidpointMode::Exact || bug == Bug::ExactMidpointAlways;
   const Vec3f m = exact ? centre + ray.v : fragment;
   const float rCam = enclosing ? eyeOffset(eye, m, ray.d) : length(eye - m);
   const float rBg = (bug == Bug::LitRangeNotCutAtBackground ? INFINITY : background) - rCam;
@@ -99,7 +99,8 @@ RawFragment<float> thesisWith(Bug bug, const FolarScene& scene, const Vec3f& eye
   const float q = integratedRadianceWith(bug, scene, range, laser, x);
   float a = laserAttenuation(scene, range, laser);
   if (bug == Bug::AttenuationDropped) a = 1.0f;
-  if (bug == Bug::ThesisAttenuationIgnored) a = folar::expLane(-scene.sigma * (laser.q + range.tMax * laser.s));
+  if (bug == Bug::ThesisAttenuationIgnored)
+    a = folar::expLane(-scene.sigma * (laser.q + range.tMax * laser.s));
   const float qat = q == 0.0f || f.tau == 0.0f ? 0.0f : q * a * f.tau;
   return {f.tau, lightFromDensity(qat, density(scene.fog, (nIn - centre) / radius))};
 }
@@ -107,9 +108,11 @@ RawFragment<float> thesisWith(Bug bug, const FolarScene& scene, const Vec3f& eye
 // The plus variant (folarPlusFragment) with its bugs.
 RawFragment<float> plusWith(Bug bug, const FolarScene& scene, const Vec3f& eye, const Vec3f& fragment,
                             const Vec3f& centre, float radius, float background, bool enclosing) {
-  if (bug == Bug::PlusAsThesis) return thesisWith(Bug::None, scene, eye, fragment, centre, radius, background, enclosing);
+  if (bug == Bug::PlusAsThesis)
+    return thesisWith(Bug::None, scene, eye, fragment, centre, radius, background, enclosing);
   const FolarFacets<float> f = facetsWith(bug, scene, eye, fragment, centre, radius, false);
-  PlusBeforeDensity<float> b = folarPlusLaser(scene, eye, centre, radius, background, f.ray, f.tau, f.r, enclosing);
+  PlusBeforeDensity<float> b =
+      folarPlusLaser(scene, eye, centre, radius, background, f.ray, f.tau, f.r, enclosing);
   if (bug == Bug::PlusTransmittanceDropped) b.transmittance[0] = b.transmittance[1] = 1.0f;
   if (!b.lit) return {b.tau, 0.0f};
   const float d1 = plusDensity(scene.fog, b.densityAt[0]), d3 = plusDensity(scene.fog, b.densityAt[1]);
@@ -120,7 +123,8 @@ ShadeFunction shadeWith(Bug bug) {
   return [bug](const FolarScene& s, const Vec3f& eye, const Vec3f& f, const Vec3f& c, float radius, float bg,
                bool enclosing) {
     FolarScene scene = s;
-    if (bug == Bug::LaserAlongZAssumed) scene.laser.ex = {1, 0, 0}, scene.laser.ey = {0, 1, 0}, scene.laser.ez = {0, 0, 1};
+    if (bug == Bug::LaserAlongZAssumed)
+      scene.laser.ex = {1, 0, 0}, scene.laser.ey = {0, 1, 0}, scene.laser.ez = {0, 0, 1};
     const float r = bug == Bug::RadiusIgnored ? 1.0f : radius;
     return scene.settings.variant == FolarVariant::Plus ? plusWith(bug, scene, eye, f, c, r, bg, enclosing)
                                                         : thesisWith(bug, scene, eye, f, c, r, bg, enclosing);
@@ -142,37 +146,45 @@ ShadeFunction rewrittenReferenceShade() { return shadeWith(Bug::None); }
 const std::vector<PortingBug>& portingBugs() {
   static const std::vector<PortingBug> bugs = [] {
     std::vector<PortingBug> v = {
-        shaderBug("ilsm-without-odd-extension",
-                  "the ILSM read at |mu| without its sign: a lit range across the laser's nearest point taken as "
-                  "one side's increase (docs/method.md section 3.3's odd extension)",
-                  Bug::IlsmWithoutOddExtension),
+        shaderBug(
+            "ilsm-without-odd-extension",
+            "the ILSM read at |mu| without its sign: a lit range across the laser's nearest point taken as "
+            "one side's increase (docs/method.md section 3.3's odd extension)",
+            Bug::IlsmWithoutOddExtension),
         shaderBug("facet-weights-not-normalised", "S = sum w_s S_s without the division by sum w_s (eq. 29)",
                   Bug::WeightsNotNormalised),
-        shaderBug("half-texel-offset-missing",
-                  "the ray-mapped textures read at s N instead of s N - 0.5 (the texel-centre remap forgotten)",
-                  Bug::HalfTexelOffsetMissing),
+        shaderBug(
+            "half-texel-offset-missing",
+            "the ray-mapped textures read at s N instead of s N - 0.5 (the texel-centre remap forgotten)",
+            Bug::HalfTexelOffsetMissing),
         shaderBug("group-up-vectors-swapped", "the up vectors of groups 0-3 (z) and 4-7 (x) exchanged",
                   Bug::GroupUpsSwapped),
         shaderBug("raymap-rows-flipped", "the ray-mapped textures' v axis flipped (rows uploaded bottom up)",
                   Bug::RaymapRowsFlipped),
         shaderBug("facet-slot-off-by-one", "each slot's texture read from the next slot's group",
                   Bug::FacetSlotOffByOne),
-        shaderBug("tau-without-sigma-r", "tau_n used where sigma R tau_n belongs (step 4)", Bug::TauWithoutSigmaR),
+        shaderBug("tau-without-sigma-r", "tau_n used where sigma R tau_n belongs (step 4)",
+                  Bug::TauWithoutSigmaR),
         shaderBug("radius-ignored", "every normalisation by the particle's radius R dropped (R taken as 1)",
                   Bug::RadiusIgnored),
-        shaderBug("laser-attenuation-dropped", "A = 1 in L = Q A tau Density (step 10)", Bug::AttenuationDropped),
-        shaderBug("thesis-attenuation-ignored", "the scaled attenuation used where the scene asks for the thesis's",
+        shaderBug("laser-attenuation-dropped", "A = 1 in L = Q A tau Density (step 10)",
+                  Bug::AttenuationDropped),
+        shaderBug("thesis-attenuation-ignored",
+                  "the scaled attenuation used where the scene asks for the thesis's",
                   Bug::ThesisAttenuationIgnored),
-        shaderBug("increase-as-difference-of-lookups",
-                  "Q formed as the difference of two ILSM lookups, which can go negative (docs/method.md section "
-                  "7.4)",
-                  Bug::IncreaseAsDifference),
-        shaderBug("laser-as-a-line", "the laser taken as an infinite line: the range not clipped to z >= 0 (step 7)",
+        shaderBug(
+            "increase-as-difference-of-lookups",
+            "Q formed as the difference of two ILSM lookups, which can go negative (docs/method.md section "
+            "7.4)",
+            Bug::IncreaseAsDifference),
+        shaderBug("laser-as-a-line",
+                  "the laser taken as an infinite line: the range not clipped to z >= 0 (step 7)",
                   Bug::NoHalfLine),
         shaderBug("lit-range-not-cut-at-background",
                   "the background's distance kept out of the lit range (r_bg = +inf, step 6)",
                   Bug::LitRangeNotCutAtBackground),
-        shaderBug("exact-midpoint-always", "M = C + v where the scene asks for the fragment midpoint (step 5)",
+        shaderBug("exact-midpoint-always",
+                  "M = C + v where the scene asks for the fragment midpoint (step 5)",
                   Bug::ExactMidpointAlways),
         shaderBug("laser-along-z-assumed", "the laser frame's rotation skipped: only its origin subtracted",
                   Bug::LaserAlongZAssumed),
@@ -188,7 +200,8 @@ const std::vector<PortingBug>& portingBugs() {
     };
     add("background-depth-test-skipped", "fragments behind the background plane shaded and blended",
         [](EmulatedPort& p) { p.skipDepthTest = true; });
-    add("blended-front-to-back", "particles sorted nearest first", [](EmulatedPort& p) { p.frontToBack = true; });
+    add("blended-front-to-back", "particles sorted nearest first",
+        [](EmulatedPort& p) { p.frontToBack = true; });
     add("no-enclosing-form", "a particle around the eye drawn as its billboard with the outside form",
         [](EmulatedPort& p) { p.noEnclosingForm = true; });
     add("right-eye-with-left-frustum", "the right eye rendered through the left eye's angles (not mirrored)",

@@ -47,7 +47,8 @@ Rgba<float> contractedColor(const RealisticParams& params, float tau, float L) {
 }
 
 RawFragment<float> allVariationsFragment(const FolarScene& scene, const Vec3f& eye, const Vec3f& fragment,
-                                         const Vec3f& centre, float radius, float background, bool enclosing) {
+                                         const Vec3f& centre, float radius, float background,
+                                         bool enclosing) {
   const RawFragment<A> out = folarVariantFragment(scene, Vec3T<A>(eye), Vec3T<A>(fragment), Vec3T<A>(centre),
                                                   A(radius), A(background), enclosing);
   return {out.tau.v, out.L.v};

@@ -131,20 +131,22 @@ ImageF renderView(const Scene& scene, const View& view, const FrameTables& table
         }
         const Vec3f fragment(world);
         const RawFragment<float> raw =
-            port.shade ? port.shade(fs, proj.camera.position, fragment, p.center, p.radius, float(bg), p.enclosesEye)
-                       : folarVariantFragment(fs, proj.camera.position, fragment, p.center, p.radius, float(bg),
-                                              p.enclosesEye);
+            port.shade
+                ? port.shade(fs, proj.camera.position, fragment, p.center, p.radius, float(bg), p.enclosesEye)
+                : folarVariantFragment(fs, proj.camera.position, fragment, p.center, p.radius, float(bg),
+                                       p.enclosesEye);
         if (!realistic) {
           image.at(0, px, py) += raw.tau;
           image.at(1, px, py) += raw.L;
           continue;
         }
-        const Rgba<float> color =
-            port.color ? port.color(scene.realistic, raw.tau, raw.L) : realisticColor(scene.realistic, raw.tau, raw.L);
-        const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py), image.at(3, px, py)};
+        const Rgba<float> color = port.color ? port.color(scene.realistic, raw.tau, raw.L)
+                                             : realisticColor(scene.realistic, raw.tau, raw.L);
+        const Rgba<float> dst{image.at(0, px, py), image.at(1, px, py), image.at(2, px, py),
+                              image.at(3, px, py)};
         const Rgba<float> out = blendOver(color, dst);
         image.at(0, px, py) = out.r, image.at(1, px, py) = out.g, image.at(2, px, py) = out.b,
-                         image.at(3, px, py) = out.a;
+                        image.at(3, px, py) = out.a;
       }
   }
   if (!realistic)
@@ -159,7 +161,8 @@ template <class Tag>
 RawFragment<float> shadeOn(const FolarScene& s, const Vec3f& eye, const Vec3f& f, const Vec3f& c, float r,
                            float bg, bool enclosing) {
   using E = EmuFloat<Tag>;
-  const RawFragment<E> out = folarVariantFragment(s, Vec3T<E>(eye), Vec3T<E>(f), Vec3T<E>(c), E(r), E(bg), enclosing);
+  const RawFragment<E> out =
+      folarVariantFragment(s, Vec3T<E>(eye), Vec3T<E>(f), Vec3T<E>(c), E(r), E(bg), enclosing);
   return {out.tau.v, out.L.v};
 }
 template <class Tag>
@@ -180,7 +183,8 @@ ImageF renderEmulated(const Scene& scene, const FrameTables& tables, const Emula
     const Projection& p = eyes[1].projection;
     eyes[1].projection = makeFovProjection(p.camera, *scene.stereo->fovLeft, p.width, p.height);
   }
-  return sideBySide(renderView(scene, place(eyes[0]), tables, port), renderView(scene, place(eyes[1]), tables, port));
+  return sideBySide(renderView(scene, place(eyes[0]), tables, port),
+                    renderView(scene, place(eyes[1]), tables, port));
 }
 
 ShadeFunction emulatedShade(const std::string& lanes) {
@@ -188,6 +192,7 @@ ShadeFunction emulatedShade(const std::string& lanes) {
   if (lanes == "glibc-math") return shadeOn<GlibcMath>;
   if (lanes == "spec-bound-math") return shadeOn<SpecBoundMath>;
   if (lanes == "8-bit-filter") return shadeOn<EightBitFilter>;
+  if (lanes == "4-bit-filter") return shadeOn<FourBitFilter>;
   if (lanes == "naive-expm1") return shadeOn<NaiveExpm1>;
   throw std::invalid_argument("no emulated lanes called " + lanes);
 }
@@ -197,6 +202,7 @@ ColorFunction emulatedColor(const std::string& lanes) {
   if (lanes == "glibc-math") return colorOn<GlibcMath>;
   if (lanes == "spec-bound-math") return colorOn<SpecBoundMath>;
   if (lanes == "8-bit-filter") return colorOn<EightBitFilter>;
+  if (lanes == "4-bit-filter") return colorOn<FourBitFilter>;
   if (lanes == "naive-expm1") return colorOn<NaiveExpm1>;
   throw std::invalid_argument("no emulated lanes called " + lanes);
 }

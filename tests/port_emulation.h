@@ -28,23 +28,23 @@ enum class Positions {
 };
 
 // One fragment's tau and L: the FOLAR stage of the scene's variant, or a replacement.
-using ShadeFunction = std::function<RawFragment<float>(const FolarScene& scene, const Vec3f& eye,
-                                                       const Vec3f& fragment, const Vec3f& centre,
-                                                       float radius, float background, bool enclosing)>;
+using ShadeFunction =
+    std::function<RawFragment<float>(const FolarScene& scene, const Vec3f& eye, const Vec3f& fragment,
+                                     const Vec3f& centre, float radius, float background, bool enclosing)>;
 using ColorFunction = std::function<Rgba<float>(const RealisticParams& params, float tau, float L)>;
 
 struct EmulatedPort {
   Positions positions = Positions::Reference;
   // Every fragment's position moved by this many pixels (a port sampling elsewhere in the pixel).
   double offsetX = 0, offsetY = 0;
-  ShadeFunction shade;  // empty: folarVariantFragment<float>, the reference
-  ColorFunction color;  // empty: realisticColor<float>
+  ShadeFunction shade;          // empty: folarVariantFragment<float>, the reference
+  ColorFunction color;          // empty: realisticColor<float>
   bool flushDenormals = false;  // FTZ and DAZ set while the frame is rendered, as llvmpipe's fragment threads
   // Porting bugs of the geometry stages (tests/port_bugs.h).
-  bool skipDepthTest = false;           // fragments behind the background plane are shaded and blended
-  bool frontToBack = false;             // particles drawn nearest first
-  bool noEnclosingForm = false;         // a particle around the eye drawn as its billboard, outside form
-  bool rightEyeWithLeftFrustum = false; // the right eye rendered through the left eye's angles
+  bool skipDepthTest = false;            // fragments behind the background plane are shaded and blended
+  bool frontToBack = false;              // particles drawn nearest first
+  bool noEnclosingForm = false;          // a particle around the eye drawn as its billboard, outside form
+  bool rightEyeWithLeftFrustum = false;  // the right eye rendered through the left eye's angles
 };
 
 // The scene's image (stereo: both eyes side by side), with the scene's coloring.
@@ -52,7 +52,8 @@ ImageF renderEmulated(const Scene& scene, const FrameTables& tables, const Emula
 
 // The FOLAR stage and the coloring on an EmuFloat lane type (tests/emulated_lanes.h), by name:
 // "reference" (EmuFloat with the project's math: must give the reference bits), "glibc-math",
-// "spec-bound-math", "8-bit-filter", "naive-expm1" (e^x - 1 where the project has expm1Lane: a bug).
+// "spec-bound-math", "8-bit-filter", "4-bit-filter", "naive-expm1" (e^x - 1 where the project has expm1Lane:
+// a bug).
 ShadeFunction emulatedShade(const std::string& lanes);
 ColorFunction emulatedColor(const std::string& lanes);
 

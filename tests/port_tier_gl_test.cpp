@@ -19,10 +19,11 @@ namespace fs = std::filesystem;
 
 struct PortUnderTest {
   const char* name;
-  std::string command;  // {scene}, {out}, {tables} are replaced
+  std::string command;   // {scene}, {out}, {tables} are replaced
   bool plus, eyeInside;  // renders the plus variant / an eye inside a particle
 };
-const std::string kGl = std::string("LP_NUM_THREADS=2 ") + FOLAR_GL_EXE + " render {scene} --out {out} --tables-dir {tables}";
+const std::string kGl =
+    std::string("LP_NUM_THREADS=2 ") + FOLAR_GL_EXE + " render {scene} --out {out} --tables-dir {tables}";
 const PortUnderTest kPorts[] = {
     {"GLSL, exact filtering, exact raster", kGl + " --filtering exact --raster exact", false, false},
     {"GLSL, hardware filtering, exact raster", kGl + " --filtering hardware --raster exact", false, false},
@@ -69,8 +70,8 @@ TEST(PortTierGl, EveryGlslModePassesThePortTierOnEveryGoldenImageItRenders) {
       }
     }
     const test::CommandResult c = test::runCommand(std::string(FOLAR_EXE) + " compare --manifest " +
-                                                   (golden / "manifest.json").string() + " --tier port --json --tables-dir " +
-                                                   tables + images);
+                                                   (golden / "manifest.json").string() +
+                                                   " --tier port --json --tables-dir " + tables + images);
     EXPECT_EQ(c.exitCode, 0) << port.name << "\n" << c.output;
     const size_t start = c.output.find('{');
     ASSERT_NE(start, std::string::npos) << c.output;

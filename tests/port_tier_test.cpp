@@ -4,6 +4,8 @@
 // every porting bug of the catalogue (tests/port_bugs.h) fails it on at least one, and each scene
 // beyond the thesis's catches the port that lacks what it shows. The figures the tests print are
 // the ones docs/porting.md reports.
+#include "port_tier.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +17,6 @@
 #include "image_io.h"
 #include "port_bugs.h"
 #include "port_emulation.h"
-#include "port_tier.h"
 #include "scene.h"
 #include "test_tables.h"
 #include "test_util.h"
@@ -68,7 +69,8 @@ const std::vector<GoldenImage>& goldens() {
     std::vector<GoldenImage> out;
     std::vector<fs::path> scenes;
     for (const auto& e : fs::directory_iterator(FOLAR_GOLDEN_DIR))
-      if (e.path().extension() == ".json" && e.path().filename() != "manifest.json") scenes.push_back(e.path());
+      if (e.path().extension() == ".json" && e.path().filename() != "manifest.json")
+        scenes.push_back(e.path());
     std::sort(scenes.begin(), scenes.end());
     for (const fs::path& p : scenes)
       for (const char* suffix : {"", "-realistic"}) {
@@ -223,8 +225,9 @@ TEST(PortTier, AShiftedViewSamplesEveryPixelAtTheOffset) {
         for (int py : {0, 40, p.height - 1}) {
           const double nx = 2 * (px + 0.5 + 0.3) / p.width - 1, ny = 1 - 2 * (py + 0.5 - 0.7) / p.height;
           const CameraBasis& c = p.camera;
-          const Vec3d dir = normalize(Vec3d(c.forward) + Vec3d(c.right) * ((nx * p.aspect + p.shiftX) / p.focal) +
-                                      Vec3d(c.up) * ((ny + p.shiftY) / p.focal));
+          const Vec3d dir =
+              normalize(Vec3d(c.forward) + Vec3d(c.right) * ((nx * p.aspect + p.shiftX) / p.focal) +
+                        Vec3d(c.up) * ((ny + p.shiftY) / p.focal));
           const Vec3d got = s.projection.pixelDirection(px, py);
           EXPECT_LT(length(got - dir), 1e-12) << g.name << " " << px << "," << py;
           const ClipVertex clip = s.projection.toClip(Vec3d(c.position) + dir * 1.5);
@@ -251,7 +254,8 @@ TEST(PortTier, LaserCrossingsAreThePixelsWhoseSquareHasRaysOnBothSidesOfTheLaser
       std::vector<Projection> samples;
       for (int i = 0; i < 5; ++i)
         for (int j = 0; j < 5; ++j)
-          samples.push_back(shiftedView(v, (i - 2) * kRangeJitter / 2, (j - 2) * kRangeJitter / 2).projection);
+          samples.push_back(
+              shiftedView(v, (i - 2) * kRangeJitter / 2, (j - 2) * kRangeJitter / 2).projection);
       const Vec3d along(g.scene.laser.ez), fromLaser = Vec3d(p.camera.position) - Vec3d(g.scene.laser.origin);
       for (int py = 0; py < p.height; ++py)
         for (int px = 0; px < p.width; ++px) {
@@ -261,7 +265,8 @@ TEST(PortTier, LaserCrossingsAreThePixelsWhoseSquareHasRaysOnBothSidesOfTheLaser
             positive |= side > 0, negative |= side < 0;
           }
           const size_t i = size_t(py) * g.image.width + x0 + px;
-          EXPECT_EQ(crossings[i] != 0, positive && negative) << g.name << " (" << x0 + px << ", " << py << ")";
+          EXPECT_EQ(crossings[i] != 0, positive && negative)
+              << g.name << " (" << x0 + px << ", " << py << ")";
           marked += crossings[i];
         }
       x0 += p.width;
@@ -316,20 +321,26 @@ void checkGrid(int n) {
     std::vector<uint8_t> outside(g.image.channels[0].size(), 0), outsideHalf(outside.size(), 0);
     for (int ix = 0; ix < n; ++ix)
       for (int iy = 0; iy < n; ++iy) {
-        const ImageF img = renderShifted(g, (2.0 * ix / (n - 1) - 1) * kRangeJitter, (2.0 * iy / (n - 1) - 1) * kRangeJitter);
+        const ImageF img = renderShifted(g, (2.0 * ix / (n - 1) - 1) * kRangeJitter,
+                                         (2.0 * iy / (n - 1) - 1) * kRangeJitter);
         for (int c = 0; c < 4; ++c) {
           if (g.raw() && c == 2) continue;  // ln L: judged as L
           for (size_t i = 0; i < outside.size(); ++i) {
-            const double v = img.channels[c][i], lo = g.ranges.lo.channels[c][i], hi = g.ranges.hi.channels[c][i];
+            const double v = img.channels[c][i], lo = g.ranges.lo.channels[c][i],
+                         hi = g.ranges.hi.channels[c][i];
             const double d = v < lo ? lo - v : v > hi ? v - hi : 0, w = hi - lo;
-            const double tiny = 1e-6 * std::max(std::fabs(lo), std::fabs(hi));  // the rounding of a different sum
+            const double tiny =
+                1e-6 * std::max(std::fabs(lo), std::fabs(hi));  // the rounding of a different sum
             outside[i] |= d > kPortTierMargins.rangeMargin * w + tiny;
             outsideHalf[i] |= d > 0.5 * kPortTierMargins.rangeMargin * w + tiny;
           }
         }
       }
-    const int64_t a = std::count(outside.begin(), outside.end(), 1), h = std::count(outsideHalf.begin(), outsideHalf.end(), 1);
-    if (a || h) std::printf("[ %dx%d grid ] %-46s %lld pixels beyond half the margin, %lld beyond it\n", n, n, g.name.c_str(), (long long)h, (long long)a);
+    const int64_t a = std::count(outside.begin(), outside.end(), 1),
+                  h = std::count(outsideHalf.begin(), outsideHalf.end(), 1);
+    if (a || h)
+      std::printf("[ %dx%d grid ] %-46s %lld pixels beyond half the margin, %lld beyond it\n", n, n,
+                  g.name.c_str(), (long long)h, (long long)a);
     EXPECT_EQ(a, 0) << g.name;
     beyond += a, beyondHalf += h;
   }
@@ -360,7 +371,7 @@ test::EmulatedPort withLanes(const std::string& lanes) {
 // Every legitimate variation, each alone, then all of them at once: one line each.
 std::vector<NamedPort> legitimateVariations() {
   std::vector<NamedPort> v = {
-      {"sub-pixel precision 4 bits", withPositions(test::Positions::SubPixelBits4)},
+      {"vertices snapped to 1/16 pixel (4 sub-pixel bits)", withPositions(test::Positions::SubPixelBits4)},
       {"fragments on the billboard plane", withPositions(test::Positions::BillboardPlane)},
       {"float varyings", withPositions(test::Positions::FloatVaryings)},
       {"glibc expf and logf", withLanes("glibc-math")},
@@ -375,7 +386,8 @@ std::vector<NamedPort> legitimateVariations() {
   all.shade = test::allVariationsFragment, all.color = test::allVariationsColor, all.flushDenormals = true;
   if (test::contractionAvailable()) v.push_back({"fused multiply-adds", fma});
   v.push_back({"denormals flushed (FTZ, DAZ)", ftz});
-  if (test::contractionAvailable()) v.push_back({"all at once (4-bit, Vulkan-bound math, 8-bit, fma, FTZ)", all});
+  if (test::contractionAvailable())
+    v.push_back({"all at once (1/16-pixel snapping, Vulkan-bound math, 8-bit weights, fma, FTZ)", all});
   return v;
 }
 
@@ -393,8 +405,8 @@ TEST(PortTier, EveryLegitimateVariationPassesEveryGoldenImage) {
       note(w, r, g.name);
       differing += differingPixels(g.image, img), pixels += int64_t(img.width) * img.height;
     }
-    std::printf("[ correct port ] %-56s worst %.3g of the margin (%s); %.1f%% of pixels differ\n", v.name.c_str(),
-                w.score, w.where.c_str(), 100.0 * differing / pixels);
+    std::printf("[ correct port ] %-56s worst %.3g of the margin (%s); %.1f%% of pixels differ\n",
+                v.name.c_str(), w.score, w.where.c_str(), 100.0 * differing / pixels);
   }
 }
 
@@ -406,7 +418,8 @@ TEST(PortBugs, TheCataloguesRewrittenStageWithNoBugGivesTheGoldenBits) {
   test::EmulatedPort p;
   p.shade = test::rewrittenReferenceShade();
   for (const GoldenImage& g : goldens())
-    EXPECT_EQ(differingPixels(g.image, test::renderEmulated(g.scene, tablesFor(g.scene.sigma), p)), 0) << g.name;
+    EXPECT_EQ(differingPixels(g.image, test::renderEmulated(g.scene, tablesFor(g.scene.sigma), p)), 0)
+        << g.name;
 }
 
 struct BugResult {
@@ -462,9 +475,9 @@ TEST(PortBugs, APortLackingAFeatureFailsTheSceneThatShowsIt) {
       {"increase-as-difference-of-lookups", "group3-sigma10-64"},
       {"expm1-as-exp-minus-one", "group3-sigma10-64"},
   };
-  const char* thesisScenes[] = {"group1-sigma1-64", "group1-sigma1-stereo-headset-64", "group2-sigma1-64",
-                                "group3-sigma1-64", "group1-sigma1-plus-64", "group2-sigma1-plus-64",
-                                "group3-sigma1-plus-64"};
+  const char* thesisScenes[] = {
+      "group1-sigma1-64",      "group1-sigma1-stereo-headset-64", "group2-sigma1-64",     "group3-sigma1-64",
+      "group1-sigma1-plus-64", "group2-sigma1-plus-64",           "group3-sigma1-plus-64"};
   for (const auto& [bug, scene] : features) {
     const BugResult& r = bugResults().at(bug);
     const std::string raw = scene, realistic = std::string(scene) + "-realistic";
@@ -472,9 +485,55 @@ TEST(PortBugs, APortLackingAFeatureFailsTheSceneThatShowsIt) {
     int caughtBefore = 0;
     for (const char* t : thesisScenes)
       caughtBefore += r.failing.count(t) + r.failing.count(std::string(t) + "-realistic");
-    std::printf("[ feature ] %-34s fails %-40s (%lld / %lld pixels); the seven thesis scenes' images it fails: %d\n",
-                bug, scene, (long long)(r.failing.count(raw) ? r.failing.at(raw) : 0),
-                (long long)(r.failing.count(realistic) ? r.failing.at(realistic) : 0), caughtBefore);
+    std::printf(
+        "[ feature ] %-34s fails %-40s (%lld / %lld pixels); the seven thesis scenes' images it fails: %d\n",
+        bug, scene, (long long)(r.failing.count(raw) ? r.failing.at(raw) : 0),
+        (long long)(r.failing.count(realistic) ? r.failing.at(realistic) : 0), caughtBefore);
+  }
+}
+
+}  // namespace
+}  // namespace folar
+
+namespace folar {
+namespace {
+
+// The margins against others (run by hand, --gtest_also_run_disabled_tests; docs/porting.md's
+// table): for each, the largest score of a correct variation and the bugs that no longer fail.
+TEST(PortTier, DISABLED_TheMarginsAgainstOthers) {
+  std::vector<NamedPort> ports = legitimateVariations();
+  const size_t correct = ports.size();
+  // Beyond the tier: filter weights of 4 bits (Vulkan's least subTexelPrecisionBits).
+  ports.push_back({"4-bit filter weights", withLanes("4-bit-filter")});
+  for (const test::PortingBug& b : test::portingBugs()) ports.push_back({b.name, b.port});
+  std::vector<std::vector<ImageF>> renders;
+  for (const NamedPort& p : ports) {
+    renders.emplace_back();
+    for (const GoldenImage& g : goldens())
+      renders.back().push_back(test::renderEmulated(g.scene, tablesFor(g.scene.sigma), p.port));
+  }
+  const PortTierMargins candidates[] = {kPortTierMargins,   {0.5, 2e-2, 1e-9, 0}, {2, 2e-2, 1e-9, 0},
+                                        {1, 2e-3, 1e-9, 0}, {1, 1e-2, 1e-9, 0},   {1, 3e-2, 1e-9, 0},
+                                        {1, 1e-1, 1e-9, 0}, {1, 2e-2, 1e-7, 0},   {1, 2e-2, 0, 0}};
+  for (const PortTierMargins& m : candidates) {
+    Worst worst, fourBits;
+    std::string passing;
+    for (size_t k = 0; k < ports.size(); ++k) {
+      bool failsSome = false;
+      for (size_t i = 0; i < goldens().size(); ++i) {
+        const GoldenImage& g = goldens()[i];
+        const TierResult r = judgePort(g.image, g.ranges, renders[k][i], m, g.raw());
+        if (k < correct) note(worst, r, ports[k].name + " " + g.name);
+        if (k == correct) note(fourBits, r, g.name);
+        failsSome |= !r.pass;
+      }
+      if (k > correct && !failsSome) passing += " " + ports[k].name;
+    }
+    std::printf(
+        "[ margins ] range %g, relative %g, absolute %g: correct ports' worst %.3g (%s); bugs passing:%s; "
+        "4-bit filter weights' worst %.3g (%s)\n",
+        m.rangeMargin, m.relative, m.absolute, worst.score, worst.where.c_str(),
+        passing.empty() ? " none" : passing.c_str(), fourBits.score, fourBits.where.c_str());
   }
 }
 
