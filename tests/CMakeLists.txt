@@ -62,6 +62,9 @@ target_compile_definitions(golden_set_test PRIVATE FOLAR_RENAME_KILL_SHIM="$<TAR
                                                 FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(golden_set_test folar_rename_kill_shim)
 
+# What a port must reproduce for the exact tier (docs/method.md section 9), each statement pinned.
+folar_test(exactness folar_precompute folar_raster folar_baseline)
+
 # The port tier: CPU emulations of correct ports and of porting bugs against the golden set.
 folar_test(port_tier folar_precompute folar_raster)
 target_sources(port_tier_test PRIVATE port_emulation.cpp port_contracted.cpp port_bugs.cpp)

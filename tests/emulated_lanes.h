@@ -7,7 +7,8 @@
 //                 Glibc: the C library's expf and logf, as a platform builtin close to correctly
 //                 rounded; SpecBound: the project's results moved by a deterministic pseudo-random
 //                 number of ulps up to what GLSL and Vulkan allow a builtin (exp and exp2:
-//                 3 + 2|x| ulp, log: 3 ulp).
+//                 3 + 2|x| ulp, log: 3 ulp); SpecBoundAbsoluteLog: the same, but log inside
+//                 [0.5, 2] off by up to 2^-21 absolutely, as those specifications also allow.
 //   Tag::kNaiveExpm1  (a porting bug) expm1 as exp(x) - 1.
 //   Tag::kFilterBits  0: the exact texel weights; b > 0: every table coordinate snapped to 1/2^b of
 //                 a texel before its floor and weight are taken, as a texture unit with b bits of
@@ -29,7 +30,7 @@
 
 namespace folar::test {
 
-enum class Math { Project, Glibc, SpecBound };
+enum class Math { Project, Glibc, SpecBound, SpecBoundAbsoluteLog };
 
 template <class Tag>
 struct EmuInt {
@@ -174,6 +175,9 @@ template <class Tag>
 requires(Tag::kMath != Math::Project) inline EmuFloat<Tag> logLane(EmuFloat<Tag> x) {
   if constexpr (Tag::kMath == Math::Glibc) return EmuFloat<Tag>(std::log(x.v));
   const float y = folar::logLane(x.v);
+  // Inside [0.5, 2] GLSL and Vulkan bound log's error absolutely, by 2^-21, not by ulps.
+  if (Tag::kMath == Math::SpecBoundAbsoluteLog && x.v >= 0.5f && x.v <= 2.0f)
+    return EmuFloat<Tag>(y + float(detail::ulpOffset(x.v, 1000, 0x85ebca6bu)) * (1.0f / 1000) * 0x1p-21f);
   return EmuFloat<Tag>(detail::moveUlps(y, detail::ulpOffset(x.v, 3, 0x85ebca6bu)));
 }
 
@@ -200,6 +204,10 @@ struct GlibcMath {
 };
 struct SpecBoundMath {
   static constexpr Math kMath = Math::SpecBound;
+  static constexpr int kFilterBits = 0;
+};
+struct SpecBoundAbsoluteLog {
+  static constexpr Math kMath = Math::SpecBoundAbsoluteLog;
   static constexpr int kFilterBits = 0;
 };
 struct EightBitFilter {

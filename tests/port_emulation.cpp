@@ -191,6 +191,7 @@ ShadeFunction emulatedShade(const std::string& lanes) {
   if (lanes == "reference") return shadeOn<ReferenceMath>;
   if (lanes == "glibc-math") return shadeOn<GlibcMath>;
   if (lanes == "spec-bound-math") return shadeOn<SpecBoundMath>;
+  if (lanes == "spec-bound-absolute-log") return shadeOn<SpecBoundAbsoluteLog>;
   if (lanes == "8-bit-filter") return shadeOn<EightBitFilter>;
   if (lanes == "4-bit-filter") return shadeOn<FourBitFilter>;
   if (lanes == "naive-expm1") return shadeOn<NaiveExpm1>;
@@ -201,6 +202,7 @@ ColorFunction emulatedColor(const std::string& lanes) {
   if (lanes == "reference") return colorOn<ReferenceMath>;
   if (lanes == "glibc-math") return colorOn<GlibcMath>;
   if (lanes == "spec-bound-math") return colorOn<SpecBoundMath>;
+  if (lanes == "spec-bound-absolute-log") return colorOn<SpecBoundAbsoluteLog>;
   if (lanes == "8-bit-filter") return colorOn<EightBitFilter>;
   if (lanes == "4-bit-filter") return colorOn<FourBitFilter>;
   if (lanes == "naive-expm1") return colorOn<NaiveExpm1>;

@@ -52,8 +52,8 @@ ImageF renderEmulated(const Scene& scene, const FrameTables& tables, const Emula
 
 // The FOLAR stage and the coloring on an EmuFloat lane type (tests/emulated_lanes.h), by name:
 // "reference" (EmuFloat with the project's math: must give the reference bits), "glibc-math",
-// "spec-bound-math", "8-bit-filter", "4-bit-filter", "naive-expm1" (e^x - 1 where the project has expm1Lane:
-// a bug).
+// "spec-bound-math", "spec-bound-absolute-log", "8-bit-filter", "4-bit-filter", "naive-expm1" (e^x - 1 where
+// the project has expm1Lane: a bug).
 ShadeFunction emulatedShade(const std::string& lanes);
 ColorFunction emulatedColor(const std::string& lanes);
 

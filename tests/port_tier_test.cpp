@@ -503,8 +503,10 @@ namespace {
 TEST(PortTier, DISABLED_TheMarginsAgainstOthers) {
   std::vector<NamedPort> ports = legitimateVariations();
   const size_t correct = ports.size();
-  // Beyond the tier: filter weights of 4 bits (Vulkan's least subTexelPrecisionBits).
+  // Beyond the tier: filter weights of 4 bits (Vulkan's least subTexelPrecisionBits), and log off by
+  // 2^-21 absolutely inside [0.5, 2] (what GLSL and Vulkan allow there).
   ports.push_back({"4-bit filter weights", withLanes("4-bit-filter")});
+  ports.push_back({"log off by 2^-21 in [0.5, 2]", withLanes("spec-bound-absolute-log")});
   for (const test::PortingBug& b : test::portingBugs()) ports.push_back({b.name, b.port});
   std::vector<std::vector<ImageF>> renders;
   for (const NamedPort& p : ports) {
@@ -516,7 +518,7 @@ TEST(PortTier, DISABLED_TheMarginsAgainstOthers) {
                                         {1, 2e-3, 1e-9, 0}, {1, 1e-2, 1e-9, 0},   {1, 3e-2, 1e-9, 0},
                                         {1, 1e-1, 1e-9, 0}, {1, 2e-2, 1e-7, 0},   {1, 2e-2, 0, 0}};
   for (const PortTierMargins& m : candidates) {
-    Worst worst, fourBits;
+    Worst worst, fourBits, absoluteLog;
     std::string passing;
     for (size_t k = 0; k < ports.size(); ++k) {
       bool failsSome = false;
@@ -525,15 +527,17 @@ TEST(PortTier, DISABLED_TheMarginsAgainstOthers) {
         const TierResult r = judgePort(g.image, g.ranges, renders[k][i], m, g.raw());
         if (k < correct) note(worst, r, ports[k].name + " " + g.name);
         if (k == correct) note(fourBits, r, g.name);
+        if (k == correct + 1) note(absoluteLog, r, g.name);
         failsSome |= !r.pass;
       }
-      if (k > correct && !failsSome) passing += " " + ports[k].name;
+      if (k > correct + 1 && !failsSome) passing += " " + ports[k].name;
     }
     std::printf(
         "[ margins ] range %g, relative %g, absolute %g: correct ports' worst %.3g (%s); bugs passing:%s; "
-        "4-bit filter weights' worst %.3g (%s)\n",
+        "4-bit filter weights' worst %.3g (%s); log off by 2^-21: %.3g (%s)\n",
         m.rangeMargin, m.relative, m.absolute, worst.score, worst.where.c_str(),
-        passing.empty() ? " none" : passing.c_str(), fourBits.score, fourBits.where.c_str());
+        passing.empty() ? " none" : passing.c_str(), fourBits.score, fourBits.where.c_str(),
+        absoluteLog.score, absoluteLog.where.c_str());
   }
 }
 
