@@ -188,36 +188,21 @@ requires(Tag::kNaiveExpm1) inline EmuFloat<Tag> expm1Lane(EmuFloat<Tag> x) {
   return folar::expLane(x) - EmuFloat<Tag>(1);
 }
 
-// Tags: the reference itself, each variation alone.
-struct ReferenceMath {
-  static constexpr Math kMath = Math::Project;
-  static constexpr int kFilterBits = 0;
+// Tags: the reference itself, each variation alone. A unit that needs a lane type of its own (other
+// flags) derives a tag of internal linkage from one of these.
+template <Math M, int FilterBits = 0, bool Naive = false>
+struct Lanes {
+  static constexpr Math kMath = M;
+  static constexpr int kFilterBits = FilterBits;
+  static constexpr bool kNaiveExpm1 = Naive;
 };
-struct NaiveExpm1 {
-  static constexpr Math kMath = Math::Project;
-  static constexpr int kFilterBits = 0;
-  static constexpr bool kNaiveExpm1 = true;
-};
-struct GlibcMath {
-  static constexpr Math kMath = Math::Glibc;
-  static constexpr int kFilterBits = 0;
-};
-struct SpecBoundMath {
-  static constexpr Math kMath = Math::SpecBound;
-  static constexpr int kFilterBits = 0;
-};
-struct SpecBoundAbsoluteLog {
-  static constexpr Math kMath = Math::SpecBoundAbsoluteLog;
-  static constexpr int kFilterBits = 0;
-};
-struct EightBitFilter {
-  static constexpr Math kMath = Math::Project;
-  static constexpr int kFilterBits = 8;
-};
-struct FourBitFilter {
-  static constexpr Math kMath = Math::Project;
-  static constexpr int kFilterBits = 4;
-};
+struct ReferenceMath : Lanes<Math::Project> {};
+struct NaiveExpm1 : Lanes<Math::Project, 0, true> {};
+struct GlibcMath : Lanes<Math::Glibc> {};
+struct SpecBoundMath : Lanes<Math::SpecBound> {};
+struct SpecBoundAbsoluteLog : Lanes<Math::SpecBoundAbsoluteLog> {};
+struct EightBitFilter : Lanes<Math::Project, 8> {};
+struct FourBitFilter : Lanes<Math::Project, 4> {};
 
 }  // namespace folar::test
 

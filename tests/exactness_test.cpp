@@ -9,8 +9,8 @@
 #include "binning.h"
 #include "elementary.h"
 #include "lut_sampling.h"
-#include "raymarch.h"
 #include "rasterize.h"
+#include "raymarch.h"
 #include "setup.h"
 #include "test_tables.h"
 #include "test_util.h"
@@ -44,7 +44,9 @@ TEST(Exactness, VerticesSnapToTheNearest256thOfAPixelWithHalvesAwayFromZero) {
   SetupTriangle t;
   ASSERT_TRUE(setupTriangle(v, W, H, t));
   std::vector<int64_t> xs(t.x, t.x + 3), ys(t.y, t.y + 3);
-  auto has = [](const std::vector<int64_t>& s, int64_t value) { return std::count(s.begin(), s.end(), value) == 1; };
+  auto has = [](const std::vector<int64_t>& s, int64_t value) {
+    return std::count(s.begin(), s.end(), value) == 1;
+  };
   EXPECT_TRUE(has(xs, 10 * 256 + 2)) << "1.5 rounds away from zero to 2 (to even would be 2 too)";
   EXPECT_TRUE(has(xs, 20 * 256 + 3)) << "2.5 rounds to 3, not to the even 2";
   EXPECT_TRUE(has(ys, 5 * 256 + 3));
@@ -57,9 +59,11 @@ TEST(Exactness, VerticesSnapToTheNearest256thOfAPixelWithHalvesAwayFromZero) {
 // (mod 3), E_i(p) = (xb - xa)(py - ya) - (yb - ya)(px - xa) at the pixel centre p = (256 px + 128,
 // 256 py + 128); a pixel is covered when every E_i > 0, or E_i = 0 on an edge with dy > 0, or
 // dy = 0 and dx < 0.
-bool documentedCoverage(const int64_t (&x)[3], const int64_t (&y)[3], int px, int py, bool bottomRight = false) {
+bool documentedCoverage(const int64_t (&x)[3], const int64_t (&y)[3], int px, int py,
+                        bool bottomRight = false) {
   int64_t X[3] = {x[0], x[1], x[2]}, Y[3] = {y[0], y[1], y[2]};
-  if ((X[2] - X[1]) * (Y[0] - Y[1]) - (Y[2] - Y[1]) * (X[0] - X[1]) < 0) std::swap(X[1], X[2]), std::swap(Y[1], Y[2]);
+  if ((X[2] - X[1]) * (Y[0] - Y[1]) - (Y[2] - Y[1]) * (X[0] - X[1]) < 0)
+    std::swap(X[1], X[2]), std::swap(Y[1], Y[2]);
   const int64_t cx = 256 * int64_t(px) + 128, cy = 256 * int64_t(py) + 128;
   for (int i = 0; i < 3; ++i) {
     const int a = (i + 1) % 3, b = (i + 2) % 3;
@@ -77,12 +81,14 @@ TEST(Exactness, TheTieRuleGivesEachPixelCentreOnASharedEdgeToTheDocumentedTriang
   const int W = 40, H = 40;
   // A centre vertex at a pixel centre, and a ring of vertices whose edges to it cross pixel centres.
   const double c = 20.5;
-  const double ring[][2] = {{c, 0.5}, {36.5, 4.5}, {39.5, c}, {36.5, 36.5}, {c, 39.5}, {4.5, 36.5}, {0.5, c}, {4.5, 4.5}};
+  const double ring[][2] = {{c, 0.5},  {36.5, 4.5}, {39.5, c}, {36.5, 36.5},
+                            {c, 39.5}, {4.5, 36.5}, {0.5, c},  {4.5, 4.5}};
   std::vector<SetupTriangle> fan;
   for (int k = 0; k < 8; ++k) {
     const double* a = ring[k];
     const double* b = ring[(k + 1) % 8];
-    const ClipVertex v[3] = {atScreen(c, c, 1, W, H), atScreen(a[0], a[1], 1, W, H), atScreen(b[0], b[1], 1, W, H)};
+    const ClipVertex v[3] = {atScreen(c, c, 1, W, H), atScreen(a[0], a[1], 1, W, H),
+                             atScreen(b[0], b[1], 1, W, H)};
     SetupTriangle t;
     ASSERT_TRUE(setupTriangle(v, W, H, t));
     fan.push_back(t);
@@ -135,7 +141,8 @@ TEST(Exactness, TheWorldPositionIsInterpolatedInDoubleThenRoundedToFloat) {
           ASSERT_EQ(bitsOf(documented.x), bitsOf(reference.x));
           ASSERT_EQ(bitsOf(documented.y), bitsOf(reference.y));
           ASSERT_EQ(bitsOf(documented.z), bitsOf(reference.z));
-          floatDiffers += bitsOf(inFloat.x) != bitsOf(reference.x) || bitsOf(inFloat.y) != bitsOf(reference.y) ||
+          floatDiffers += bitsOf(inFloat.x) != bitsOf(reference.x) ||
+                          bitsOf(inFloat.y) != bitsOf(reference.y) ||
                           bitsOf(inFloat.z) != bitsOf(reference.z);
           ++pixels;
         }
@@ -164,7 +171,8 @@ TEST(Exactness, TheBackgroundDistanceAndDepthTestUseTheDoublePosition) {
                                     for (int k = 0; k < b.count; ++k) {
                                       const Vec3f f{b.x[k], b.y[k], b.z[k]};
                                       const Vec3d d = Vec3d(f) - eye;
-                                      const float fromFloat = float(backgroundDistance(s.background, eye, d / length(d)));
+                                      const float fromFloat =
+                                          float(backgroundDistance(s.background, eye, d / length(d)));
                                       fromFloatDiffers += bitsOf(fromFloat) != bitsOf(b.bg[k]);
                                       ++fragments;
                                     }
@@ -181,8 +189,9 @@ TEST(Exactness, TheBackgroundDistanceAndDepthTestUseTheDoublePosition) {
         const bool visible = distance <= backgroundDistance(s.background, eye, toFrag / distance);
         kept += visible, hiddenExpected += !visible;
       }
-  std::printf("[ exactness ] %lld fragments kept, %lld hidden; t_bg from the float fragment differs at %lld\n",
-              (long long)kept, (long long)hiddenExpected, (long long)fromFloatDiffers);
+  std::printf(
+      "[ exactness ] %lld fragments kept, %lld hidden; t_bg from the float fragment differs at %lld\n",
+      (long long)kept, (long long)hiddenExpected, (long long)fromFloatDiffers);
   EXPECT_EQ(fragments, kept);
   EXPECT_GT(hiddenExpected, 100);
   EXPECT_GT(fromFloatDiffers, 0);
@@ -209,9 +218,10 @@ TEST(Exactness, CameraCentresAndSizesAreRoundedToFloatBeforeTheVertexStage) {
   const Vec3d c(s.particles[0].center), eye(s.camera.position);
   const double radius = 0.5 * double(s.particles[0].size);
   auto quadFrom = [&](const Vec3d& centre, const Vec3d& from, double r) {
-    const Vec3d n = normalize(from - centre), right = normalize(cross(Vec3d(s.camera.up), n)), up = cross(n, right);
-    return std::array<Vec3d, 4>{centre - right * r - up * r, centre + right * r - up * r, centre + right * r + up * r,
-                                centre - right * r + up * r};
+    const Vec3d n = normalize(from - centre), right = normalize(cross(Vec3d(s.camera.up), n)),
+                up = cross(n, right);
+    return std::array<Vec3d, 4>{centre - right * r - up * r, centre + right * r - up * r,
+                                centre + right * r + up * r, centre - right * r + up * r};
   };
   const std::vector<SetupTriangle> fromFloats = quadTriangles(quadFrom(c, eye, radius), proj, s.nearPlane);
   const std::vector<SetupTriangle> fromDoubles =
@@ -222,7 +232,8 @@ TEST(Exactness, CameraCentresAndSizesAreRoundedToFloatBeforeTheVertexStage) {
     for (int k = 0; k < 3; ++k) {
       EXPECT_EQ(fromFloats[i].x[k], g.triangles[i].x[k]);
       EXPECT_EQ(fromFloats[i].y[k], g.triangles[i].y[k]);
-      const Vec3d &w = g.triangles[i].v[k].world, &f = fromFloats[i].v[k].world, &d = fromDoubles[i].v[k].world;
+      const Vec3d &w = g.triangles[i].v[k].world, &f = fromFloats[i].v[k].world,
+                  &d = fromDoubles[i].v[k].world;
       EXPECT_TRUE(w.x == f.x && w.y == f.y && w.z == f.z) << "triangle " << i << " vertex " << k;
       // The corners (the varyings' values) from the unrounded inputs are other numbers.
       doublesDiffer |= w.x != d.x || w.y != d.y || w.z != d.z;
@@ -318,7 +329,8 @@ TEST(Exactness, TheRaymapReadsTexelCoordinatesAndInterpolatesAlongRowsFirst) {
                     bitsOf(documented);
     ++checked;
   }
-  std::printf("[ exactness ] ray-mapped lookups: columns first differs at %.1f%%\n", 100.0 * columnsFirst / checked);
+  std::printf("[ exactness ] ray-mapped lookups: columns first differs at %.1f%%\n",
+              100.0 * columnsFirst / checked);
   EXPECT_GT(columnsFirst, checked / 20);
 }
 
@@ -335,10 +347,11 @@ TEST(Exactness, TheLsmInterpolatesAlongXThenBetweenTheDensityRows) {
   for (int k = 0; k < 20000; ++k) {
     const float x = std::exp(rng.uniform(-9.5f, 9.5f));
     const Index i = indexOf((logLane(x) + 10.0f) / 20.0f, n);
-    const float documented = lerpF(lerpF(row[0][i.i0], row[0][i.i1], i.f), lerpF(row[1][i.i0], row[1][i.i1], i.f), d.w);
+    const float documented =
+        lerpF(lerpF(row[0][i.i0], row[0][i.i1], i.f), lerpF(row[1][i.i0], row[1][i.i1], i.f), d.w);
     ASSERT_EQ(bitsOf(documented), bitsOf(sampler.radiance(x)));
-    densityFirst += bitsOf(lerpF(lerpF(row[0][i.i0], row[1][i.i0], d.w), lerpF(row[0][i.i1], row[1][i.i1], d.w), i.f)) !=
-                    bitsOf(documented);
+    densityFirst += bitsOf(lerpF(lerpF(row[0][i.i0], row[1][i.i0], d.w),
+                                 lerpF(row[0][i.i1], row[1][i.i1], d.w), i.f)) != bitsOf(documented);
     ++checked;
   }
   std::printf("[ exactness ] LSM lookups: density first differs at %.1f%%\n", 100.0 * densityFirst / checked);
@@ -360,8 +373,8 @@ float documentedExp(float x) {
   const float k = std::floor(xc * float(1.44269504088896341) + 0.5f);
   float r = xc - k * 0.693359375f;
   r = r - k * float(-2.12194440e-4);
-  const float p = horner(r, {1.9875691500e-4, 1.3981999507e-3, 8.3334519073e-3, 4.1665795894e-2, 1.6666665459e-1,
-                             5.0000001201e-1}) *
+  const float p = horner(r, {1.9875691500e-4, 1.3981999507e-3, 8.3334519073e-3, 4.1665795894e-2,
+                             1.6666665459e-1, 5.0000001201e-1}) *
                       (r * r) +
                   r + 1.0f;
   const int ki = int(k), k1 = ki >> 1;
@@ -408,7 +421,8 @@ TEST(Exactness, TheElementaryFunctionsFromTheirDocumentedStepsGiveTheProjectsBit
     const float u = documentedExp(x);
     const float documented = u == 1.0f ? x : (u - 1.0f) * (x / documentedLog(u));
     ASSERT_EQ(bitsOf(documented), bitsOf(expm1Lane(x))) << x;
-    if (u != 1.0f) otherGrouping += bitsOf(((u - 1.0f) * x) / documentedLog(u)) != bitsOf(documented), ++nearZero;
+    if (u != 1.0f)
+      otherGrouping += bitsOf(((u - 1.0f) * x) / documentedLog(u)) != bitsOf(documented), ++nearZero;
   }
   std::printf("[ exactness ] expm1: ((u - 1) x) / ln u differs at %.1f%% of %lld arguments\n",
               100.0 * otherGrouping / nearZero, (long long)nearZero);
@@ -436,7 +450,8 @@ TEST(Exactness, TheRayMarchFormsItsSamplePositionsInDouble) {
       const double t = double(i) * settings.step;
       const Vec3f x = inDouble ? Vec3f(eye + dir * t) : Vec3f(eye) + Vec3f(dir) * float(t);
       float si = 0;
-      for (const Particle& p : s.particles) si = si + sigma * density(s.fog, (x - p.center) / (0.5f * p.size));
+      for (const Particle& p : s.particles)
+        si = si + sigma * density(s.fog, (x - p.center) / (0.5f * p.size));
       tau += 0.5f * (prev + si) * stepF;
       prev = si;
       const Vec3f q = s.laser.pointToLaser(x);

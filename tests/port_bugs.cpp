@@ -209,7 +209,7 @@ const std::vector<PortingBug>& portingBugs() {
     add("pixel-centres-at-corners", "fragments at (px, py) instead of (px + 0.5, py + 0.5)",
         [](EmulatedPort& p) { p.offsetX = p.offsetY = -0.5; });
     add("expm1-as-exp-minus-one", "e^x - 1 formed as exp(x) - 1 in the ILSM's increase (GLSL has no expm1)",
-        [](EmulatedPort& p) { p.shade = emulatedShade("naive-expm1"); });
+        [](EmulatedPort& p) { p.shade = emulatedLanes("naive-expm1").shade; });
     return v;
   }();
   return bugs;

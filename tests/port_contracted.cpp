@@ -11,16 +11,10 @@
 namespace folar::test {
 
 namespace {
-struct Contracted {
-  static constexpr Math kMath = Math::Project;
-  static constexpr int kFilterBits = 0;
-};
+struct Contracted : Lanes<Math::Project> {};
 using E = EmuFloat<Contracted>;
 // Every shader variation at once: the Vulkan bound's exp and log, 8-bit filter weights, contraction.
-struct AllAtOnce {
-  static constexpr Math kMath = Math::SpecBound;
-  static constexpr int kFilterBits = 8;
-};
+struct AllAtOnce : Lanes<Math::SpecBound, 8> {};
 using A = EmuFloat<AllAtOnce>;
 }  // namespace
 }  // namespace folar::test

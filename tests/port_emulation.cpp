@@ -187,26 +187,23 @@ ImageF renderEmulated(const Scene& scene, const FrameTables& tables, const Emula
                     renderView(scene, place(eyes[1]), tables, port));
 }
 
-ShadeFunction emulatedShade(const std::string& lanes) {
-  if (lanes == "reference") return shadeOn<ReferenceMath>;
-  if (lanes == "glibc-math") return shadeOn<GlibcMath>;
-  if (lanes == "spec-bound-math") return shadeOn<SpecBoundMath>;
-  if (lanes == "spec-bound-absolute-log") return shadeOn<SpecBoundAbsoluteLog>;
-  if (lanes == "8-bit-filter") return shadeOn<EightBitFilter>;
-  if (lanes == "4-bit-filter") return shadeOn<FourBitFilter>;
-  if (lanes == "naive-expm1") return shadeOn<NaiveExpm1>;
-  throw std::invalid_argument("no emulated lanes called " + lanes);
-}
-
-ColorFunction emulatedColor(const std::string& lanes) {
-  if (lanes == "reference") return colorOn<ReferenceMath>;
-  if (lanes == "glibc-math") return colorOn<GlibcMath>;
-  if (lanes == "spec-bound-math") return colorOn<SpecBoundMath>;
-  if (lanes == "spec-bound-absolute-log") return colorOn<SpecBoundAbsoluteLog>;
-  if (lanes == "8-bit-filter") return colorOn<EightBitFilter>;
-  if (lanes == "4-bit-filter") return colorOn<FourBitFilter>;
-  if (lanes == "naive-expm1") return colorOn<NaiveExpm1>;
-  throw std::invalid_argument("no emulated lanes called " + lanes);
+EmulatedLanes emulatedLanes(const std::string& name) {
+  struct Entry {
+    const char* name;
+    EmulatedLanes lanes;
+  };
+  const Entry entries[] = {
+      {"reference", {shadeOn<ReferenceMath>, colorOn<ReferenceMath>}},
+      {"glibc-math", {shadeOn<GlibcMath>, colorOn<GlibcMath>}},
+      {"spec-bound-math", {shadeOn<SpecBoundMath>, colorOn<SpecBoundMath>}},
+      {"spec-bound-absolute-log", {shadeOn<SpecBoundAbsoluteLog>, colorOn<SpecBoundAbsoluteLog>}},
+      {"8-bit-filter", {shadeOn<EightBitFilter>, colorOn<EightBitFilter>}},
+      {"4-bit-filter", {shadeOn<FourBitFilter>, colorOn<FourBitFilter>}},
+      {"naive-expm1", {shadeOn<NaiveExpm1>, colorOn<NaiveExpm1>}},
+  };
+  for (const Entry& e : entries)
+    if (name == e.name) return e.lanes;
+  throw std::invalid_argument("no emulated lanes called " + name);
 }
 
 bool contractionAvailable() { return __builtin_cpu_supports("fma"); }

@@ -52,10 +52,13 @@ ImageF renderEmulated(const Scene& scene, const FrameTables& tables, const Emula
 
 // The FOLAR stage and the coloring on an EmuFloat lane type (tests/emulated_lanes.h), by name:
 // "reference" (EmuFloat with the project's math: must give the reference bits), "glibc-math",
-// "spec-bound-math", "spec-bound-absolute-log", "8-bit-filter", "4-bit-filter", "naive-expm1" (e^x - 1 where
-// the project has expm1Lane: a bug).
-ShadeFunction emulatedShade(const std::string& lanes);
-ColorFunction emulatedColor(const std::string& lanes);
+// "spec-bound-math", "spec-bound-absolute-log", "8-bit-filter", "4-bit-filter", "naive-expm1" (e^x - 1
+// where the project has expm1Lane: a bug).
+struct EmulatedLanes {
+  ShadeFunction shade;
+  ColorFunction color;
+};
+EmulatedLanes emulatedLanes(const std::string& name);
 
 // The same stage and coloring compiled with contraction into fused multiply-adds
 // (-ffp-contract=fast -mfma, tests/port_contracted.cpp), as a GPU compiler may do without `precise`.

@@ -289,8 +289,8 @@ TEST(PortTier, LaserCrossingsAreThePixelsWhoseSquareHasRaysOnBothSidesOfTheLaser
 TEST(PortEmulation, TheDefaultEmulationGivesEveryGoldenImageBitForBit) {
   ASSERT_GE(goldens().size(), 30u);
   test::EmulatedPort onLanes;
-  onLanes.shade = test::emulatedShade("reference");
-  onLanes.color = test::emulatedColor("reference");
+  const test::EmulatedLanes reference = test::emulatedLanes("reference");
+  onLanes.shade = reference.shade, onLanes.color = reference.color;
   for (const GoldenImage& g : goldens()) {
     const FrameTables t = tablesFor(g.scene.sigma);
     EXPECT_EQ(differingPixels(g.image, test::renderEmulated(g.scene, t, {})), 0) << g.name;
@@ -364,8 +364,8 @@ test::EmulatedPort withPositions(test::Positions p) {
 }
 test::EmulatedPort withLanes(const std::string& lanes) {
   test::EmulatedPort port;
-  port.shade = test::emulatedShade(lanes);
-  port.color = test::emulatedColor(lanes);
+  const test::EmulatedLanes l = test::emulatedLanes(lanes);
+  port.shade = l.shade, port.color = l.color;
   return port;
 }
 // Every legitimate variation, each alone, then all of them at once: one line each.
@@ -422,28 +422,26 @@ TEST(PortBugs, TheCataloguesRewrittenStageWithNoBugGivesTheGoldenBits) {
         << g.name;
 }
 
-struct BugResult {
-  std::map<std::string, int64_t> failing;  // image -> failing pixels (images that fail)
-  double maxShare = 0;
-  std::string maxImage;
-};
-const std::map<std::string, BugResult>& bugResults() {
-  static const std::map<std::string, BugResult> results = [] {
-    std::map<std::string, BugResult> out;
-    for (const test::PortingBug& b : test::portingBugs()) {
-      BugResult& r = out[b.name];
-      for (const GoldenImage& g : goldens()) {
-        const TierResult t = judged(g, test::renderEmulated(g.scene, tablesFor(g.scene.sigma), b.port));
-        if (t.pass) continue;
-        const int64_t n = failingPixels(t);
-        r.failing[g.name] = n;
-        const double share = double(n) / (int64_t(g.image.width) * g.image.height);
-        if (share > r.maxShare) r.maxShare = share, r.maxImage = g.name;
-      }
-    }
-    return out;
-  }();
-  return results;
+// A bug's failing pixels on a golden image (-1: it passes), each pair judged once per program.
+int64_t bugFailing(const test::PortingBug& bug, const GoldenImage& g) {
+  static std::map<std::pair<std::string, std::string>, int64_t> cache;
+  const auto key = std::make_pair(std::string(bug.name), g.name);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    const TierResult t = judged(g, test::renderEmulated(g.scene, tablesFor(g.scene.sigma), bug.port));
+    it = cache.emplace(key, t.pass ? -1 : failingPixels(t)).first;
+  }
+  return it->second;
+}
+const test::PortingBug& bugNamed(const std::string& name) {
+  for (const test::PortingBug& b : test::portingBugs())
+    if (name == b.name) return b;
+  throw std::invalid_argument("no bug called " + name);
+}
+const GoldenImage& goldenNamed(const std::string& name) {
+  for (const GoldenImage& g : goldens())
+    if (g.name == name) return g;
+  throw std::invalid_argument("no golden image called " + name);
 }
 
 // Every bug fails the tier on at least one golden image. Printed: the images it fails and its
@@ -451,10 +449,19 @@ const std::map<std::string, BugResult>& bugResults() {
 TEST(PortBugs, EveryBugOfTheCatalogueFailsAtLeastOneGoldenImage) {
   ASSERT_GE(test::portingBugs().size(), 12u);
   for (const test::PortingBug& b : test::portingBugs()) {
-    const BugResult& r = bugResults().at(b.name);
-    EXPECT_FALSE(r.failing.empty()) << b.name << " passes every golden image";
-    std::printf("[ broken port ] %-36s fails %2zu of %zu images; worst share %.1f%% of pixels (%s)\n", b.name,
-                r.failing.size(), goldens().size(), 100 * r.maxShare, r.maxImage.c_str());
+    int failed = 0;
+    double maxShare = 0;
+    std::string maxImage;
+    for (const GoldenImage& g : goldens()) {
+      const int64_t n = bugFailing(b, g);
+      if (n < 0) continue;
+      ++failed;
+      const double share = double(n) / (int64_t(g.image.width) * g.image.height);
+      if (share > maxShare) maxShare = share, maxImage = g.name;
+    }
+    EXPECT_GT(failed, 0) << b.name << " passes every golden image";
+    std::printf("[ broken port ] %-36s fails %2d of %zu images; worst share %.1f%% of pixels (%s)\n", b.name,
+                failed, goldens().size(), 100 * maxShare, maxImage.c_str());
   }
 }
 
@@ -479,16 +486,18 @@ TEST(PortBugs, APortLackingAFeatureFailsTheSceneThatShowsIt) {
       "group1-sigma1-64",      "group1-sigma1-stereo-headset-64", "group2-sigma1-64",     "group3-sigma1-64",
       "group1-sigma1-plus-64", "group2-sigma1-plus-64",           "group3-sigma1-plus-64"};
   for (const auto& [bug, scene] : features) {
-    const BugResult& r = bugResults().at(bug);
-    const std::string raw = scene, realistic = std::string(scene) + "-realistic";
-    EXPECT_TRUE(r.failing.count(raw) || r.failing.count(realistic)) << bug << " passes " << scene;
+    const test::PortingBug& b = bugNamed(bug);
+    const int64_t raw = bugFailing(b, goldenNamed(scene)),
+                  realistic = bugFailing(b, goldenNamed(std::string(scene) + "-realistic"));
+    EXPECT_TRUE(raw >= 0 || realistic >= 0) << bug << " passes " << scene;
     int caughtBefore = 0;
     for (const char* t : thesisScenes)
-      caughtBefore += r.failing.count(t) + r.failing.count(std::string(t) + "-realistic");
+      caughtBefore += (bugFailing(b, goldenNamed(t)) >= 0) +
+                      (bugFailing(b, goldenNamed(std::string(t) + "-realistic")) >= 0);
     std::printf(
         "[ feature ] %-34s fails %-40s (%lld / %lld pixels); the seven thesis scenes' images it fails: %d\n",
-        bug, scene, (long long)(r.failing.count(raw) ? r.failing.at(raw) : 0),
-        (long long)(r.failing.count(realistic) ? r.failing.at(realistic) : 0), caughtBefore);
+        bug, scene, (long long)std::max<int64_t>(raw, 0), (long long)std::max<int64_t>(realistic, 0),
+        caughtBefore);
   }
 }
 
