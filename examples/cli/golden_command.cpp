@@ -117,8 +117,9 @@ const std::vector<GoldenSpec>& goldenScenes() {
         "the thesis's attenuation exp(-sigma lambda_max) (docs/method.md section 4 step 10)")
         .thesisAttenuation = true;
     add("group1-grazing-laser-sigma1", kGroup1View, kGroup1Up,
-        "a laser grazing the particle, 0.85 R from its centre: chords that barely reach the beam, the "
-        "half-line's origin outside the fog")
+        "a laser grazing the particle, 0.85 R from its centre and not along z: the laser frame's rotation, "
+        "chords "
+        "that barely reach the beam, the half-line's origin outside the fog")
         .laser =
         R"({"origin": [-1.3, -0.43, -0.733], "direction": [1, 0.02, -0.01], "color": [1, 0.100000001, 0.100000001]})";
     return v;
@@ -207,14 +208,19 @@ std::string readmeText(bool builtIn, bool noTables, int size, int tablesRes) {
     << "- `NAME-raymarch.exr`: the ray-march reference (step 0.01), raw coloring;\n"
     << "- `IMAGE.ranges.exr` for each of them: per channel C, `C.lo` and `C.hi`, the least and the greatest "
        "value of the reference rendered with every pixel's fragments at nine points within 1/32 pixel of its "
-       "centre (the port tier).\n\n";
+       "centre, unbounded in the channels made from L where those points' rays pass on both sides of the "
+       "laser "
+       "(the port tier).\n\n";
   if (builtIn) {
     r << "Scenes named `*-plus` render FOLAR's plus variant (`\"folar\": {\"variant\": \"plus\"}`, "
          "docs/method.md section 8 of the source); the others its thesis variant. Beyond the thesis's Groups "
          "1-3 (docs/method.md section 6), each scene shows one thing a port must get right:\n\n";
+    std::string list;
     for (const GoldenSpec& g : goldenScenes())
-      if (*g.what) r << "- `" << g.group << "-" << size << "`: " << g.what << ";\n";
-    r << "\n";
+      if (*g.what)
+        list += std::string(list.empty() ? "" : ";\n") + "- `" + g.group + "-" + std::to_string(size) +
+                "`: " + g.what;
+    r << list << ".\n\n";
   }
   r << "Stereo scenes hold both eyes side by side (left | right). Every image carries its scene, camera "
        "matrices and table files in its header. `manifest.json` lists each file with its SHA-256, the "
