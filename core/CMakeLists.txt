@@ -16,6 +16,7 @@ add_library(folar_core
   noise.cpp
   output_files.cpp
   parallel.cpp
+  port_tier.cpp
   printable.cpp
   progress.cpp
   scene.cpp

@@ -53,6 +53,24 @@ folar_test(eye_inside folar_precompute folar_raster folar_baseline)
 # the command-line tool
 folar_cli_test(cli folar_precompute)
 target_compile_definitions(cli_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# A golden set's integrity: compare's checks of the files against the manifest, and rewrites
+# stopped before each rename by a preloaded library (rename_kill_shim.cpp).
+add_library(folar_rename_kill_shim SHARED rename_kill_shim.cpp)
+target_link_libraries(folar_rename_kill_shim PRIVATE ${CMAKE_DL_LIBS})
+folar_cli_test(golden_set nlohmann_json::nlohmann_json)
+target_compile_definitions(golden_set_test PRIVATE FOLAR_RENAME_KILL_SHIM="$<TARGET_FILE:folar_rename_kill_shim>"
+                                                FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+add_dependencies(golden_set_test folar_rename_kill_shim)
+
+# What a port must reproduce for the exact tier (docs/method.md section 9), each statement pinned.
+folar_test(exactness folar_precompute folar_raster folar_baseline)
+
+# The port tier: CPU emulations of correct ports and of porting bugs against the golden set.
+folar_test(port_tier folar_precompute folar_raster)
+target_sources(port_tier_test PRIVATE port_emulation.cpp port_contracted.cpp port_bugs.cpp)
+# The contracted emulation (port_contracted.cpp) alone is compiled with fused multiply-adds.
+set_source_files_properties(port_contracted.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
+target_compile_definitions(port_tier_test PRIVATE FOLAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 # What a careful user relies on (docs/reliability.md): headers, render ids, inputs, the work
 # limit, names, Ctrl-C, messages, table locks, links, fsync; and the crash-consistency test, which
@@ -131,3 +149,6 @@ function(folar_gl_test name)
   endif()
 endfunction()
 folar_gl_test(glsl folar_precompute folar_raster folar_gl)
+# The port tier against the GLSL port's four modes, through the porter's commands (folar-gl render,
+# folar compare --manifest --tier port).
+folar_gl_test(port_tier_gl nlohmann_json::nlohmann_json)
